@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because Debian's VTK 9.1 config looks for MPI::MPI_C at generate time.
+project(sharksim VERSION 0.1.0 DESCRIPTION "Leopard shark track simulator" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SHARKSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHARKSIM_BUILD_APP "Build the Qt desktop application" ON)
+option(SHARKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHARKSIM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+if(SHARKSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+find_package(GeographicLib REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+configure_file(src/core/Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/Version.h @ONLY)
+
+add_subdirectory(src/core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/CMakeLists.txt)
+  add_subdirectory(src/render)
+endif()
+add_subdirectory(src/cli)
+if(SHARKSIM_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/CMakeLists.txt)
+  add_subdirectory(src/app)
+endif()
+
+if(SHARKSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SHARKSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

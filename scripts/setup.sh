@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package SharkSim needs to build, test and run.
+# Idempotent: skips apt entirely when everything is already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config clang-format
+  libvtk9-qt-dev libqt5charts5-dev qtbase5-dev libqt5opengl5-dev
+  libgeographiclib-dev libglm-dev libmatio-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libfast-float-dev
+  libcli11-dev nlohmann-json3-dev
+  xvfb xauth libgl1-mesa-dri mesa-utils ffmpeg imagemagick
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "setup: installing ${missing[*]}"
+$SUDO apt-get update -q
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,15 @@
+// Subcommands of sharksim-cli. Each registers its options and returns the function to run.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace sharksim::cli {
+
+using Runner = std::function<int()>;
+
+Runner addInfoCommand(CLI::App& app);
+Runner addQcCommand(CLI::App& app);
+
+}  // namespace sharksim::cli

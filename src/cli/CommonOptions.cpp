@@ -1,0 +1,74 @@
+#include "CommonOptions.h"
+
+#include <sys/resource.h>
+
+#include <iostream>
+
+namespace sharksim::cli {
+
+void addTrackArguments(CLI::App& command, TrackArguments& args) {
+  command.add_option("FILE", args.file, "Track file: CSV, Movebank CSV or MATLAB .mat")->required();
+  command.add_option("--individual", args.individual,
+                     "Individual (animal) to use in a multi-animal file; default: the first");
+  command.add_flag("--skip-bad-rows", args.skip_bad_rows,
+                   "Skip rows that do not parse (each reported on stderr) instead of failing");
+  command.add_option("--up-axis", args.up_axis,
+                     "Vertical column of local x,y,z files: auto (z unless a comment says 'y is "
+                     "up'), z or y")
+      ->check(CLI::IsMember({"auto", "z", "y"}));
+  command.add_option("--origin", args.origin,
+                     "Origin of the local frame for lon/lat data as LAT,LON (default: first fix)");
+}
+
+void addQcArguments(CLI::App& command, TrackArguments& args) {
+  command
+      .add_option("--preset", args.analysis.preset,
+                  "QC preset: auto, leopard-shark-auv, argos-marine-mammal, gps, none")
+      ->check(CLI::IsMember({"auto", "leopard-shark-auv", "argos-marine-mammal", "gps", "none"}));
+  command.add_option("--vmax", args.analysis.vmax_m_s,
+                     "Maximum plausible speed for the McConnell filter, m/s (overrides the preset)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--gap", args.analysis.gap_threshold_s,
+                     "Gap threshold, s (default: 10 x the median interval)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--body-length", args.analysis.body_length_m,
+                     "Body length of the animal, m (leopard-shark vmax = 2 body lengths/s)")
+      ->check(CLI::PositiveNumber);
+}
+
+void finishTrackArguments(TrackArguments& args) {
+  args.analysis.read.skip_bad_rows = args.skip_bad_rows;
+  args.analysis.read.up_axis =
+      args.up_axis == "y" ? UpAxis::Y : (args.up_axis == "z" ? UpAxis::Z : UpAxis::Auto);
+  if (!args.origin.empty()) {
+    const auto comma = args.origin.find(',');
+    try {
+      if (comma == std::string::npos) throw std::invalid_argument("no comma");
+      std::size_t used_lat = 0, used_lon = 0;
+      const std::string lat_text = args.origin.substr(0, comma);
+      const std::string lon_text = args.origin.substr(comma + 1);
+      const double lat = std::stod(lat_text, &used_lat);
+      const double lon = std::stod(lon_text, &used_lon);
+      if (used_lat != lat_text.size() || used_lon != lon_text.size()) throw std::invalid_argument("");
+      if (!(lat >= -90 && lat <= 90 && lon >= -180 && lon <= 360)) throw std::invalid_argument("");
+      args.analysis.geo.origin = GeoOrigin{lat, lon};
+    } catch (const std::exception&) {
+      throw UsageError("--origin: expected LAT,LON in degrees (e.g. 66.7,-163.0), found '" +
+                       args.origin + "'");
+    }
+  }
+}
+
+void reportSkippedRows(const TrackFile& file) {
+  for (const auto& skipped : file.skipped_rows) {
+    std::cerr << "sharksim-cli: warning: skipped " << skipped.message << "\n";
+  }
+}
+
+double peakRssMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is KiB on Linux
+}
+
+}  // namespace sharksim::cli

@@ -1,0 +1,45 @@
+// Options every subcommand that reads a track shares, and the exit-status conventions.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "core/sim/TrackLoader.h"
+
+namespace sharksim::cli {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+// Bad input or usage discovered after parsing (unknown individual, bad origin, ...).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TrackArguments {
+  std::string file;
+  std::string individual;
+  std::string up_axis = "auto";
+  std::string origin;  // "LAT,LON"
+  bool skip_bad_rows = false;
+  AnalysisOptions analysis;
+};
+
+// FILE, --individual, --skip-bad-rows, --up-axis, --origin.
+void addTrackArguments(CLI::App& command, TrackArguments& args);
+// --preset, --vmax, --gap, --body-length.
+void addQcArguments(CLI::App& command, TrackArguments& args);
+
+// Turns the parsed strings into AnalysisOptions; throws UsageError.
+void finishTrackArguments(TrackArguments& args);
+
+// Prints "sharksim-cli: warning: skipped line N: ..." for each skipped row.
+void reportSkippedRows(const TrackFile& file);
+
+// Peak resident set size of this process, MiB.
+double peakRssMb();
+
+}  // namespace sharksim::cli

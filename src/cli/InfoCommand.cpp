@@ -1,0 +1,115 @@
+// sharksim-cli info: what a file holds, per individual, as text or one JSON object.
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "CommonOptions.h"
+#include "Commands.h"
+#include "core/track/QcCsv.h"
+
+namespace sharksim::cli {
+namespace {
+
+struct InfoArguments {
+  TrackArguments track;
+  bool json = false;
+};
+
+nlohmann::json individualJson(const QcTable& table) {
+  const QcSummary& s = table.summary;
+  nlohmann::json j;
+  j["id"] = table.individual;
+  j["fixes"] = s.fixes;
+  j["used"] = s.used;
+  if (table.time_kind == TimeKind::UtcDateTime) {
+    j["start"] = formatTrackTime(s.start_time_s, table.time_kind);
+    j["end"] = formatTrackTime(s.end_time_s, table.time_kind);
+  } else {
+    j["start"] = s.start_time_s;
+    j["end"] = s.end_time_s;
+  }
+  j["duration_s"] = s.duration_s;
+  j["raw_length_m"] = s.raw_length_m;
+  j["median_interval_s"] = s.median_interval_s;
+  j["median_step_m"] = s.median_step_m;
+  j["gap_threshold_s"] = s.gap_threshold_s;
+  j["flags"] = s.flag_counts;
+  j["qc"] = {{"preset", table.options.preset}, {"vmax_m_s", table.options.vmax_m_s}};
+  return j;
+}
+
+void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
+  std::cout << file.path << ": " << file.format << ", "
+            << (file.coordinates == CoordinateKind::Geographic ? "lon/lat" : "local metres")
+            << (file.has_depth ? " with depth" : "") << ", time in "
+            << (file.time_kind == TimeKind::UtcDateTime ? "UTC date-times" : "seconds") << ", "
+            << file.rows_read << " fixes, " << file.individuals.size() << " individual(s)\n";
+  for (const QcTable& t : tables) {
+    const QcSummary& s = t.summary;
+    std::cout << "\n" << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes
+              << " fixes, " << s.used << " used\n"
+              << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
+              << formatTrackTime(s.end_time_s, t.time_kind) << " (" << s.duration_s << " s)\n"
+              << "  raw length " << std::fixed << std::setprecision(1) << s.raw_length_m
+              << " m, median interval " << std::setprecision(2) << s.median_interval_s
+              << " s, median step " << s.median_step_m << " m\n"
+              << std::defaultfloat << "  QC preset " << t.options.preset << ", vmax "
+              << t.options.vmax_m_s << " m/s, gap threshold " << s.gap_threshold_s << " s\n";
+    for (const auto& [name, count] : s.flag_counts) {
+      if (count > 0) std::cout << "  " << std::setw(16) << std::left << name << count << "\n";
+    }
+    std::cout << std::right;
+  }
+}
+
+}  // namespace
+
+Runner addInfoCommand(CLI::App& app) {
+  auto args = std::make_shared<InfoArguments>();
+  CLI::App* command = app.add_subcommand("info", "Summarise a track file: individuals, time span, "
+                                                 "length, intervals and QC flag counts");
+  addTrackArguments(*command, args->track);
+  addQcArguments(*command, args->track);
+  command->add_flag("--json", args->json, "Print one JSON object on stdout");
+  return [args]() {
+    finishTrackArguments(args->track);
+    PipelineTimings timings;
+    const TrackFile file = loadTrackFile(args->track.file, args->track.analysis, &timings);
+    reportSkippedRows(file);
+    std::vector<QcTable> tables;
+    if (!args->track.individual.empty()) {
+      const std::size_t index = selectIndividual(file, args->track.individual);
+      tables.push_back(analyseIndividual(file, index, args->track.analysis, &timings));
+    } else {
+      for (std::size_t i = 0; i < file.individuals.size(); ++i) {
+        tables.push_back(analyseIndividual(file, i, args->track.analysis, &timings));
+      }
+    }
+    if (!args->json) {
+      printText(file, tables);
+      return kExitOk;
+    }
+    nlohmann::json j;
+    j["file"] = file.path;
+    j["format"] = file.format;
+    j["coordinates"] = file.coordinates == CoordinateKind::Geographic ? "lonlat" : "local";
+    j["time"] = file.time_kind == TimeKind::UtcDateTime ? "utc" : "seconds";
+    j["has_depth"] = file.has_depth;
+    j["fixes"] = file.rows_read;
+    j["skipped_rows"] = nlohmann::json::array();
+    for (const auto& s : file.skipped_rows) {
+      j["skipped_rows"].push_back({{"line", s.line}, {"message", s.message}});
+    }
+    j["individuals"] = nlohmann::json::array();
+    for (const QcTable& t : tables) j["individuals"].push_back(individualJson(t));
+    j["timings_ms"] = {
+        {"parse", timings.parse_ms}, {"georef", timings.georef_ms}, {"qc", timings.qc_ms}};
+    j["peak_rss_mb"] = peakRssMb();
+    std::cout << j.dump(2) << "\n";
+    return kExitOk;
+  };
+}
+
+}  // namespace sharksim::cli

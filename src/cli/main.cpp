@@ -1,0 +1,45 @@
+// sharksim-cli: everything SharkSim computes, without a window, for scripts and clusters.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "CommonOptions.h"
+#include "Commands.h"
+#include "core/Version.h"
+#include "core/track/ReadError.h"
+
+int main(int argc, char** argv) {
+  using namespace sharksim::cli;
+  CLI::App app{"SharkSim command line: read animal tracks, flag data-quality problems, and "
+               "export what the desktop application shows.\nExit status: 0 ok, 2 bad input or "
+               "usage, 1 internal error.",
+               "sharksim-cli"};
+  app.set_version_flag("--version", std::string("sharksim-cli ") + SHARKSIM_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  const Runner info = addInfoCommand(app);
+  const Runner qc = addQcCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help/version to stdout, errors to stderr
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("info")) return info();
+    if (app.got_subcommand("qc")) return qc();
+    return kExitBadInput;
+  } catch (const sharksim::ReadError& e) {
+    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

@@ -1,0 +1,9 @@
+# The core library: data, readers, geo-referencing, QC (and later paths and kinematics).
+# Plain C++17 + GLM + GeographicLib + matio: no Qt, no VTK.
+file(GLOB_RECURSE SHARKSIM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sharksim_core STATIC ${SHARKSIM_CORE_SOURCES})
+target_include_directories(sharksim_core PUBLIC ${PROJECT_SOURCE_DIR}/src
+                                                ${PROJECT_BINARY_DIR}/generated)
+target_include_directories(sharksim_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(sharksim_core PUBLIC ${GeographicLib_LIBRARIES} glm::glm
+                                    PRIVATE PkgConfig::MATIO)

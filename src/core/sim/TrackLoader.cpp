@@ -1,0 +1,57 @@
+#include "core/sim/TrackLoader.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "core/track/QualityControl.h"
+#include "core/track/TrackReader.h"
+
+namespace sharksim {
+
+QcOptions resolveQcOptions(const AnalysisOptions& options, CoordinateKind coordinates) {
+  QcOptions qc = qcOptionsForPreset(options.preset, coordinates, options.body_length_m);
+  if (options.vmax_m_s) {
+    if (!(*options.vmax_m_s > 0.0)) throw std::invalid_argument("vmax must be positive");
+    qc.vmax_m_s = *options.vmax_m_s;
+  }
+  if (options.gap_threshold_s) {
+    if (!(*options.gap_threshold_s > 0.0)) throw std::invalid_argument("gap threshold must be positive");
+    qc.gap_threshold_s = options.gap_threshold_s;
+  }
+  return qc;
+}
+
+TrackFile loadTrackFile(const std::string& path, const AnalysisOptions& options,
+                        PipelineTimings* timings) {
+  const auto start = std::chrono::steady_clock::now();
+  TrackFile file = readTrackFile(path, options.read);
+  if (timings) {
+    timings->parse_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  return file;
+}
+
+QcTable analyseIndividual(const TrackFile& file, std::size_t individual_index,
+                          const AnalysisOptions& options, PipelineTimings* timings) {
+  StageTimings stage;
+  QcTable table = runQualityControl(file, individual_index, resolveQcOptions(options, file.coordinates),
+                                    options.geo, &stage);
+  if (timings) {
+    timings->georef_ms += stage.georef_ms;
+    timings->qc_ms += stage.qc_ms;
+  }
+  return table;
+}
+
+std::size_t selectIndividual(const TrackFile& file, const std::string& id) {
+  if (file.individuals.empty()) throw std::invalid_argument(file.path + ": no individuals");
+  if (id.empty()) return 0;
+  const int index = file.findIndividual(id);
+  if (index >= 0) return static_cast<std::size_t>(index);
+  std::string known;
+  for (const auto& t : file.individuals) known += (known.empty() ? "" : ", ") + t.individual;
+  throw std::invalid_argument(file.path + ": no individual '" + id + "'; the file has: " + known);
+}
+
+}  // namespace sharksim

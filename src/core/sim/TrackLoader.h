@@ -1,0 +1,44 @@
+// From a file name to the QC table of one individual: the stages every front end runs, timed.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/track/GeoReference.h"
+#include "core/track/QcOptions.h"
+#include "core/track/QcTable.h"
+#include "core/track/ReadOptions.h"
+#include "core/track/Track.h"
+
+namespace sharksim {
+
+struct AnalysisOptions {
+  ReadOptions read;
+  std::string preset = "auto";
+  double body_length_m = 1.0;
+  std::optional<double> vmax_m_s;         // overrides the preset
+  std::optional<double> gap_threshold_s;  // overrides gap_factor x median interval
+  GeoOptions geo;
+};
+
+struct PipelineTimings {
+  double parse_ms = 0.0;
+  double georef_ms = 0.0;
+  double qc_ms = 0.0;
+};
+
+// The preset's options with the user's overrides applied. Throws std::invalid_argument.
+QcOptions resolveQcOptions(const AnalysisOptions& options, CoordinateKind coordinates);
+
+// readTrackFile, timed into timings->parse_ms.
+TrackFile loadTrackFile(const std::string& path, const AnalysisOptions& options,
+                        PipelineTimings* timings = nullptr);
+
+// Geo-reference and QC of one individual; adds to timings->georef_ms and qc_ms.
+QcTable analyseIndividual(const TrackFile& file, std::size_t individual_index,
+                          const AnalysisOptions& options, PipelineTimings* timings = nullptr);
+
+// Index of an individual by id; "" means the first. Throws std::invalid_argument listing the ids.
+std::size_t selectIndividual(const TrackFile& file, const std::string& id);
+
+}  // namespace sharksim

@@ -1,0 +1,310 @@
+#include "core/track/CsvReader.h"
+
+#include <fast_float/fast_float.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "core/track/ColumnNames.h"
+#include "core/track/CsvTokenizer.h"
+#include "core/track/QcFlags.h"
+#include "core/track/ReadError.h"
+#include "core/track/TimeParse.h"
+
+namespace sharksim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool isMissing(std::string_view s) {
+  if (s.empty()) return true;
+  const std::string l = lower(s);
+  return l == "na" || l == "nan" || l == "null" || l == "none";
+}
+
+// A whole field as a double; nullopt when it is not a number.
+std::optional<double> parseNumber(std::string_view s, bool decimal_comma) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double value = 0.0;
+  auto result = fast_float::from_chars(s.data(), s.data() + s.size(), value);
+  if (result.ec == std::errc() && result.ptr == s.data() + s.size() && !s.empty()) return value;
+  if (decimal_comma && s.find(',') != std::string_view::npos) {
+    std::string dotted(s);
+    std::replace(dotted.begin(), dotted.end(), ',', '.');
+    result = fast_float::from_chars(dotted.data(), dotted.data() + dotted.size(), value);
+    if (result.ec == std::errc() && result.ptr == dotted.data() + dotted.size()) return value;
+  }
+  return std::nullopt;
+}
+
+std::string quoteForMessage(std::string_view s) {
+  std::string shown(s.substr(0, 40));
+  if (s.size() > 40) shown += "...";
+  return "'" + shown + "'";
+}
+
+struct Columns {
+  int time = -1, x = -1, y = -1, z = -1, depth = -1, lon = -1, lat = -1, id = -1;
+  int visible = -1, algorithm_outlier = -1, manual_outlier = -1;
+  int individual_id = -1, tag_id = -1, generic_id = -1;
+};
+
+Columns mapColumns(const std::vector<std::string_view>& header) {
+  Columns c;
+  auto take = [](int& slot, int index) {
+    if (slot < 0) slot = index;  // the first column of a role wins
+  };
+  for (int i = 0; i < static_cast<int>(header.size()); ++i) {
+    switch (columnRoleFromName(header[i])) {
+      case ColumnRole::Time: take(c.time, i); break;
+      case ColumnRole::X: take(c.x, i); break;
+      case ColumnRole::Y: take(c.y, i); break;
+      case ColumnRole::Z: take(c.z, i); break;
+      case ColumnRole::Depth: take(c.depth, i); break;
+      case ColumnRole::Lon: take(c.lon, i); break;
+      case ColumnRole::Lat: take(c.lat, i); break;
+      case ColumnRole::IndividualId: take(c.individual_id, i); break;
+      case ColumnRole::TagId: take(c.tag_id, i); break;
+      case ColumnRole::GenericId: take(c.generic_id, i); break;
+      case ColumnRole::Visible: take(c.visible, i); break;
+      case ColumnRole::AlgorithmOutlier: take(c.algorithm_outlier, i); break;
+      case ColumnRole::ManualOutlier: take(c.manual_outlier, i); break;
+      case ColumnRole::None: break;
+    }
+  }
+  // Movebank's individual beats its tag, which beats a plain id column.
+  c.id = c.individual_id >= 0 ? c.individual_id : (c.tag_id >= 0 ? c.tag_id : c.generic_id);
+  return c;
+}
+
+bool isFalse(std::string_view s) {
+  const std::string l = lower(trim(s));
+  return l == "false" || l == "f" || l == "0" || l == "no";
+}
+
+bool isTrue(std::string_view s) {
+  const std::string l = lower(trim(s));
+  return l == "true" || l == "t" || l == "1" || l == "yes";
+}
+
+class RowParser {
+ public:
+  RowParser(const std::string& path, const std::vector<std::string>& header, const Columns& columns,
+            bool geographic, bool swap_y_z, bool decimal_comma)
+      : path_(path),
+        header_(header),
+        c_(columns),
+        geographic_(geographic),
+        swap_y_z_(swap_y_z),
+        decimal_comma_(decimal_comma) {}
+
+  // Fills `fix` from a record; throws ReadError naming line and column.
+  void parse(const detail::CsvRecord& record, Fix& fix, TimeKind& time_kind, bool& time_known) {
+    const auto& f = record.fields;
+    if (f.size() < header_.size()) {
+      fail(record.line, "", "expected " + std::to_string(header_.size()) +
+                                " fields as in the header, found " + std::to_string(f.size()));
+    }
+    for (std::size_t i = header_.size(); i < f.size(); ++i) {
+      if (!trim(f[i]).empty()) {
+        fail(record.line, "", "expected " + std::to_string(header_.size()) +
+                                  " fields as in the header, found " + std::to_string(f.size()));
+      }
+    }
+    fix.row = record.line;
+    fix.flags = 0;
+    fix.time_s = parseTime(record.line, f[c_.time], time_kind, time_known);
+    if (geographic_) {
+      fix.lon_deg = number(record.line, c_.lon, f[c_.lon]);
+      fix.lat_deg = number(record.line, c_.lat, f[c_.lat]);
+      fix.x_m = fix.y_m = 0.0;
+    } else {
+      fix.x_m = number(record.line, c_.x, f[c_.x]);
+      fix.y_m = number(record.line, c_.y, f[c_.y]);
+    }
+    fix.z_m = 0.0;
+    if (c_.z >= 0) fix.z_m = number(record.line, c_.z, f[c_.z]);
+    if (c_.depth >= 0) fix.z_m = -number(record.line, c_.depth, f[c_.depth]);
+    if (swap_y_z_) std::swap(fix.y_m, fix.z_m);
+    if (c_.visible >= 0 && isFalse(f[c_.visible])) fix.flags |= kNotVisible;
+    if ((c_.algorithm_outlier >= 0 && isTrue(f[c_.algorithm_outlier])) ||
+        (c_.manual_outlier >= 0 && isTrue(f[c_.manual_outlier]))) {
+      fix.flags |= kMarkedOutlier;
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(std::int64_t line, const std::string& column, const std::string& what) {
+    throw ReadError(path_, line, column, what);
+  }
+
+  double number(std::int64_t line, int column, std::string_view text) {
+    if (auto v = parseNumber(text, decimal_comma_)) return *v;
+    if (isMissing(trim(text))) return kNaN;  // QC flags it invalid; a missing value is not an error
+    fail(line, header_[column], "expected a number, found " + quoteForMessage(text));
+  }
+
+  double parseTime(std::int64_t line, std::string_view text, TimeKind& kind, bool& known) {
+    const std::string_view t = trim(text);
+    if (t.empty()) fail(line, header_[c_.time], "expected a time, found an empty field");
+    const auto as_number = parseNumber(t, decimal_comma_);
+    if (!known) {
+      kind = as_number ? TimeKind::Seconds : TimeKind::UtcDateTime;
+      known = true;
+    }
+    if (kind == TimeKind::Seconds) {
+      if (as_number && std::isfinite(*as_number)) return *as_number;
+      fail(line, header_[c_.time],
+           "expected seconds (a number, as in the first data row), found " + quoteForMessage(t));
+    }
+    if (auto v = parseUtcDateTime(t)) return *v;
+    fail(line, header_[c_.time],
+         "expected a date-time like 2011-06-16T22:55:10Z or 2011-06-16 22:55:10.000 (as in the "
+         "first data row), found " +
+             quoteForMessage(t));
+  }
+
+  const std::string& path_;
+  const std::vector<std::string>& header_;
+  const Columns& c_;
+  bool geographic_;
+  bool swap_y_z_;
+  bool decimal_comma_;
+};
+
+std::string joinHeader(const std::vector<std::string>& header) {
+  std::string out;
+  for (const auto& h : header) out += (out.empty() ? "" : ", ") + h;
+  return out;
+}
+
+}  // namespace
+
+TrackFile readCsvText(const std::string& path, std::string text, const ReadOptions& options) {
+  TrackFile file;
+  file.path = path;
+  std::size_t pos = 0;
+  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
+      static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF) {
+    pos = 3;  // UTF-8 byte order mark, as Excel writes it
+  }
+  // Leading comment lines ('#') and blank lines; remember whether they declare a y-up frame.
+  std::int64_t line = 1;
+  bool comment_says_y_up = false;
+  for (;;) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view l = trim(std::string_view(text).substr(pos, end - pos));
+    if (!l.empty() && l.front() != '#') break;
+    const std::string low = lower(l);
+    if (low.find("y is up") != std::string::npos || low.find("y up") != std::string::npos) {
+      comment_says_y_up = true;
+    }
+    if (end >= text.size()) throw ReadError(path, 0, "", "no header line: the file has only comments or blank lines");
+    pos = end + 1;
+    ++line;
+  }
+  std::size_t header_end = text.find('\n', pos);
+  if (header_end == std::string::npos) header_end = text.size();
+  if (header_end - pos > kMaxCsvRecordBytes) {
+    throw ReadError(path, line, "", "line is longer than " + std::to_string(kMaxCsvRecordBytes) +
+                                         " bytes; expected a CSV header line");
+  }
+  const char separator = detail::detectSeparator(std::string_view(text).substr(pos, header_end - pos));
+  detail::CsvTokenizer tokenizer(text, separator, pos, line);
+  detail::CsvRecord record;
+  if (tokenizer.next(record) != detail::CsvTokenizer::Status::Ok) {
+    throw ReadError(path, line, "", "unterminated quoted field in the header");
+  }
+  std::vector<std::string> header;
+  for (auto f : record.fields) header.emplace_back(trim(f));
+  const Columns columns = mapColumns(record.fields);
+  const bool geographic = columns.lon >= 0 && columns.lat >= 0;
+  const std::int64_t header_line = record.line;
+  if (columns.time < 0) {
+    throw ReadError(path, header_line, "",
+                    "no time column; expected one of " + acceptedNames(ColumnRole::Time) +
+                        " (header has: " + joinHeader(header) + ")");
+  }
+  if (!geographic && (columns.x < 0 || columns.y < 0)) {
+    throw ReadError(path, header_line, "",
+                    "no position columns; expected lon/lat (" + acceptedNames(ColumnRole::Lon) +
+                        " and " + acceptedNames(ColumnRole::Lat) + ") or local metres (" +
+                        acceptedNames(ColumnRole::X) + " and " + acceptedNames(ColumnRole::Y) +
+                        ") (header has: " + joinHeader(header) + ")");
+  }
+  file.coordinates = geographic ? CoordinateKind::Geographic : CoordinateKind::LocalMetres;
+  file.has_depth = columns.z >= 0 || columns.depth >= 0;
+  file.format = (columns.individual_id >= 0 || columns.tag_id >= 0 || columns.visible >= 0)
+                    ? "movebank-csv"
+                    : "csv";
+  bool swap_y_z = false;
+  if (!geographic && columns.z >= 0) {
+    swap_y_z = options.up_axis == UpAxis::Y || (options.up_axis == UpAxis::Auto && comment_says_y_up);
+  }
+
+  RowParser parser(path, header, columns, geographic, swap_y_z, separator == ';');
+  std::unordered_map<std::string, std::size_t> individual_index;
+  std::string last_id;
+  std::size_t last_index = 0;
+  bool have_last = false;
+  bool time_known = false;
+  Fix fix;
+  for (;;) {
+    const auto status = tokenizer.next(record);
+    if (status == detail::CsvTokenizer::Status::End) break;
+    try {
+      if (status == detail::CsvTokenizer::Status::UnterminatedQuote) {
+        // The rest of the file is inside the quote: nothing after it can be read.
+        throw ReadError(path, record.line, "", "unterminated quoted field (a '\"' without its closing '\"')");
+      }
+      if (record.bytes > kMaxCsvRecordBytes) {
+        throw ReadError(path, record.line, "",
+                        "line is " + std::to_string(record.bytes) + " bytes long; expected a track row of at most " +
+                            std::to_string(kMaxCsvRecordBytes) + " bytes");
+      }
+      parser.parse(record, fix, file.time_kind, time_known);
+    } catch (const ReadError& error) {
+      if (!options.skip_bad_rows) throw;
+      file.skipped_rows.push_back({error.line(), error.what()});
+      if (status == detail::CsvTokenizer::Status::UnterminatedQuote) break;
+      continue;
+    }
+    const std::string_view id = columns.id >= 0 ? trim(record.fields[columns.id]) : std::string_view();
+    if (!have_last || id != last_id) {
+      auto [it, inserted] = individual_index.try_emplace(std::string(id), file.individuals.size());
+      if (inserted) file.individuals.push_back(Track{std::string(id), {}});
+      last_id.assign(id);
+      last_index = it->second;
+      have_last = true;
+    }
+    file.individuals[last_index].fixes.push_back(fix);
+    ++file.rows_read;
+  }
+  if (file.rows_read == 0) {
+    throw ReadError(path, header_line, "",
+                    file.skipped_rows.empty()
+                        ? "no data rows after the header; expected at least one fix"
+                        : "no readable data rows (" + std::to_string(file.skipped_rows.size()) +
+                              " skipped)");
+  }
+  return file;
+}
+
+}  // namespace sharksim

@@ -1,0 +1,91 @@
+#include "core/track/GeoReference.h"
+
+#include <GeographicLib/AzimuthalEquidistant.hpp>
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <cmath>
+
+namespace sharksim {
+namespace {
+
+// Centre of the track: mean of the fixes' earth-centred unit vectors, so a track across the
+// antimeridian is centred on it rather than on the far side of the globe.
+GeoOrigin trackCentre(const std::vector<Fix>& fixes) {
+  const auto& earth = GeographicLib::Geocentric::WGS84();
+  double sx = 0, sy = 0, sz = 0;
+  for (const Fix& f : fixes) {
+    if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
+    double x, y, z;
+    earth.Forward(f.lat_deg, f.lon_deg, 0.0, x, y, z);
+    sx += x;
+    sy += y;
+    sz += z;
+  }
+  double lat, lon, h;
+  earth.Reverse(sx, sy, sz, lat, lon, h);
+  return {lat, lon};
+}
+
+}  // namespace
+
+bool isValidLonLat(double lon_deg, double lat_deg) {
+  return std::isfinite(lon_deg) && std::isfinite(lat_deg) && lat_deg >= -90.0 && lat_deg <= 90.0 &&
+         lon_deg >= -180.0 && lon_deg <= 360.0;
+}
+
+double geodesicDistance_m(const Fix& a, const Fix& b) {
+  double s12 = 0.0;
+  GeographicLib::Geodesic::WGS84().Inverse(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg, s12);
+  return s12;
+}
+
+GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options) {
+  GeoFrame frame;
+  const Fix* first = nullptr;
+  for (const Fix& f : fixes) {
+    if (isValidLonLat(f.lon_deg, f.lat_deg)) {
+      first = &f;
+      break;
+    }
+  }
+  if (options.origin) {
+    frame.origin = *options.origin;
+  } else if (first) {
+    frame.origin = {first->lat_deg, first->lon_deg};
+  } else {
+    return frame;  // nothing valid to place
+  }
+  frame.centre = frame.origin;
+  // The tangent plane is exact near its origin; z (the drop of the earth's curvature) is
+  // discarded so a wide track stays flat at the surface and z keeps meaning -depth.
+  GeographicLib::LocalCartesian tangent(frame.origin.lat_deg, frame.origin.lon_deg, 0.0);
+  double max_distance_m = 0.0;
+  for (Fix& f : fixes) {
+    if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
+    double z_unused;
+    tangent.Forward(f.lat_deg, f.lon_deg, 0.0, f.x_m, f.y_m, z_unused);
+    max_distance_m = std::max(max_distance_m, std::hypot(f.x_m, f.y_m));
+  }
+  if (max_distance_m <= options.local_frame_limit_m) return frame;
+
+  // Too wide for a tangent plane: distances from the centre are exact in an azimuthal equidistant
+  // projection, and shape distortion stays small within a few thousand km of it.
+  frame.projection = GeoProjection::AzimuthalEquidistant;
+  frame.centre = trackCentre(fixes);
+  const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
+  double x0, y0, azi, rk;
+  projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, frame.origin.lat_deg,
+                     frame.origin.lon_deg, x0, y0, azi, rk);
+  for (Fix& f : fixes) {
+    if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
+    projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, f.lat_deg, f.lon_deg, f.x_m,
+                       f.y_m, azi, rk);
+    f.x_m -= x0;
+    f.y_m -= y0;
+  }
+  return frame;
+}
+
+}  // namespace sharksim

@@ -1,0 +1,42 @@
+// lon/lat to local metres and geodesic distances, all through GeographicLib.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/track/Fix.h"
+
+namespace sharksim {
+
+struct GeoOrigin {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+};
+
+struct GeoOptions {
+  std::optional<GeoOrigin> origin;  // default: the first valid fix in time order
+  // Above this distance of any fix from the origin the display frame switches from
+  // LocalCartesian (tangent plane) to an azimuthal equidistant projection about the track centre.
+  double local_frame_limit_m = 20000.0;
+};
+
+enum class GeoProjection { LocalCartesian, AzimuthalEquidistant };
+
+struct GeoFrame {
+  GeoProjection projection = GeoProjection::LocalCartesian;
+  GeoOrigin origin;  // x = y = 0 here
+  GeoOrigin centre;  // projection centre (== origin for LocalCartesian)
+};
+
+// Fills x_m, y_m of every valid geographic fix (z_m is left as read: -depth or 0).
+// `fixes` must be in time order for the default origin to be the first fix.
+GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options);
+
+// Geodesic distance on WGS84 between two valid geographic fixes, metres (horizontal only).
+double geodesicDistance_m(const Fix& a, const Fix& b);
+
+// A coordinate a fix cannot have: NaN, |lat| > 90, lon outside [-180, 360].
+bool isValidLonLat(double lon_deg, double lat_deg);
+
+}  // namespace sharksim

@@ -1,0 +1,592 @@
+#include "core/track/MatReader.h"
+
+#include <matio.h>
+
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "core/track/ColumnNames.h"
+#include "core/track/QcFlags.h"
+
+namespace sharksim {
+namespace {
+
+struct MatCloser {
+  void operator()(mat_t* mat) const { Mat_Close(mat); }
+};
+struct VarFreer {
+  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+};
+using MatPtr = std::unique_ptr<mat_t, MatCloser>;
+using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
+
+constexpr double kDatenumOfUnixEpoch = 719529.0;  // datenum(1970, 1, 1)
+constexpr double kSecondsPerDay = 86400.0;
+
+// What a named vector can hold. Datenum is ours (ColumnNames knows only CSV headers).
+enum Slot {
+  kTime,
+  kDatenum,
+  kX,
+  kY,
+  kZ,
+  kDepth,
+  kLon,
+  kLat,
+  kIndividualId,
+  kGenericId,
+  kTagId,
+  kVisible,
+  kAlgorithmOutlier,
+  kManualOutlier,
+  kSlotCount
+};
+
+std::string lowerCase(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+int slotFromName(std::string_view name) {
+  if (lowerCase(name) == "datenum") return kDatenum;
+  switch (columnRoleFromName(name)) {
+    case ColumnRole::Time: return kTime;
+    case ColumnRole::X: return kX;
+    case ColumnRole::Y: return kY;
+    case ColumnRole::Z: return kZ;
+    case ColumnRole::Depth: return kDepth;
+    case ColumnRole::Lon: return kLon;
+    case ColumnRole::Lat: return kLat;
+    case ColumnRole::IndividualId: return kIndividualId;
+    case ColumnRole::GenericId: return kGenericId;
+    case ColumnRole::TagId: return kTagId;
+    case ColumnRole::Visible: return kVisible;
+    case ColumnRole::AlgorithmOutlier: return kAlgorithmOutlier;
+    case ColumnRole::ManualOutlier: return kManualOutlier;
+    case ColumnRole::None: break;
+  }
+  return -1;
+}
+
+bool isPreferredName(std::string_view name) {
+  const std::string key = lowerCase(name);
+  return key == "track" || key == "tracks" || key == "data" || key == "positions" ||
+         key == "position";
+}
+
+bool isNumeric(const matvar_t& var) {
+  return var.class_type >= MAT_C_DOUBLE && var.class_type <= MAT_C_UINT64;
+}
+bool isNumericOrSparse(const matvar_t& var) {
+  return isNumeric(var) || var.class_type == MAT_C_SPARSE;
+}
+
+std::size_t elementCount(const matvar_t& var) {
+  if (var.rank <= 0 || var.dims == nullptr) return 0;
+  std::size_t count = 1;
+  for (int i = 0; i < var.rank; ++i) count *= var.dims[i];
+  return count;
+}
+
+bool isVector(const matvar_t& var) {
+  return var.rank == 2 && (var.dims[0] <= 1 || var.dims[1] <= 1);
+}
+
+std::string dimsText(const matvar_t& var) {
+  std::string out;
+  for (int i = 0; i < var.rank && var.dims != nullptr; ++i) {
+    if (i > 0) out += 'x';
+    out += std::to_string(var.dims[i]);
+  }
+  return out.empty() ? "0x0" : out;
+}
+
+std::string className(const matvar_t& var) {
+  static constexpr std::array<const char*, 18> kNames{
+      "empty", "cell",   "struct", "object", "char",   "sparse", "double", "single", "int8",
+      "uint8", "int16", "uint16", "int32",  "uint32", "int64",  "uint64", "function handle",
+      "opaque object"};
+  std::string name = var.class_type >= 0 && var.class_type < static_cast<int>(kNames.size())
+                         ? kNames[var.class_type]
+                         : "unknown class";
+  if (var.isLogical) name = "logical";
+  if (var.isComplex) name = "complex " + name;
+  return name + " " + dimsText(var);
+}
+
+std::vector<std::string> fieldNames(matvar_t& var) {
+  std::vector<std::string> out;
+  const unsigned count = Mat_VarGetNumberOfFields(&var);
+  char* const* names = Mat_VarGetStructFieldnames(&var);
+  for (unsigned i = 0; names != nullptr && i < count; ++i) out.emplace_back(names[i] ? names[i] : "");
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
+  return out;
+}
+
+std::string describe(matvar_t& var) {
+  std::string out = std::string(var.name) + " (" + className(var);
+  if (var.class_type == MAT_C_STRUCT) out += " with fields " + joined(fieldNames(var));
+  // MATLAB tables, datetimes and strings are MCOS objects, which matio cannot decode.
+  if (var.class_type == MAT_C_OBJECT || var.class_type == MAT_C_OPAQUE) {
+    out += ": tables, datetime and string arrays cannot be read, convert them to numbers/cellstr";
+  }
+  return out + ")";
+}
+
+// The accepted names, for messages that have to say what was expected.
+std::string expectedLayouts() {
+  return "expected a numeric N x 3 (t, x, y) or N x 4 (t, x, y, z) matrix (preferably named "
+         "track, data or positions), or a 1x1 struct or top-level variables holding vectors "
+         "named for the time (" +
+         acceptedNames(ColumnRole::Time) + "; or datenum) and either x/y (" +
+         acceptedNames(ColumnRole::X) + " / " + acceptedNames(ColumnRole::Y) + ") or lon/lat (" +
+         acceptedNames(ColumnRole::Lon) + " / " + acceptedNames(ColumnRole::Lat) + ")";
+}
+
+std::string numberText(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.15g", value);
+  return buffer;
+}
+
+void appendUtf8(std::string& out, std::uint32_t code) {
+  if (code < 0x80) {
+    out += static_cast<char>(code);
+  } else if (code < 0x800) {
+    out += static_cast<char>(0xC0 | (code >> 6));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  } else {
+    out += static_cast<char>(0xE0 | ((code >> 12) & 0x0F));
+    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (code & 0x3F));
+  }
+}
+
+// Row `row` of a column-major char array, without MATLAB's blank padding of char matrices.
+std::string charRow(const matvar_t& var, std::size_t row) {
+  const std::size_t rows = var.dims[0];
+  const std::size_t cols = elementCount(var) / (rows == 0 ? 1 : rows);
+  std::string out;
+  for (std::size_t j = 0; j < cols && var.data != nullptr; ++j) {
+    const std::size_t k = row + j * rows;
+    std::uint32_t code = 0;
+    if (var.data_size == 2) {
+      code = static_cast<const std::uint16_t*>(var.data)[k];
+    } else if (var.data_size == 4) {
+      code = static_cast<const std::uint32_t*>(var.data)[k];
+    } else {
+      code = static_cast<const unsigned char*>(var.data)[k];
+    }
+    appendUtf8(out, code);
+  }
+  while (!out.empty() && (out.back() == ' ' || out.back() == '\0')) out.pop_back();
+  return out;
+}
+
+template <typename T>
+std::vector<double> widened(const void* data, std::size_t count) {
+  const T* values = static_cast<const T*>(data);
+  return std::vector<double>(values, values + count);
+}
+
+// One value per fix, taken from the named vectors or from the matrix.
+struct Columns {
+  std::vector<double> time_s;
+  std::vector<double> a, b;  // x, y (m) or lon, lat (deg)
+  std::vector<double> vertical;
+  std::vector<std::string> ids;  // empty: one individual ""
+  std::vector<std::uint32_t> flags;
+  bool geographic = false;
+  bool absolute_time = false;
+  bool from_depth = false;
+};
+
+// Which entry of a list of names fills each slot.
+struct Scan {
+  std::array<int, kSlotCount> slot{};
+  std::string conflict;  // two names for one quantity: an error once this set is used
+
+  bool has(int s) const { return slot[s] >= 0; }
+  bool hasTime() const { return has(kTime) || has(kDatenum); }
+  bool hasPosition() const { return (has(kX) && has(kY)) || (has(kLon) && has(kLat)); }
+  bool complete() const { return hasTime() && hasPosition(); }
+  bool any() const {
+    for (int s : slot) {
+      if (s >= 0) return true;
+    }
+    return false;
+  }
+  std::string missing() const {
+    std::vector<std::string> parts;
+    if (!hasTime()) parts.push_back("no time (" + acceptedNames(ColumnRole::Time) + ", datenum)");
+    if (!hasPosition()) parts.push_back("no x and y pair nor lon and lat pair");
+    return joined(parts);
+  }
+};
+
+Scan scanNames(const std::vector<std::string>& names) {
+  Scan scan;
+  scan.slot.fill(-1);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const int s = slotFromName(names[i]);
+    if (s < 0) continue;
+    if (scan.has(s)) {
+      if (scan.conflict.empty()) {
+        scan.conflict = "both '" + names[scan.slot[s]] + "' and '" + names[i] +
+                        "' name the same quantity; keep only one";
+      }
+      continue;
+    }
+    scan.slot[s] = static_cast<int>(i);
+  }
+  auto clash = [&](int first, int second, const char* what) {
+    if (scan.conflict.empty() && scan.has(first) && scan.has(second)) {
+      scan.conflict = "both '" + names[scan.slot[first]] + "' and '" + names[scan.slot[second]] +
+                      "' give the " + what + "; keep only one";
+    }
+  };
+  clash(kTime, kDatenum, "time");
+  clash(kZ, kDepth, "vertical position");
+  return scan;
+}
+
+class Reader {
+ public:
+  Reader(const std::string& path, const ReadOptions& options) : path_(path), options_(options) {}
+
+  TrackFile read() {
+    open();
+    const Columns columns = chooseLayout();
+    return assemble(columns);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& column, const std::string& detail) const {
+    throw ReadError(path_, 0, column, detail);
+  }
+
+  void open() {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(path_, ignored)) {
+      fail("", "cannot open: it is a directory; expected a .mat file");
+    }
+    // Probe first: matio reports a missing file and a foreign one alike (a null mat_t*).
+    if (std::FILE* probe = std::fopen(path_.c_str(), "rb")) {
+      std::fclose(probe);
+    } else {
+      fail("", std::string("cannot open: ") + std::strerror(errno));
+    }
+    mat_.reset(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
+    if (!mat_) {
+      fail("", "not a MATLAB .mat file; expected a MAT v5, v7 or v7.3 file as written by MATLAB "
+               "save, scipy.io.savemat or matio");
+    }
+    const mat_ft version = Mat_GetVersion(mat_.get());
+    if (version != MAT_FT_MAT5 && version != MAT_FT_MAT73) {
+      fail("", "MATLAB v4 .mat files are not supported; expected v5, v7 or v7.3 (save with -v7)");
+    }
+    while (matvar_t* info = Mat_VarReadNextInfo(mat_.get())) {
+      VarPtr owned(info);
+      if (owned->name != nullptr) infos_.push_back(std::move(owned));
+    }
+  }
+
+  matvar_t& load(const matvar_t& info) {
+    VarPtr var(Mat_VarRead(mat_.get(), info.name));
+    if (!var) fail(info.name, "could not be read (damaged file or unsupported data)");
+    loaded_.push_back(std::move(var));
+    return *loaded_.back();
+  }
+
+  Columns chooseLayout() {
+    // Named vectors say what they are, so they win over a matrix whose columns are only assumed.
+    std::vector<matvar_t*> structs;
+    for (int pass = 0; pass < 2; ++pass) {
+      for (auto& info : infos_) {
+        const bool one_by_one = info->class_type == MAT_C_STRUCT && elementCount(*info) == 1;
+        if (one_by_one && isPreferredName(info->name) == (pass == 0)) structs.push_back(info.get());
+      }
+    }
+    matvar_t* partial_struct = nullptr;
+    Scan partial_scan;
+    for (matvar_t* info : structs) {
+      const std::vector<std::string> names = fieldNames(*info);
+      const Scan scan = scanNames(names);
+      if (scan.complete()) return fromStruct(load(*info), names, scan);
+      if (partial_struct == nullptr && scan.any()) {
+        partial_struct = info;
+        partial_scan = scan;
+      }
+    }
+
+    std::vector<std::string> top_names;
+    std::vector<const matvar_t*> top_infos;
+    for (const auto& info : infos_) {
+      if (info->class_type == MAT_C_STRUCT) continue;
+      top_names.emplace_back(info->name);
+      top_infos.push_back(info.get());
+    }
+    const Scan top_scan = scanNames(top_names);
+    if (top_scan.complete()) {
+      std::vector<const matvar_t*> vars(top_names.size(), nullptr);
+      for (int s : top_scan.slot) {
+        if (s >= 0) vars[s] = &load(*top_infos[s]);
+      }
+      return fromNamed(top_names, vars, top_scan, "");
+    }
+
+    // A preferred name is taken strictly: silently falling back could read a 3x3 rotation.
+    for (const auto& info : infos_) {
+      if (isPreferredName(info->name) && isNumericOrSparse(*info)) return fromMatrix(load(*info));
+    }
+    for (const auto& info : infos_) {
+      if (!isNumericOrSparse(*info) || info->rank != 2) continue;
+      // A 1x3 vector named t belongs to an incomplete set of vectors, not a one-fix matrix.
+      if (slotFromName(info->name) >= 0 && isVector(*info)) continue;
+      const std::size_t rows = info->dims[0], cols = info->dims[1];
+      if (cols == 3 || cols == 4 || ((rows == 3 || rows == 4) && cols > 4)) {
+        return fromMatrix(load(*info));
+      }
+    }
+
+    if (partial_struct != nullptr) {
+      fail(partial_struct->name, "struct has fields " + joined(fieldNames(*partial_struct)) + ": " +
+                                     partial_scan.missing() + "; " + expectedLayouts());
+    }
+    if (top_scan.any()) {
+      std::vector<std::string> found;
+      for (int s : top_scan.slot) {
+        if (s >= 0) found.push_back(top_names[s]);
+      }
+      fail("", "found variables " + joined(found) + " but " + top_scan.missing() + "; " +
+                   expectedLayouts());
+    }
+    for (const auto& info : infos_) {
+      if (isPreferredName(info->name) && info->class_type != MAT_C_STRUCT) {
+        fail(info->name, "expected numbers, found " + className(*info) + "; " + expectedLayouts());
+      }
+    }
+    for (const auto& info : infos_) {
+      if (isNumericOrSparse(*info) && elementCount(*info) > 1) return fromMatrix(load(*info));
+    }
+    std::vector<std::string> found;
+    for (const auto& info : infos_) found.push_back(describe(*info));
+    fail("", "no numeric matrix or recognised variables: " + expectedLayouts() + "; found " +
+                 (found.empty() ? std::string("no variables") : "variables " + joined(found)));
+  }
+
+  std::vector<double> numbers(const matvar_t& var, const std::string& label) const {
+    if (var.class_type == MAT_C_SPARSE) {
+      fail(label, "is sparse; expected a full numeric array (save full(...) instead)");
+    }
+    if (!isNumeric(var)) fail(label, "expected numbers, found " + className(var));
+    if (var.isComplex) fail(label, "is complex; expected real numbers");
+    const std::size_t count = elementCount(var);
+    if (count == 0) return {};
+    if (var.data == nullptr || var.data_size != static_cast<int>(Mat_SizeOfClass(var.class_type))) {
+      fail(label, "data could not be read (damaged file or unsupported data)");
+    }
+    switch (var.class_type) {
+      case MAT_C_DOUBLE: return widened<double>(var.data, count);
+      case MAT_C_SINGLE: return widened<float>(var.data, count);
+      case MAT_C_INT8: return widened<std::int8_t>(var.data, count);
+      case MAT_C_UINT8: return widened<std::uint8_t>(var.data, count);
+      case MAT_C_INT16: return widened<std::int16_t>(var.data, count);
+      case MAT_C_UINT16: return widened<std::uint16_t>(var.data, count);
+      case MAT_C_INT32: return widened<std::int32_t>(var.data, count);
+      case MAT_C_UINT32: return widened<std::uint32_t>(var.data, count);
+      case MAT_C_INT64: return widened<std::int64_t>(var.data, count);
+      default: return widened<std::uint64_t>(var.data, count);
+    }
+  }
+
+  std::vector<double> vectorNumbers(const matvar_t& var, const std::string& label) const {
+    if (!isVector(var)) {
+      fail(label, "is " + className(var) + "; expected a vector (N x 1 or 1 x N)");
+    }
+    return numbers(var, label);
+  }
+
+  // Numbers, text or a cell of either; a single char row is one id for every fix.
+  std::vector<std::string> ids(const matvar_t& var, const std::string& label) const {
+    std::vector<std::string> out;
+    if (var.class_type == MAT_C_CHAR) {
+      for (std::size_t i = 0; var.rank == 2 && i < var.dims[0]; ++i) out.push_back(charRow(var, i));
+    } else if (var.class_type == MAT_C_CELL) {
+      if (!isVector(var)) fail(label, "is " + className(var) + "; expected a cell vector");
+      for (std::size_t i = 0; i < elementCount(var); ++i) {
+        const matvar_t* cell = Mat_VarGetCell(const_cast<matvar_t*>(&var), static_cast<int>(i));
+        if (cell != nullptr && cell->class_type == MAT_C_CHAR && cell->rank == 2) {
+          out.push_back(cell->dims[0] > 0 ? charRow(*cell, 0) : "");
+        } else if (cell != nullptr && isNumeric(*cell) && elementCount(*cell) == 1) {
+          out.push_back(numberText(numbers(*cell, label).front()));
+        } else if (cell == nullptr || elementCount(*cell) == 0) {
+          out.emplace_back();
+        } else {
+          fail(label, "cell " + std::to_string(i + 1) + " holds " + className(*cell) +
+                          "; expected text or a number");
+        }
+      }
+    } else {
+      for (double value : vectorNumbers(var, label)) out.push_back(numberText(value));
+    }
+    return out;
+  }
+
+  Columns fromStruct(matvar_t& var, const std::vector<std::string>& names, const Scan& scan) {
+    std::vector<const matvar_t*> fields(names.size(), nullptr);
+    for (int s : scan.slot) {
+      if (s < 0) continue;
+      fields[s] = Mat_VarGetStructFieldByName(&var, names[s].c_str(), 0);
+      if (fields[s] == nullptr) fail(std::string(var.name) + "." + names[s], "could not be read");
+    }
+    return fromNamed(names, fields, scan, std::string(var.name) + ".");
+  }
+
+  Columns fromNamed(const std::vector<std::string>& names, const std::vector<const matvar_t*>& vars,
+                    const Scan& scan, const std::string& prefix) const {
+    if (!scan.conflict.empty()) fail("", scan.conflict);
+    std::vector<std::pair<std::string, std::size_t>> lengths;
+    auto label = [&](int s) { return prefix + names[scan.slot[s]]; };
+    auto column = [&](int s) {
+      std::vector<double> values = vectorNumbers(*vars[scan.slot[s]], label(s));
+      lengths.emplace_back(label(s), values.size());
+      return values;
+    };
+    Columns c;
+    c.absolute_time = scan.has(kDatenum);
+    c.time_s = column(c.absolute_time ? kDatenum : kTime);
+    if (c.absolute_time) {
+      for (double& t : c.time_s) t = (t - kDatenumOfUnixEpoch) * kSecondsPerDay;
+    }
+    c.geographic = scan.has(kLon) && scan.has(kLat);
+    c.a = column(c.geographic ? kLon : kX);
+    c.b = column(c.geographic ? kLat : kY);
+    c.from_depth = scan.has(kDepth);
+    if (scan.has(kZ) || c.from_depth) c.vertical = column(c.from_depth ? kDepth : kZ);
+    if (c.from_depth) {
+      for (double& z : c.vertical) z = -z;
+    }
+    for (int s : {kIndividualId, kGenericId, kTagId}) {
+      if (!scan.has(s)) continue;
+      const matvar_t& var = *vars[scan.slot[s]];
+      c.ids = ids(var, label(s));
+      const bool single = var.class_type == MAT_C_CHAR && var.rank == 2 && var.dims[0] == 1;
+      if (single) c.ids.assign(c.time_s.size(), c.ids.front());
+      lengths.emplace_back(label(s), c.ids.size());
+      break;
+    }
+    for (int s : {kVisible, kAlgorithmOutlier, kManualOutlier}) {
+      if (!scan.has(s)) continue;
+      const std::vector<double> values = column(s);
+      c.flags.resize(values.size(), 0);
+      for (std::size_t i = 0; i < values.size() && i < c.flags.size(); ++i) {
+        // NaN means "not recorded", which is neither hidden nor an outlier.
+        if (s == kVisible && values[i] == 0.0) c.flags[i] |= kNotVisible;
+        if (s != kVisible && values[i] != 0.0 && !std::isnan(values[i])) {
+          c.flags[i] |= kMarkedOutlier;
+        }
+      }
+    }
+    std::string listed;
+    bool same = true;
+    for (const auto& [name, length] : lengths) {
+      same = same && length == lengths.front().second;
+      listed += (listed.empty() ? "" : ", ") + name + " has " + std::to_string(length);
+    }
+    if (!same) fail("", "vectors of different lengths (" + listed + "); expected one per fix");
+    if (c.time_s.empty()) fail("", "the vectors are empty (" + listed + "); expected one per fix");
+    return c;
+  }
+
+  Columns fromMatrix(const matvar_t& var) const {
+    const std::string label = var.name;
+    const std::vector<double> values = numbers(var, label);
+    const std::string expected = "expected an N x 3 (t, x, y) or N x 4 (t, x, y, z) matrix";
+    if (var.rank != 2) fail(label, "is " + className(var) + "; " + expected);
+    if (values.empty()) fail(label, "is empty (" + dimsText(var) + "); " + expected);
+    const std::size_t rows = var.dims[0], cols = var.dims[1];
+    const bool transposed = cols != 3 && cols != 4 && (rows == 3 || rows == 4) && cols > 4;
+    if (!transposed && cols != 3 && cols != 4) {
+      fail(label, "is " + dimsText(var) + ": found " + std::to_string(cols) + " columns; " +
+                      expected + " (or 3 or 4 rows and more than 4 columns)");
+    }
+    const std::size_t count = transposed ? cols : rows;
+    const std::size_t width = transposed ? rows : cols;
+    auto at = [&](std::size_t fix, std::size_t j) {
+      return transposed ? values[j + fix * rows] : values[fix + j * rows];
+    };
+    Columns c;
+    for (std::size_t i = 0; i < count; ++i) {
+      c.time_s.push_back(at(i, 0));
+      c.a.push_back(at(i, 1));
+      c.b.push_back(at(i, 2));
+      if (width == 4) c.vertical.push_back(at(i, 3));
+    }
+    return c;
+  }
+
+  TrackFile assemble(const Columns& c) const {
+    TrackFile file;
+    file.path = path_;
+    file.format = Mat_GetVersion(mat_.get()) == MAT_FT_MAT73 ? "mat-v7.3" : "mat-v5";
+    file.coordinates = c.geographic ? CoordinateKind::Geographic : CoordinateKind::LocalMetres;
+    file.time_kind = c.absolute_time ? TimeKind::UtcDateTime : TimeKind::Seconds;
+    // Depth is vertical by definition, so only x/y/z data can be in a y-up frame.
+    const bool y_up = options_.up_axis == UpAxis::Y && !c.geographic && !c.from_depth;
+    file.has_depth = !c.vertical.empty() || y_up;
+    std::unordered_map<std::string, std::size_t> index;
+    for (std::size_t i = 0; i < c.time_s.size(); ++i) {
+      Fix fix;
+      fix.row = static_cast<std::int64_t>(i) + 1;
+      fix.time_s = c.time_s[i];
+      if (c.geographic) {
+        fix.lon_deg = c.a[i];
+        fix.lat_deg = c.b[i];
+      } else {
+        fix.x_m = c.a[i];
+        fix.y_m = c.b[i];
+      }
+      if (!c.vertical.empty()) fix.z_m = c.vertical[i];
+      if (y_up) std::swap(fix.y_m, fix.z_m);
+      if (!c.flags.empty()) fix.flags = c.flags[i];
+      const std::string id = c.ids.empty() ? std::string() : c.ids[i];
+      auto [it, inserted] = index.emplace(id, file.individuals.size());
+      if (inserted) file.individuals.push_back(Track{id, {}});
+      file.individuals[it->second].fixes.push_back(fix);
+    }
+    file.rows_read = static_cast<std::int64_t>(c.time_s.size());
+    return file;
+  }
+
+  const std::string& path_;
+  const ReadOptions& options_;
+  MatPtr mat_;
+  std::vector<VarPtr> infos_;   // every top-level variable's header, in file order
+  std::vector<VarPtr> loaded_;  // variables read in full; Columns are built while these live
+};
+
+}  // namespace
+
+TrackFile readMatFile(const std::string& path, const ReadOptions& options) {
+  return Reader(path, options).read();
+}
+
+}  // namespace sharksim

@@ -1,0 +1,79 @@
+#include "core/track/QcCsv.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "core/track/QcFlags.h"
+#include "core/track/TimeParse.h"
+
+namespace sharksim {
+namespace {
+
+// Fixed decimals, empty for NaN; to_chars is several times faster than streams on 1e6 rows.
+void appendNumber(std::string& line, double value, int decimals) {
+  if (!std::isfinite(value)) return;
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  line.append(buffer, result.ptr);
+}
+
+}  // namespace
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r;\t") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string formatTrackTime(double time_s, TimeKind kind) {
+  if (kind == TimeKind::UtcDateTime) return formatUtcDateTime(time_s);
+  std::string s;
+  appendNumber(s, time_s, 3);
+  return s;
+}
+
+void writeQcCsvHeader(std::ostream& out) {
+  out << "individual,row,timestamp,t_s,x_m,y_m,z_m,lon,lat,speed_m_s,flags,used\n";
+}
+
+void writeQcCsvRows(std::ostream& out, const QcTable& table) {
+  const std::string individual = csvField(table.individual);
+  const bool geographic = table.coordinates == CoordinateKind::Geographic;
+  std::string line;
+  for (const QcRow& row : table.rows) {
+    const Fix& f = row.fix;
+    const bool has_position = (f.flags & kInvalid) == 0;
+    line.clear();
+    line += individual;
+    line += ',';
+    line += std::to_string(f.row);
+    line += ',';
+    line += formatTrackTime(f.time_s, table.time_kind);
+    line += ',';
+    appendNumber(line, row.t_s, 3);
+    line += ',';
+    if (has_position) appendNumber(line, f.x_m, 3);
+    line += ',';
+    if (has_position) appendNumber(line, f.y_m, 3);
+    line += ',';
+    appendNumber(line, f.z_m, 3);
+    line += ',';
+    if (geographic) appendNumber(line, f.lon_deg, 7);
+    line += ',';
+    if (geographic) appendNumber(line, f.lat_deg, 7);
+    line += ',';
+    appendNumber(line, row.speed_m_s, 4);
+    line += ',';
+    line += qcFlagList(f.flags);
+    line += ',';
+    line += row.used ? '1' : '0';
+    line += '\n';
+    out << line;
+  }
+}
+
+}  // namespace sharksim

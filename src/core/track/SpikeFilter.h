@@ -1,0 +1,23 @@
+// Freitas et al. (2008) angle-and-distance spike test, as in argosfilter::sdafilter. Internal.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "core/track/Fix.h"
+#include "core/track/FixMetric.h"
+
+namespace sharksim::detail {
+
+struct SpikeLimits {
+  double angle1_deg, distance1_m;
+  double angle2_deg, distance2_m;
+};
+
+// `kept`: indices into `fixes` in time order (fixes the speed filter left). Returns a flag per
+// entry: true where the fix is the tip of a spike: the angle at it between its neighbours is
+// below angle_k and both steps to them are longer than distance_k, for k = 1 or 2.
+std::vector<bool> spikeFilter(const std::vector<Fix>& fixes, const std::vector<std::size_t>& kept,
+                              const SpikeLimits& limits, const FixMetric& metric);
+
+}  // namespace sharksim::detail

@@ -1,0 +1,22 @@
+// Time stamps as users bring them: ISO 8601 (Z, numeric offsets or none = UTC, fractional
+// seconds), Movebank's "yyyy-MM-dd HH:mm:ss[.SSS]", or plain seconds.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace sharksim {
+
+// Seconds since 1970-01-01T00:00:00Z, or nullopt when `text` is not a date-time.
+// Accepts "YYYY-MM-DD", then 'T' or ' ', then "hh:mm[:ss[.fff...]]", then optional "Z",
+// "+hh:mm", "+hhmm" or "+hh" (a time without a zone is UTC, as in Movebank).
+std::optional<double> parseUtcDateTime(std::string_view text);
+
+// "2011-06-16T22:55:10Z"; milliseconds ("...10.250Z") when the time is not whole seconds.
+std::string formatUtcDateTime(double epoch_s);
+
+// Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
+long long daysFromCivil(long long year, unsigned month, unsigned day);
+
+}  // namespace sharksim

@@ -1,0 +1,24 @@
+// Runs the real sharksim-cli binary and captures its exit status, stdout and stderr.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace sharksim::testing {
+
+struct CliResult {
+  int exit_status = -1;
+  std::string out;
+  std::string err;
+};
+
+// Arguments are passed without a shell, so paths with spaces need no quoting.
+CliResult runCli(const std::vector<std::string>& args);
+
+// A fresh empty directory under the system temp dir, removed at exit of the test program.
+std::string makeTempDir();
+
+std::string readFile(const std::string& path);
+void writeFile(const std::string& path, const std::string& text);
+
+}  // namespace sharksim::testing
