@@ -21,3 +21,11 @@ target_compile_definitions(sharksim_cli_tests PRIVATE
   SHARKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(sharksim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Render and GUI tests need an X display (Xvfb); they live in their own folders.
+if(TARGET sharksim_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
+if(TARGET sharksim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+  add_subdirectory(app)
+endif()

@@ -76,15 +76,15 @@ Runner addInfoCommand(CLI::App& app) {
   return [args]() {
     finishTrackArguments(args->track);
     PipelineTimings timings;
-    const TrackFile file = loadTrackFile(args->track.file, args->track.analysis, &timings);
+    TrackFile file = loadTrackFile(args->track.file, args->track.analysis, &timings);
     reportSkippedRows(file);
     std::vector<QcTable> tables;
     if (!args->track.individual.empty()) {
       const std::size_t index = selectIndividual(file, args->track.individual);
-      tables.push_back(analyseIndividual(file, index, args->track.analysis, &timings));
+      tables.push_back(takeAndAnalyseIndividual(file, index, args->track.analysis, &timings));
     } else {
       for (std::size_t i = 0; i < file.individuals.size(); ++i) {
-        tables.push_back(analyseIndividual(file, i, args->track.analysis, &timings));
+        tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis, &timings));
       }
     }
     if (!args->json) {

@@ -29,7 +29,7 @@ Runner addQcCommand(CLI::App& app) {
                     "Write every individual of the file (default: the chosen one)");
   return [args]() {
     finishTrackArguments(args->track);
-    const TrackFile file = loadTrackFile(args->track.file, args->track.analysis);
+    TrackFile file = loadTrackFile(args->track.file, args->track.analysis);
     reportSkippedRows(file);
     std::vector<std::size_t> indices;
     if (args->all_individuals) {
@@ -39,7 +39,7 @@ Runner addQcCommand(CLI::App& app) {
     }
     // Compute everything before opening the output, so bad input leaves no file at all.
     std::vector<QcTable> tables;
-    for (std::size_t i : indices) tables.push_back(analyseIndividual(file, i, args->track.analysis));
+    for (std::size_t i : indices) tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis));
     if (args->out.empty()) {
       writeQcCsvHeader(std::cout);
       for (const auto& t : tables) writeQcCsvRows(std::cout, t);

@@ -32,16 +32,30 @@ TrackFile loadTrackFile(const std::string& path, const AnalysisOptions& options,
   return file;
 }
 
-QcTable analyseIndividual(const TrackFile& file, std::size_t individual_index,
-                          const AnalysisOptions& options, PipelineTimings* timings) {
+namespace {
+
+QcTable analyse(Track track, const TrackFile& file, const AnalysisOptions& options,
+                PipelineTimings* timings) {
   StageTimings stage;
-  QcTable table = runQualityControl(file, individual_index, resolveQcOptions(options, file.coordinates),
-                                    options.geo, &stage);
+  QcTable table = runQualityControl(std::move(track), file.coordinates, file.time_kind,
+                                    resolveQcOptions(options, file.coordinates), options.geo, &stage);
   if (timings) {
     timings->georef_ms += stage.georef_ms;
     timings->qc_ms += stage.qc_ms;
   }
   return table;
+}
+
+}  // namespace
+
+QcTable analyseIndividual(const TrackFile& file, std::size_t individual_index,
+                          const AnalysisOptions& options, PipelineTimings* timings) {
+  return analyse(file.individuals.at(individual_index), file, options, timings);
+}
+
+QcTable takeAndAnalyseIndividual(TrackFile& file, std::size_t individual_index,
+                                 const AnalysisOptions& options, PipelineTimings* timings) {
+  return analyse(std::move(file.individuals.at(individual_index)), file, options, timings);
 }
 
 std::size_t selectIndividual(const TrackFile& file, const std::string& id) {

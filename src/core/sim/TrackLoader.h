@@ -34,9 +34,14 @@ QcOptions resolveQcOptions(const AnalysisOptions& options, CoordinateKind coordi
 TrackFile loadTrackFile(const std::string& path, const AnalysisOptions& options,
                         PipelineTimings* timings = nullptr);
 
-// Geo-reference and QC of one individual; adds to timings->georef_ms and qc_ms.
+// Geo-reference and QC of (a copy of) one individual; adds to timings->georef_ms and qc_ms.
 QcTable analyseIndividual(const TrackFile& file, std::size_t individual_index,
                           const AnalysisOptions& options, PipelineTimings* timings = nullptr);
+
+// The same, moving the individual's fixes out of `file` (its fixes are left empty): for callers
+// that analyse each individual once, so a million fixes are never copied.
+QcTable takeAndAnalyseIndividual(TrackFile& file, std::size_t individual_index,
+                                 const AnalysisOptions& options, PipelineTimings* timings = nullptr);
 
 // Index of an individual by id; "" means the first. Throws std::invalid_argument listing the ids.
 std::size_t selectIndividual(const TrackFile& file, const std::string& id);

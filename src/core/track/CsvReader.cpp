@@ -197,6 +197,12 @@ std::string joinHeader(const std::vector<std::string>& header) {
 }  // namespace
 
 TrackFile readCsvText(const std::string& path, std::string text, const ReadOptions& options) {
+  return readCsvBuffer(path, text.data(), text.size(), options);
+}
+
+TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
+                        const ReadOptions& options) {
+  const std::string_view text(data, size);
   TrackFile file;
   file.path = path;
   std::size_t pos = 0;
@@ -210,7 +216,7 @@ TrackFile readCsvText(const std::string& path, std::string text, const ReadOptio
   for (;;) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string::npos) end = text.size();
-    const std::string_view l = trim(std::string_view(text).substr(pos, end - pos));
+    const std::string_view l = trim(text.substr(pos, end - pos));
     if (!l.empty() && l.front() != '#') break;
     const std::string low = lower(l);
     if (low.find("y is up") != std::string::npos || low.find("y up") != std::string::npos) {
@@ -226,8 +232,8 @@ TrackFile readCsvText(const std::string& path, std::string text, const ReadOptio
     throw ReadError(path, line, "", "line is longer than " + std::to_string(kMaxCsvRecordBytes) +
                                          " bytes; expected a CSV header line");
   }
-  const char separator = detail::detectSeparator(std::string_view(text).substr(pos, header_end - pos));
-  detail::CsvTokenizer tokenizer(text, separator, pos, line);
+  const char separator = detail::detectSeparator(text.substr(pos, header_end - pos));
+  detail::CsvTokenizer tokenizer(data, size, separator, pos, line);
   detail::CsvRecord record;
   if (tokenizer.next(record) != detail::CsvTokenizer::Status::Ok) {
     throw ReadError(path, line, "", "unterminated quoted field in the header");
@@ -289,7 +295,15 @@ TrackFile readCsvText(const std::string& path, std::string text, const ReadOptio
     const std::string_view id = columns.id >= 0 ? trim(record.fields[columns.id]) : std::string_view();
     if (!have_last || id != last_id) {
       auto [it, inserted] = individual_index.try_emplace(std::string(id), file.individuals.size());
-      if (inserted) file.individuals.push_back(Track{std::string(id), {}});
+      if (inserted) {
+        file.individuals.push_back(Track{std::string(id), {}});
+        // Most files hold one animal: reserving a fix per remaining line avoids regrowing a
+        // million-fix vector (untouched reserved pages cost no memory).
+        if (file.individuals.size() == 1) {
+          file.individuals.back().fixes.reserve(static_cast<std::size_t>(
+              std::count(data + std::min(size, header_end), data + size, '\n') + 1));
+        }
+      }
       last_id.assign(id);
       last_index = it->second;
       have_last = true;

@@ -4,10 +4,10 @@
 
 namespace sharksim::detail {
 
-CsvTokenizer::CsvTokenizer(std::string& text, char separator, std::size_t start_offset,
+CsvTokenizer::CsvTokenizer(char* data, std::size_t size, char separator, std::size_t start_offset,
                            std::int64_t start_line)
-    : data_(text.data()),
-      size_(text.size()),
+    : data_(data),
+      size_(size),
       pos_(start_offset),
       separator_(separator),
       line_(start_line) {}

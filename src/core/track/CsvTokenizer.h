@@ -17,8 +17,9 @@ struct CsvRecord {
 
 class CsvTokenizer {
  public:
-  // `text` is modified: quoted fields with "" escapes are unescaped where they lie.
-  CsvTokenizer(std::string& text, char separator, std::size_t start_offset, std::int64_t start_line);
+  // `data` is modified: quoted fields with "" escapes are unescaped where they lie.
+  CsvTokenizer(char* data, std::size_t size, char separator, std::size_t start_offset,
+               std::int64_t start_line);
 
   enum class Status { Ok, End, UnterminatedQuote };
   // Reads the next non-blank record.

@@ -6,8 +6,8 @@
 
 namespace sharksim {
 
+// 56 bytes: a million fixes must fit in memory several times over (file, QC table, GUI).
 struct Fix {
-  std::int64_t row = 0;  // 1-based physical line in the source file (header = line 1 for CSV)
   // Absolute tracks: seconds since 1970-01-01T00:00:00Z. Local tracks: seconds as in the file.
   double time_s = 0.0;
   double lon_deg = std::numeric_limits<double>::quiet_NaN();  // geographic input only
@@ -17,6 +17,7 @@ struct Fix {
   double x_m = 0.0;
   double y_m = 0.0;
   double z_m = 0.0;
+  std::uint32_t row = 0;    // 1-based physical line in the source file (header = line 1 for CSV)
   std::uint32_t flags = 0;  // QcFlag bits; readers may set the source flags (kNotVisible, ...)
 };
 

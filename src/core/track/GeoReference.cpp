@@ -15,7 +15,8 @@ namespace {
 GeoOrigin trackCentre(const std::vector<Fix>& fixes) {
   const auto& earth = GeographicLib::Geocentric::WGS84();
   double sx = 0, sy = 0, sz = 0;
-  for (const Fix& f : fixes) {
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    const Fix& f = fixes[i];
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     double x, y, z;
     earth.Forward(f.lat_deg, f.lon_deg, 0.0, x, y, z);
@@ -44,9 +45,9 @@ double geodesicDistance_m(const Fix& a, const Fix& b) {
 GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options) {
   GeoFrame frame;
   const Fix* first = nullptr;
-  for (const Fix& f : fixes) {
-    if (isValidLonLat(f.lon_deg, f.lat_deg)) {
-      first = &f;
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    if (isValidLonLat(fixes[i].lon_deg, fixes[i].lat_deg)) {
+      first = &fixes[i];
       break;
     }
   }
@@ -62,7 +63,8 @@ GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options) {
   // discarded so a wide track stays flat at the surface and z keeps meaning -depth.
   GeographicLib::LocalCartesian tangent(frame.origin.lat_deg, frame.origin.lon_deg, 0.0);
   double max_distance_m = 0.0;
-  for (Fix& f : fixes) {
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    Fix& f = fixes[i];
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     double z_unused;
     tangent.Forward(f.lat_deg, f.lon_deg, 0.0, f.x_m, f.y_m, z_unused);
@@ -78,7 +80,8 @@ GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options) {
   double x0, y0, azi, rk;
   projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, frame.origin.lat_deg,
                      frame.origin.lon_deg, x0, y0, azi, rk);
-  for (Fix& f : fixes) {
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    Fix& f = fixes[i];
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, f.lat_deg, f.lon_deg, f.x_m,
                        f.y_m, azi, rk);

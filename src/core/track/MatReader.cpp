@@ -34,24 +34,17 @@ using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
 constexpr double kDatenumOfUnixEpoch = 719529.0;  // datenum(1970, 1, 1)
 constexpr double kSecondsPerDay = 86400.0;
 
-// What a named vector can hold. Datenum is ours (ColumnNames knows only CSV headers).
-enum Slot {
-  kTime,
-  kDatenum,
-  kX,
-  kY,
-  kZ,
-  kDepth,
-  kLon,
-  kLat,
-  kIndividualId,
-  kGenericId,
-  kTagId,
-  kVisible,
-  kAlgorithmOutlier,
-  kManualOutlier,
-  kSlotCount
-};
+// A named vector fills the slot of its ColumnRole, or the extra one for MATLAB datenums (days),
+// which ColumnNames does not know: CSV files have no datenums.
+constexpr int slotOf(ColumnRole role) {
+  return static_cast<int>(role);
+}
+constexpr int kTime = slotOf(ColumnRole::Time), kX = slotOf(ColumnRole::X),
+              kY = slotOf(ColumnRole::Y), kZ = slotOf(ColumnRole::Z),
+              kDepth = slotOf(ColumnRole::Depth), kLon = slotOf(ColumnRole::Lon),
+              kLat = slotOf(ColumnRole::Lat), kVisible = slotOf(ColumnRole::Visible);
+constexpr int kDatenum = slotOf(ColumnRole::ManualOutlier) + 1;
+constexpr int kSlotCount = kDatenum + 1;
 
 std::string lowerCase(std::string_view text) {
   std::string out(text);
@@ -61,23 +54,8 @@ std::string lowerCase(std::string_view text) {
 
 int slotFromName(std::string_view name) {
   if (lowerCase(name) == "datenum") return kDatenum;
-  switch (columnRoleFromName(name)) {
-    case ColumnRole::Time: return kTime;
-    case ColumnRole::X: return kX;
-    case ColumnRole::Y: return kY;
-    case ColumnRole::Z: return kZ;
-    case ColumnRole::Depth: return kDepth;
-    case ColumnRole::Lon: return kLon;
-    case ColumnRole::Lat: return kLat;
-    case ColumnRole::IndividualId: return kIndividualId;
-    case ColumnRole::GenericId: return kGenericId;
-    case ColumnRole::TagId: return kTagId;
-    case ColumnRole::Visible: return kVisible;
-    case ColumnRole::AlgorithmOutlier: return kAlgorithmOutlier;
-    case ColumnRole::ManualOutlier: return kManualOutlier;
-    case ColumnRole::None: break;
-  }
-  return -1;
+  const ColumnRole role = columnRoleFromName(name);
+  return role == ColumnRole::None ? -1 : slotOf(role);
 }
 
 bool isPreferredName(std::string_view name) {
@@ -89,8 +67,9 @@ bool isPreferredName(std::string_view name) {
 bool isNumeric(const matvar_t& var) {
   return var.class_type >= MAT_C_DOUBLE && var.class_type <= MAT_C_UINT64;
 }
-bool isNumericOrSparse(const matvar_t& var) {
-  return isNumeric(var) || var.class_type == MAT_C_SPARSE;
+// What could be meant as a matrix of numbers, so that it earns a specific error, not a skip.
+bool isMatrixLike(const matvar_t& var) {
+  return isNumeric(var) || var.class_type == MAT_C_SPARSE || var.class_type == MAT_C_EMPTY;
 }
 
 std::size_t elementCount(const matvar_t& var) {
@@ -115,9 +94,9 @@ std::string dimsText(const matvar_t& var) {
 
 std::string className(const matvar_t& var) {
   static constexpr std::array<const char*, 18> kNames{
-      "empty", "cell",   "struct", "object", "char",   "sparse", "double", "single", "int8",
-      "uint8", "int16", "uint16", "int32",  "uint32", "int64",  "uint64", "function handle",
-      "opaque object"};
+      "empty",  "cell",   "struct",          "object",       "char",   "sparse", "double",
+      "single", "int8",   "uint8",           "int16",        "uint16", "int32",  "uint32",
+      "int64",  "uint64", "function handle", "opaque object"};
   std::string name = var.class_type >= 0 && var.class_type < static_cast<int>(kNames.size())
                          ? kNames[var.class_type]
                          : "unknown class";
@@ -130,7 +109,8 @@ std::vector<std::string> fieldNames(matvar_t& var) {
   std::vector<std::string> out;
   const unsigned count = Mat_VarGetNumberOfFields(&var);
   char* const* names = Mat_VarGetStructFieldnames(&var);
-  for (unsigned i = 0; names != nullptr && i < count; ++i) out.emplace_back(names[i] ? names[i] : "");
+  for (unsigned i = 0; names != nullptr && i < count; ++i)
+    out.emplace_back(names[i] ? names[i] : "");
   return out;
 }
 
@@ -143,6 +123,9 @@ std::string joined(const std::vector<std::string>& items) {
 std::string describe(matvar_t& var) {
   std::string out = std::string(var.name) + " (" + className(var);
   if (var.class_type == MAT_C_STRUCT) out += " with fields " + joined(fieldNames(var));
+  if (var.class_type == MAT_C_STRUCT && elementCount(var) != 1) {
+    out += ": a struct array; expected a 1x1 struct of vectors (in MATLAB: t = [s.t]', ...)";
+  }
   // MATLAB tables, datetimes and strings are MCOS objects, which matio cannot decode.
   if (var.class_type == MAT_C_OBJECT || var.class_type == MAT_C_OPAQUE) {
     out += ": tables, datetime and string arrays cannot be read, convert them to numbers/cellstr";
@@ -182,19 +165,25 @@ void appendUtf8(std::string& out, std::uint32_t code) {
 // Row `row` of a column-major char array, without MATLAB's blank padding of char matrices.
 std::string charRow(const matvar_t& var, std::size_t row) {
   const std::size_t rows = var.dims[0];
-  const std::size_t cols = elementCount(var) / (rows == 0 ? 1 : rows);
   std::string out;
-  for (std::size_t j = 0; j < cols && var.data != nullptr; ++j) {
-    const std::size_t k = row + j * rows;
-    std::uint32_t code = 0;
-    if (var.data_size == 2) {
-      code = static_cast<const std::uint16_t*>(var.data)[k];
-    } else if (var.data_size == 4) {
-      code = static_cast<const std::uint32_t*>(var.data)[k];
-    } else {
-      code = static_cast<const unsigned char*>(var.data)[k];
+  if (var.data == nullptr) return out;
+  if (var.data_type == MAT_T_UTF8 && rows == 1) {
+    // matio keeps UTF-8 as bytes while dims count characters, so take the bytes as they are.
+    out.assign(static_cast<const char*>(var.data), var.nbytes);
+  } else {
+    const std::size_t unit = var.data_size == 2 || var.data_size == 4 ? var.data_size : 1;
+    const std::size_t cols = elementCount(var) / (rows == 0 ? 1 : rows);
+    for (std::size_t j = 0; j < cols; ++j) {
+      const std::size_t k = row + j * rows;
+      if ((k + 1) * unit > var.nbytes) break;
+      if (unit == 2) {
+        appendUtf8(out, static_cast<const std::uint16_t*>(var.data)[k]);
+      } else if (unit == 4) {
+        appendUtf8(out, static_cast<const std::uint32_t*>(var.data)[k]);
+      } else {
+        appendUtf8(out, static_cast<const unsigned char*>(var.data)[k]);
+      }
     }
-    appendUtf8(out, code);
   }
   while (!out.empty() && (out.back() == ' ' || out.back() == '\0')) out.pop_back();
   return out;
@@ -234,9 +223,25 @@ struct Scan {
     return false;
   }
   std::string missing() const {
+    auto names = [](ColumnRole role) { return " (" + acceptedNames(role) + ")"; };
+    auto lacking = [&](const char* what, ColumnRole role, const char* partner) {
+      return std::string("no ") + what + names(role) + " to go with " + partner;
+    };
     std::vector<std::string> parts;
-    if (!hasTime()) parts.push_back("no time (" + acceptedNames(ColumnRole::Time) + ", datenum)");
-    if (!hasPosition()) parts.push_back("no x and y pair nor lon and lat pair");
+    if (!hasTime()) parts.push_back("no time (" + acceptedNames(ColumnRole::Time) + "; datenum)");
+    if (hasPosition()) {
+    } else if (has(kX) && !has(kY)) {
+      parts.push_back(lacking("y", ColumnRole::Y, "x"));
+    } else if (has(kY) && !has(kX)) {
+      parts.push_back(lacking("x", ColumnRole::X, "y"));
+    } else if (has(kLon) && !has(kLat)) {
+      parts.push_back(lacking("lat", ColumnRole::Lat, "lon"));
+    } else if (has(kLat) && !has(kLon)) {
+      parts.push_back(lacking("lon", ColumnRole::Lon, "lat"));
+    } else {
+      parts.push_back("no x/y" + names(ColumnRole::X) + names(ColumnRole::Y) + " or lon/lat" +
+                      names(ColumnRole::Lon) + names(ColumnRole::Lat) + " pair");
+    }
     return joined(parts);
   }
 };
@@ -293,14 +298,22 @@ class Reader {
     } else {
       fail("", std::string("cannot open: ") + std::strerror(errno));
     }
+    std::error_code size_error;
+    if (std::filesystem::file_size(path_, size_error) == 0 && !size_error) {
+      fail("", "not a MATLAB .mat file: the file is empty (0 bytes)");
+    }
     mat_.reset(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
     if (!mat_) {
-      fail("", "not a MATLAB .mat file; expected a MAT v5, v7 or v7.3 file as written by MATLAB "
-               "save, scipy.io.savemat or matio");
+      fail("",
+           "not a MATLAB .mat file; expected a MAT v5, v7 or v7.3 file as written by MATLAB "
+           "save, scipy.io.savemat or matio");
     }
+    // matio falls back to v4 for anything without a v5 header, so v4 is also its "unknown".
     const mat_ft version = Mat_GetVersion(mat_.get());
     if (version != MAT_FT_MAT5 && version != MAT_FT_MAT73) {
-      fail("", "MATLAB v4 .mat files are not supported; expected v5, v7 or v7.3 (save with -v7)");
+      fail("",
+           "not a MATLAB v5, v7 or v7.3 .mat file (matio reads it as MATLAB v4, which is not "
+           "supported; re-save it with save(..., '-v7'))");
     }
     while (matvar_t* info = Mat_VarReadNextInfo(mat_.get())) {
       VarPtr owned(info);
@@ -354,10 +367,10 @@ class Reader {
 
     // A preferred name is taken strictly: silently falling back could read a 3x3 rotation.
     for (const auto& info : infos_) {
-      if (isPreferredName(info->name) && isNumericOrSparse(*info)) return fromMatrix(load(*info));
+      if (isPreferredName(info->name) && isMatrixLike(*info)) return fromMatrix(load(*info));
     }
     for (const auto& info : infos_) {
-      if (!isNumericOrSparse(*info) || info->rank != 2) continue;
+      if (!isMatrixLike(*info) || info->rank != 2) continue;
       // A 1x3 vector named t belongs to an incomplete set of vectors, not a one-fix matrix.
       if (slotFromName(info->name) >= 0 && isVector(*info)) continue;
       const std::size_t rows = info->dims[0], cols = info->dims[1];
@@ -367,16 +380,15 @@ class Reader {
     }
 
     if (partial_struct != nullptr) {
-      fail(partial_struct->name, "struct has fields " + joined(fieldNames(*partial_struct)) + ": " +
-                                     partial_scan.missing() + "; " + expectedLayouts());
+      fail(partial_struct->name, "struct has fields " + joined(fieldNames(*partial_struct)) +
+                                     " but " + partial_scan.missing());
     }
     if (top_scan.any()) {
       std::vector<std::string> found;
       for (int s : top_scan.slot) {
         if (s >= 0) found.push_back(top_names[s]);
       }
-      fail("", "found variables " + joined(found) + " but " + top_scan.missing() + "; " +
-                   expectedLayouts());
+      fail("", "found variables " + joined(found) + " but " + top_scan.missing());
     }
     for (const auto& info : infos_) {
       if (isPreferredName(info->name) && info->class_type != MAT_C_STRUCT) {
@@ -384,7 +396,7 @@ class Reader {
       }
     }
     for (const auto& info : infos_) {
-      if (isNumericOrSparse(*info) && elementCount(*info) > 1) return fromMatrix(load(*info));
+      if (isMatrixLike(*info) && elementCount(*info) > 1) return fromMatrix(load(*info));
     }
     std::vector<std::string> found;
     for (const auto& info : infos_) found.push_back(describe(*info));
@@ -393,16 +405,18 @@ class Reader {
   }
 
   std::vector<double> numbers(const matvar_t& var, const std::string& label) const {
+    if (var.class_type == MAT_C_EMPTY) return {};
     if (var.class_type == MAT_C_SPARSE) {
       fail(label, "is sparse; expected a full numeric array (save full(...) instead)");
     }
     if (!isNumeric(var)) fail(label, "expected numbers, found " + className(var));
-    if (var.isComplex) fail(label, "is complex; expected real numbers");
+    if (var.isComplex) fail(label, "is " + className(var) + "; expected real numbers");
     const std::size_t count = elementCount(var);
     if (count == 0) return {};
     if (var.data == nullptr || var.data_size != static_cast<int>(Mat_SizeOfClass(var.class_type))) {
       fail(label, "data could not be read (damaged file or unsupported data)");
     }
+    // clang-format off
     switch (var.class_type) {
       case MAT_C_DOUBLE: return widened<double>(var.data, count);
       case MAT_C_SINGLE: return widened<float>(var.data, count);
@@ -415,6 +429,7 @@ class Reader {
       case MAT_C_INT64: return widened<std::int64_t>(var.data, count);
       default: return widened<std::uint64_t>(var.data, count);
     }
+    // clang-format on
   }
 
   std::vector<double> vectorNumbers(const matvar_t& var, const std::string& label) const {
@@ -484,7 +499,8 @@ class Reader {
     if (c.from_depth) {
       for (double& z : c.vertical) z = -z;
     }
-    for (int s : {kIndividualId, kGenericId, kTagId}) {
+    for (ColumnRole role : {ColumnRole::IndividualId, ColumnRole::GenericId, ColumnRole::TagId}) {
+      const int s = slotOf(role);
       if (!scan.has(s)) continue;
       const matvar_t& var = *vars[scan.slot[s]];
       c.ids = ids(var, label(s));
@@ -493,7 +509,9 @@ class Reader {
       lengths.emplace_back(label(s), c.ids.size());
       break;
     }
-    for (int s : {kVisible, kAlgorithmOutlier, kManualOutlier}) {
+    for (ColumnRole role :
+         {ColumnRole::Visible, ColumnRole::AlgorithmOutlier, ColumnRole::ManualOutlier}) {
+      const int s = slotOf(role);
       if (!scan.has(s)) continue;
       const std::vector<double> values = column(s);
       c.flags.resize(values.size(), 0);

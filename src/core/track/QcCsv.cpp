@@ -44,8 +44,8 @@ void writeQcCsvRows(std::ostream& out, const QcTable& table) {
   const std::string individual = csvField(table.individual);
   const bool geographic = table.coordinates == CoordinateKind::Geographic;
   std::string line;
-  for (const QcRow& row : table.rows) {
-    const Fix& f = row.fix;
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Fix& f = table.fixes[i];
     const bool has_position = (f.flags & kInvalid) == 0;
     line.clear();
     line += individual;
@@ -54,7 +54,7 @@ void writeQcCsvRows(std::ostream& out, const QcTable& table) {
     line += ',';
     line += formatTrackTime(f.time_s, table.time_kind);
     line += ',';
-    appendNumber(line, row.t_s, 3);
+    appendNumber(line, table.t_s(i), 3);
     line += ',';
     if (has_position) appendNumber(line, f.x_m, 3);
     line += ',';
@@ -66,11 +66,11 @@ void writeQcCsvRows(std::ostream& out, const QcTable& table) {
     line += ',';
     if (geographic) appendNumber(line, f.lat_deg, 7);
     line += ',';
-    appendNumber(line, row.speed_m_s, 4);
+    appendNumber(line, table.speed_m_s[i], 4);
     line += ',';
     line += qcFlagList(f.flags);
     line += ',';
-    line += row.used ? '1' : '0';
+    line += table.used[i] ? '1' : '0';
     line += '\n';
     out << line;
   }

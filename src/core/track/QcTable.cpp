@@ -4,14 +4,13 @@
 
 namespace sharksim {
 
-void QcTable::setOverride(std::size_t row_index, UseOverride value) {
-  QcRow& row = rows.at(row_index);
-  row.override_use = value;
-  const bool automatic = (row.fix.flags & kExcludingFlags) == 0;
-  const bool used = value == UseOverride::Automatic ? automatic : value == UseOverride::ForceUse;
-  if (used != row.used) {
-    row.used = used;
-    if (used) {
+void QcTable::setOverride(std::size_t index, UseOverride value) {
+  overrides.at(index) = value;
+  const bool automatic = (fixes[index].flags & kExcludingFlags) == 0;
+  const bool now_used = value == UseOverride::Automatic ? automatic : value == UseOverride::ForceUse;
+  if (now_used != static_cast<bool>(used[index])) {
+    used[index] = now_used;
+    if (now_used) {
       ++summary.used;
     } else {
       --summary.used;
@@ -22,8 +21,8 @@ void QcTable::setOverride(std::size_t row_index, UseOverride value) {
 std::vector<std::size_t> QcTable::usedRows() const {
   std::vector<std::size_t> out;
   out.reserve(summary.used);
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].used) out.push_back(i);
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    if (used[i]) out.push_back(i);
   }
   return out;
 }

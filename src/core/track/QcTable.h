@@ -13,15 +13,6 @@ namespace sharksim {
 
 enum class UseOverride : std::int8_t { Automatic = 0, ForceUse = 1, ForceExclude = -1 };
 
-struct QcRow {
-  Fix fix;                   // as read, with x/y/z filled by geo-referencing and flags by QC
-  std::size_t file_index;    // index into the individual's fixes in file order
-  double t_s = 0.0;          // seconds since the individual's first fix (time order)
-  double speed_m_s = 0.0;    // from the previous used fix; NaN when there is none or dt = 0
-  UseOverride override_use = UseOverride::Automatic;
-  bool used = false;         // derived: flags and override
-};
-
 struct QcSummary {
   std::size_t fixes = 0;
   std::size_t used = 0;
@@ -35,19 +26,29 @@ struct QcSummary {
   std::map<std::string, std::size_t> flag_counts;  // every flag name, zero included
 };
 
+// Columns rather than row structs: the fixes move in from the reader and are sorted in place,
+// so QC of a million fixes adds about 20 bytes per fix instead of copying 100.
 class QcTable {
  public:
   std::string individual;
   CoordinateKind coordinates = CoordinateKind::LocalMetres;
   TimeKind time_kind = TimeKind::Seconds;
   QcOptions options;
-  std::vector<QcRow> rows;  // time order (stable)
   QcSummary summary;
+  // One entry per fix, time order (stable: equal times keep file order). Fix::row names the line.
+  std::vector<Fix> fixes;         // x/y/z filled by geo-referencing, flags by QC
+  std::vector<double> speed_m_s;  // from the previous used fix; NaN when there is none or dt = 0
+  std::vector<UseOverride> overrides;
+  std::vector<char> used;  // derived from flags and override
 
-  // Changes whether one row is used, without touching its flags; updates summary.used.
-  void setOverride(std::size_t row_index, UseOverride value);
+  std::size_t size() const { return fixes.size(); }
+  // Seconds since the individual's first fix.
+  double t_s(std::size_t i) const { return fixes[i].time_s - summary.start_time_s; }
 
-  // Indices of the used rows, in time order: what the path is built from.
+  // Changes whether one fix is used, without touching its flags; updates summary.used.
+  void setOverride(std::size_t index, UseOverride value);
+
+  // Indices of the used fixes, in time order: what the path is built from.
   std::vector<std::size_t> usedRows() const;
 };
 

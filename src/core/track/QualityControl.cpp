@@ -1,6 +1,7 @@
 #include "core/track/QualityControl.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -22,7 +23,8 @@ double elapsedMs(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
 }
 
-double median(std::vector<double> values) {
+// Median of `values`; reorders them.
+double median(std::vector<double>& values) {
   if (values.empty()) return 0.0;
   const std::size_t mid = values.size() / 2;
   std::nth_element(values.begin(), values.begin() + mid, values.end());
@@ -50,8 +52,9 @@ void flagDuplicates(std::vector<Fix>& fixes, const std::vector<char>& valid, Coo
   std::size_t kept = std::numeric_limits<std::size_t>::max();
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     if (!valid[i]) continue;
-    if (kept != std::numeric_limits<std::size_t>::max() && fixes[i].time_s == fixes[kept].time_s) {
-      fixes[i].flags |= samePosition(fixes[i], fixes[kept], kind) ? kExactDuplicate : kDuplicateTime;
+    Fix& f = fixes[i];
+    if (kept != std::numeric_limits<std::size_t>::max() && f.time_s == fixes[kept].time_s) {
+      f.flags |= samePosition(f, fixes[kept], kind) ? kExactDuplicate : kDuplicateTime;
     } else {
       kept = i;
     }
@@ -65,31 +68,32 @@ QcTable runQualityControl(const TrackFile& file, std::size_t individual_index,
   if (individual_index >= file.individuals.size()) {
     throw std::out_of_range("no individual with index " + std::to_string(individual_index));
   }
-  const Track& track = file.individuals[individual_index];
-  const CoordinateKind kind = file.coordinates;
+  return runQualityControl(file.individuals[individual_index], file.coordinates, file.time_kind,
+                           options, geo, timings);
+}
+
+QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
+                          const QcOptions& options, const GeoOptions& geo, StageTimings* timings) {
   QcTable table;
-  table.individual = track.individual;
+  table.individual = std::move(track.individual);
   table.coordinates = kind;
-  table.time_kind = file.time_kind;
+  table.time_kind = time_kind;
   table.options = options;
 
   auto qc_start = Clock::now();
-  const std::size_t n = track.fixes.size();
-  std::vector<Fix> fixes = track.fixes;
+  std::vector<Fix>& fixes = table.fixes;
+  fixes = std::move(track.fixes);
+  const std::size_t n = fixes.size();
   for (std::size_t i = 1; i < n; ++i) {
     if (fixes[i].time_s < fixes[i - 1].time_s) fixes[i].flags |= kTimeReversal;
   }
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  const bool sorted = std::is_sorted(fixes.begin(), fixes.end(),
-                                     [](const Fix& a, const Fix& b) { return a.time_s < b.time_s; });
-  if (!sorted) {
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return fixes[a].time_s < fixes[b].time_s;
-    });
-    std::vector<Fix> by_time(n);
-    for (std::size_t i = 0; i < n; ++i) by_time[i] = fixes[order[i]];
-    fixes.swap(by_time);
+  // Rows of one individual have increasing line numbers, so sorting by (time, row) is the stable
+  // sort by time, without stable_sort's buffer.
+  auto by_time = [](const Fix& a, const Fix& b) {
+    return a.time_s < b.time_s || (a.time_s == b.time_s && a.row < b.row);
+  };
+  if (!std::is_sorted(fixes.begin(), fixes.end(), by_time)) {
+    std::sort(fixes.begin(), fixes.end(), by_time);
   }
   std::vector<char> valid(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -111,36 +115,38 @@ QcTable runQualityControl(const TrackFile& file, std::size_t individual_index,
   for (std::size_t i = 0; i < n; ++i) {
     if (valid[i] && (fixes[i].flags & kExcludingFlags) == 0) candidates.push_back(i);
   }
-  std::vector<double> intervals;
-  intervals.reserve(candidates.size());
+  std::vector<double> scratch;  // intervals, then step lengths
+  scratch.reserve(candidates.size());
   for (std::size_t k = 1; k < candidates.size(); ++k) {
-    intervals.push_back(fixes[candidates[k]].time_s - fixes[candidates[k - 1]].time_s);
+    scratch.push_back(fixes[candidates[k]].time_s - fixes[candidates[k - 1]].time_s);
   }
-  const double median_interval_s = median(intervals);
+  const double median_interval_s = median(scratch);
 
   const std::vector<bool> too_fast =
       detail::mcConnellSpeedFilter(fixes, candidates, options.vmax_m_s, metric);
-  std::vector<std::size_t> kept;
-  kept.reserve(candidates.size());
+  std::vector<std::size_t>& kept = candidates;  // filtered in place: the candidates are done
+  std::size_t kept_count = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (too_fast[k]) {
       fixes[candidates[k]].flags |= kSpeed;
     } else {
-      kept.push_back(candidates[k]);
+      kept[kept_count++] = candidates[k];
     }
   }
-  std::vector<double> steps;
-  steps.reserve(kept.size());
+  kept.resize(kept_count);
+  scratch.clear();
   for (std::size_t k = 1; k < kept.size(); ++k) {
-    steps.push_back(metric.distance_m(fixes[kept[k - 1]], fixes[kept[k]]));
+    scratch.push_back(metric.distance_m(fixes[kept[k - 1]], fixes[kept[k]]));
   }
-  const double median_step_m = median(steps);
+  const double median_step_m = median(scratch);
   if (options.spike_filter) {
     detail::SpikeLimits limits;
     limits.angle1_deg = options.spike_angle1_deg;
     limits.angle2_deg = options.spike_angle2_deg;
-    limits.distance1_m = options.spike_distance1_m.value_or(options.spike_distance1_steps * median_step_m);
-    limits.distance2_m = options.spike_distance2_m.value_or(options.spike_distance2_steps * median_step_m);
+    limits.distance1_m =
+        options.spike_distance1_m.value_or(options.spike_distance1_steps * median_step_m);
+    limits.distance2_m =
+        options.spike_distance2_m.value_or(options.spike_distance2_steps * median_step_m);
     const std::vector<bool> spikes = detail::spikeFilter(fixes, kept, limits, metric);
     for (std::size_t k = 0; k < kept.size(); ++k) {
       if (spikes[k]) fixes[kept[k]].flags |= kSpike;
@@ -149,7 +155,6 @@ QcTable runQualityControl(const TrackFile& file, std::size_t individual_index,
 
   const double gap_threshold_s =
       options.gap_threshold_s.value_or(options.gap_factor * median_interval_s);
-  table.rows.resize(n);
   QcSummary& s = table.summary;
   s.fixes = n;
   s.start_time_s = n ? fixes.front().time_s : 0.0;
@@ -158,20 +163,22 @@ QcTable runQualityControl(const TrackFile& file, std::size_t individual_index,
   s.median_interval_s = median_interval_s;
   s.median_step_m = median_step_m;
   s.gap_threshold_s = gap_threshold_s;
+  table.speed_m_s.assign(n, kNaN);
+  table.overrides.assign(n, UseOverride::Automatic);
+  table.used.assign(n, 0);
   const Fix* previous_used = nullptr;
   const Fix* previous_valid = nullptr;
+  std::array<std::size_t, kQcFlagCount> counts{};
   for (std::size_t i = 0; i < n; ++i) {
     Fix& f = fixes[i];
-    QcRow& row = table.rows[i];
     const bool used = (f.flags & kExcludingFlags) == 0;
     if (used && previous_used && gap_threshold_s > 0.0 &&
         f.time_s - previous_used->time_s > gap_threshold_s) {
       f.flags |= kGapBefore;
     }
-    row.speed_m_s = kNaN;
     if (valid[i] && previous_used) {
       const double dt = f.time_s - previous_used->time_s;
-      if (dt > 0.0) row.speed_m_s = metric.distance_m(*previous_used, f) / dt;
+      if (dt > 0.0) table.speed_m_s[i] = metric.distance_m(*previous_used, f) / dt;
     }
     if (valid[i]) {
       if (previous_valid) s.raw_length_m += metric.distance_m(*previous_valid, f);
@@ -181,16 +188,11 @@ QcTable runQualityControl(const TrackFile& file, std::size_t individual_index,
       previous_used = &f;
       ++s.used;
     }
-    row.fix = f;
-    row.file_index = order[i];
-    row.t_s = f.time_s - s.start_time_s;
-    row.used = used;
+    table.used[i] = used;
+    for (int b = 0; b < kQcFlagCount; ++b) counts[b] += (f.flags >> b) & 1u;
   }
-  for (QcFlag flag : allQcFlags()) s.flag_counts[std::string(qcFlagName(flag))] = 0;
-  for (const QcRow& row : table.rows) {
-    for (QcFlag flag : allQcFlags()) {
-      if (row.fix.flags & flag) ++s.flag_counts[std::string(qcFlagName(flag))];
-    }
+  for (int b = 0; b < kQcFlagCount; ++b) {
+    s.flag_counts[std::string(qcFlagName(static_cast<QcFlag>(1u << b)))] = counts[b];
   }
   qc_ms += elapsedMs(qc_start);
   if (timings) {

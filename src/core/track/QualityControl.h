@@ -14,6 +14,12 @@ struct StageTimings {
 };
 
 // Sorts (stably) by time, geo-references geographic fixes, sets flags and `used`.
+// The track is taken by value: move it in when the file is not needed again.
+QcTable runQualityControl(Track track, CoordinateKind coordinates, TimeKind time_kind,
+                          const QcOptions& options, const GeoOptions& geo = {},
+                          StageTimings* timings = nullptr);
+
+// The same on a copy of one individual of a file.
 QcTable runQualityControl(const TrackFile& file, std::size_t individual_index,
                           const QcOptions& options, const GeoOptions& geo = {},
                           StageTimings* timings = nullptr);

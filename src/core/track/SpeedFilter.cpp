@@ -1,53 +1,61 @@
 #include "core/track/SpeedFilter.h"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <array>
 #include <queue>
+#include <stdexcept>
 
 namespace sharksim::detail {
 namespace {
 
-constexpr std::int64_t kNone = -1;
+using Index = std::int32_t;  // 4-byte links: the filter's memory is 24 bytes per fix
+constexpr Index kNone = -1;
 
 class Filter {
  public:
   Filter(const std::vector<Fix>& fixes, const std::vector<std::size_t>& candidates,
          const FixMetric& metric)
       : fixes_(fixes), c_(candidates), metric_(metric) {
-    const auto n = static_cast<std::int64_t>(c_.size());
+    if (c_.size() >= static_cast<std::size_t>(INT32_MAX)) {
+      throw std::length_error("speed filter: more than 2^31 fixes in one track");
+    }
+    const auto n = static_cast<Index>(c_.size());
     prev_.resize(n);
     next_.resize(n);
-    d1_.assign(n, 0.0);
-    d2_.assign(n, 0.0);
-    version_.assign(n, 0);
-    for (std::int64_t i = 0; i < n; ++i) {
+    d1_.resize(n);
+    d2_.resize(n);
+    for (Index i = 0; i < n; ++i) {
       prev_[i] = i - 1;
       next_[i] = i + 1 < n ? i + 1 : kNone;
     }
-    for (std::int64_t i = 0; i < n; ++i) refreshDistances(i);
+    for (Index i = 0; i < n; ++i) refreshDistances(i);
   }
 
   std::vector<bool> run(double vmax_m_s) {
-    const auto n = static_cast<std::int64_t>(c_.size());
+    const auto n = static_cast<Index>(c_.size());
     std::vector<bool> removed(n, false);
     if (n < 3 || !(vmax_m_s < INFINITY)) return removed;
+    // Only fixes above vmax can be removed, so the heap holds just those: on clean data it stays
+    // empty and the filter costs one RMS per fix.
     std::vector<Entry> initial;
-    initial.reserve(n);
-    for (std::int64_t i = 0; i < n; ++i) initial.push_back({rms(i), i, 0});
+    for (Index i = 0; i < n; ++i) {
+      const double r = rms(i);
+      if (r > vmax_m_s) initial.push_back({r, i});
+    }
     std::priority_queue<Entry> heap(std::less<Entry>(), std::move(initial));
-    std::int64_t remaining = n;
+    Index remaining = n;
     while (!heap.empty() && remaining > 2) {
       const Entry top = heap.top();
       heap.pop();
-      if (removed[top.index] || top.version != version_[top.index]) continue;  // stale
-      if (!(top.rms > vmax_m_s)) break;
+      // An entry is stale when its fix is gone or a removal nearby changed its RMS since.
+      if (removed[top.index] || rms(top.index) != top.rms) continue;
       removed[top.index] = true;
       --remaining;
-      for (std::int64_t j : unlink(top.index)) {
+      for (Index j : unlink(top.index)) {
         if (j == kNone) continue;
-        ++version_[j];
-        heap.push({rms(j), j, version_[j]});
+        const double r = rms(j);
+        if (r > vmax_m_s) heap.push({r, j});
       }
     }
     return removed;
@@ -56,38 +64,36 @@ class Filter {
  private:
   struct Entry {
     double rms;
-    std::int64_t index;
-    std::uint32_t version;
+    Index index;
     bool operator<(const Entry& o) const {
       // Highest RMS first; on ties the earlier fix, so the result does not depend on heap order.
       return rms < o.rms || (rms == o.rms && index > o.index);
     }
   };
 
-  double speed(std::int64_t a, std::int64_t b, double d) const {
-    const double dt = std::fabs(fixes_[c_[b]].time_s - fixes_[c_[a]].time_s);
-    return d / dt;
+  double speed(Index a, Index b, double d) const {
+    return d / std::fabs(fixes_[c_[b]].time_s - fixes_[c_[a]].time_s);
   }
 
-  // Cached distances to the next and second next remaining fix.
-  void refreshDistances(std::int64_t i) {
-    const std::int64_t n1 = next_[i];
+  // Cached distances to the next and second next remaining fix: geodesics cost a microsecond.
+  void refreshDistances(Index i) {
+    const Index n1 = next_[i];
     d1_[i] = n1 == kNone ? 0.0 : metric_.distance_m(fixes_[c_[i]], fixes_[c_[n1]]);
-    const std::int64_t n2 = n1 == kNone ? kNone : next_[n1];
+    const Index n2 = n1 == kNone ? kNone : next_[n1];
     d2_[i] = n2 == kNone ? 0.0 : metric_.distance_m(fixes_[c_[i]], fixes_[c_[n2]]);
   }
 
-  double rms(std::int64_t i) const {
+  double rms(Index i) const {
     double sum = 0.0;
     int count = 0;
     auto add = [&](double v) {
       sum += v * v;
       ++count;
     };
-    const std::int64_t p1 = prev_[i];
-    const std::int64_t p2 = p1 == kNone ? kNone : prev_[p1];
-    const std::int64_t n1 = next_[i];
-    const std::int64_t n2 = n1 == kNone ? kNone : next_[n1];
+    const Index p1 = prev_[i];
+    const Index p2 = p1 == kNone ? kNone : prev_[p1];
+    const Index n1 = next_[i];
+    const Index n2 = n1 == kNone ? kNone : next_[n1];
     if (p1 != kNone) add(speed(p1, i, d1_[p1]));
     if (p2 != kNone) add(speed(p2, i, d2_[p2]));
     if (n1 != kNone) add(speed(i, n1, d1_[i]));
@@ -96,8 +102,8 @@ class Filter {
   }
 
   // Removes r from the list; returns the fixes whose RMS changed (kNone where there is none).
-  std::array<std::int64_t, 4> unlink(std::int64_t r) {
-    const std::int64_t p = prev_[r], n = next_[r];
+  std::array<Index, 4> unlink(Index r) {
+    const Index p = prev_[r], n = next_[r];
     if (p != kNone) next_[p] = n;
     if (n != kNone) prev_[n] = p;
     // Only the two fixes before r have cached distances that pointed at or past r.
@@ -111,9 +117,8 @@ class Filter {
   const std::vector<Fix>& fixes_;
   const std::vector<std::size_t>& c_;
   const FixMetric& metric_;
-  std::vector<std::int64_t> prev_, next_;
+  std::vector<Index> prev_, next_;
   std::vector<double> d1_, d2_;
-  std::vector<std::uint32_t> version_;
 };
 
 }  // namespace

@@ -1,10 +1,15 @@
 #include "core/track/TrackReader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cerrno>
+#include <optional>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/track/CsvReader.h"
 #include "core/track/MatReader.h"
@@ -12,23 +17,40 @@
 namespace sharksim {
 namespace {
 
-std::string readWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ReadError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw ReadError(path, 0, "", "cannot determine the file size");
-  std::string text(static_cast<std::size_t>(size), '\0');
-  in.seekg(0, std::ios::beg);
-  if (size > 0 && !in.read(text.data(), size)) {
-    throw ReadError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
+// A read-only map of the file: the page cache is used where it lies, with no copy. (Files with
+// quotes are copied before parsing, since the tokenizer unescapes in place.)
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) throw ReadError(path, 0, "", std::string("cannot open: ") + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) {
+      throw ReadError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
+    }
+    size_ = static_cast<std::size_t>(st.st_size);
+    if (size_ == 0) return;
+    void* map = ::mmap(nullptr, size_, PROT_READ, MAP_SHARED | MAP_POPULATE, fd_, 0);
+    if (map == MAP_FAILED) {
+      throw ReadError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
+    }
+    data_ = static_cast<char*>(map);
+    ::madvise(map, size_, MADV_SEQUENTIAL);
   }
-  return text;
-}
+  ~MappedFile() {
+    if (data_) ::munmap(data_, size_);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  char* data() const { return data_; }
+  std::size_t size() const { return size_; }
 
-bool startsWith(const std::string& s, const char* prefix) {
-  return s.compare(0, std::strlen(prefix), prefix) == 0;
-}
+ private:
+  int fd_ = -1;
+  char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 }  // namespace
 
@@ -41,23 +63,30 @@ TrackFile readTrackFile(const std::string& path, const ReadOptions& options) {
   if (std::filesystem::is_directory(status)) {
     throw ReadError(path, 0, "", "is a directory; expected a track file (.csv, .txt, .tsv or .mat)");
   }
-  std::string text = readWholeFile(path);
-  if (text.empty()) throw ReadError(path, 0, "", "file is empty; expected a header line and fixes");
+  std::optional<MappedFile> mapped;
+  mapped.emplace(path);
+  if (mapped->size() == 0) {
+    throw ReadError(path, 0, "", "file is empty; expected a header line and fixes");
+  }
   // MATLAB files (v5 and v7.3 alike) begin with a 128-byte text header "MATLAB 5.0 MAT-file ...".
-  if (startsWith(text, "MATLAB")) {
-    text.clear();
-    text.shrink_to_fit();
+  if (mapped->size() >= 6 && std::memcmp(mapped->data(), "MATLAB", 6) == 0) {
+    mapped.reset();
     return readMatFile(path, options);
   }
-  const std::size_t probe = std::min<std::size_t>(text.size(), 64 * 1024);
-  const void* nul = std::memchr(text.data(), '\0', probe);
+  const std::size_t probe = std::min<std::size_t>(mapped->size(), 64 * 1024);
+  const void* nul = std::memchr(mapped->data(), '\0', probe);
   if (nul) {
-    const auto offset = static_cast<const char*>(nul) - text.data();
+    const auto offset = static_cast<const char*>(nul) - mapped->data();
     throw ReadError(path, 0, "",
                     "looks like a binary file (NUL byte at offset " + std::to_string(offset) +
                         "); expected CSV text or a MATLAB .mat file");
   }
-  return readCsvText(path, std::move(text), options);
+  if (std::memchr(mapped->data(), '"', mapped->size())) {
+    std::string copy(mapped->data(), mapped->size());
+    mapped.reset();
+    return readCsvBuffer(path, copy.data(), copy.size(), options);
+  }
+  return readCsvBuffer(path, mapped->data(), mapped->size(), options);
 }
 
 }  // namespace sharksim
