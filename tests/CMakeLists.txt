@@ -4,7 +4,8 @@ include(GoogleTest)
 # Unit tests of the core library, beside one another in tests/core.
 file(GLOB SHARKSIM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(sharksim_core_tests ${SHARKSIM_CORE_TEST_SOURCES})
-target_link_libraries(sharksim_core_tests PRIVATE sharksim_core GTest::gtest_main PkgConfig::MATIO)
+target_link_libraries(sharksim_core_tests PRIVATE sharksim_core GTest::gtest_main PkgConfig::MATIO
+                                                  nlohmann_json::nlohmann_json)
 target_include_directories(sharksim_core_tests SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_compile_definitions(sharksim_core_tests PRIVATE
   SHARKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -12,9 +12,10 @@ void addTrackArguments(CLI::App& command, TrackArguments& args) {
                      "Individual (animal) to use in a multi-animal file; default: the first");
   command.add_flag("--skip-bad-rows", args.skip_bad_rows,
                    "Skip rows that do not parse (each reported on stderr) instead of failing");
-  command.add_option("--up-axis", args.up_axis,
-                     "Vertical column of local x,y,z files: auto (z unless a comment says 'y is "
-                     "up'), z or y")
+  command
+      .add_option("--up-axis", args.up_axis,
+                  "Vertical column of local x,y,z files: auto (z unless a comment says 'y is "
+                  "up'), z or y")
       ->check(CLI::IsMember({"auto", "z", "y"}));
   command.add_option("--origin", args.origin,
                      "Origin of the local frame for lon/lat data as LAT,LON (default: first fix)");
@@ -25,14 +26,17 @@ void addQcArguments(CLI::App& command, TrackArguments& args) {
       .add_option("--preset", args.analysis.preset,
                   "QC preset: auto, leopard-shark-auv, argos-marine-mammal, gps, none")
       ->check(CLI::IsMember({"auto", "leopard-shark-auv", "argos-marine-mammal", "gps", "none"}));
-  command.add_option("--vmax", args.analysis.vmax_m_s,
-                     "Maximum plausible speed for the McConnell filter, m/s (overrides the preset)")
+  command
+      .add_option("--vmax", args.analysis.vmax_m_s,
+                  "Maximum plausible speed for the McConnell filter, m/s (overrides the preset)")
       ->check(CLI::PositiveNumber);
-  command.add_option("--gap", args.analysis.gap_threshold_s,
-                     "Gap threshold, s (default: 10 x the median interval)")
+  command
+      .add_option("--gap", args.analysis.gap_threshold_s,
+                  "Gap threshold, s (default: 10 x the median interval)")
       ->check(CLI::PositiveNumber);
-  command.add_option("--body-length", args.analysis.body_length_m,
-                     "Body length of the animal, m (leopard-shark vmax = 2 body lengths/s)")
+  command
+      .add_option("--body-length", args.analysis.body_length_m,
+                  "Body length of the animal, m (leopard-shark vmax = 2 body lengths/s)")
       ->check(CLI::PositiveNumber);
 }
 
@@ -49,7 +53,8 @@ void finishTrackArguments(TrackArguments& args) {
       const std::string lon_text = args.origin.substr(comma + 1);
       const double lat = std::stod(lat_text, &used_lat);
       const double lon = std::stod(lon_text, &used_lon);
-      if (used_lat != lat_text.size() || used_lon != lon_text.size()) throw std::invalid_argument("");
+      if (used_lat != lat_text.size() || used_lon != lon_text.size())
+        throw std::invalid_argument("");
       if (!(lat >= -90 && lat <= 90 && lon >= -180 && lon <= 360)) throw std::invalid_argument("");
       args.analysis.geo.origin = GeoOrigin{lat, lon};
     } catch (const std::exception&) {

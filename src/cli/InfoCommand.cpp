@@ -5,8 +5,8 @@
 #include <iostream>
 #include <memory>
 
-#include "CommonOptions.h"
 #include "Commands.h"
+#include "CommonOptions.h"
 #include "core/track/QcCsv.h"
 
 namespace sharksim::cli {
@@ -48,8 +48,9 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
             << file.rows_read << " fixes, " << file.individuals.size() << " individual(s)\n";
   for (const QcTable& t : tables) {
     const QcSummary& s = t.summary;
-    std::cout << "\n" << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes
-              << " fixes, " << s.used << " used\n"
+    std::cout << "\n"
+              << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes << " fixes, "
+              << s.used << " used\n"
               << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
               << formatTrackTime(s.end_time_s, t.time_kind) << " (" << s.duration_s << " s)\n"
               << "  raw length " << std::fixed << std::setprecision(1) << s.raw_length_m
@@ -68,8 +69,9 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
 
 Runner addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArguments>();
-  CLI::App* command = app.add_subcommand("info", "Summarise a track file: individuals, time span, "
-                                                 "length, intervals and QC flag counts");
+  CLI::App* command = app.add_subcommand("info",
+                                         "Summarise a track file: individuals, time span, "
+                                         "length, intervals and QC flag counts");
   addTrackArguments(*command, args->track);
   addQcArguments(*command, args->track);
   command->add_flag("--json", args->json, "Print one JSON object on stdout");

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "CommonOptions.h"
 #include "Commands.h"
+#include "CommonOptions.h"
 #include "core/track/QcCsv.h"
 #include "core/util/AtomicFile.h"
 
@@ -21,7 +21,8 @@ struct QcArguments {
 Runner addQcCommand(CLI::App& app) {
   auto args = std::make_shared<QcArguments>();
   CLI::App* command = app.add_subcommand(
-      "qc", "Write the quality-control table: one row per fix with its flags and whether it is used");
+      "qc",
+      "Write the quality-control table: one row per fix with its flags and whether it is used");
   addTrackArguments(*command, args->track);
   addQcArguments(*command, args->track);
   command->add_option("--out", args->out, "Output CSV (default: stdout); written atomically");
@@ -39,7 +40,8 @@ Runner addQcCommand(CLI::App& app) {
     }
     // Compute everything before opening the output, so bad input leaves no file at all.
     std::vector<QcTable> tables;
-    for (std::size_t i : indices) tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis));
+    for (std::size_t i : indices)
+      tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis));
     if (args->out.empty()) {
       writeQcCsvHeader(std::cout);
       for (const auto& t : tables) writeQcCsvRows(std::cout, t);

@@ -3,17 +3,18 @@
 
 #include <iostream>
 
-#include "CommonOptions.h"
 #include "Commands.h"
+#include "CommonOptions.h"
 #include "core/Version.h"
 #include "core/track/ReadError.h"
 
 int main(int argc, char** argv) {
   using namespace sharksim::cli;
-  CLI::App app{"SharkSim command line: read animal tracks, flag data-quality problems, and "
-               "export what the desktop application shows.\nExit status: 0 ok, 2 bad input or "
-               "usage, 1 internal error.",
-               "sharksim-cli"};
+  CLI::App app{
+      "SharkSim command line: read animal tracks, flag data-quality problems, and "
+      "export what the desktop application shows.\nExit status: 0 ok, 2 bad input or "
+      "usage, 1 internal error.",
+      "sharksim-cli"};
   app.set_version_flag("--version", std::string("sharksim-cli ") + SHARKSIM_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);

@@ -24,7 +24,8 @@ void writeFile(const std::string& path, const std::string& text) {
 }
 
 std::string makeTempDir() {
-  std::string pattern = (std::filesystem::temp_directory_path() / "sharksim-cli-test-XXXXXX").string();
+  std::string pattern =
+      (std::filesystem::temp_directory_path() / "sharksim-cli-test-XXXXXX").string();
   if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
   return pattern;
 }
@@ -40,7 +41,8 @@ CliResult runCli(const std::vector<std::string>& args) {
     std::vector<std::string> copy = args;
     for (auto& a : copy) argv.push_back(a.data());
     argv.push_back(nullptr);
-    if (!std::freopen(out_path.c_str(), "w", stdout) || !std::freopen(err_path.c_str(), "w", stderr)) {
+    if (!std::freopen(out_path.c_str(), "w", stdout) ||
+        !std::freopen(err_path.c_str(), "w", stderr)) {
       _exit(127);
     }
     ::execv(program.c_str(), argv.data());

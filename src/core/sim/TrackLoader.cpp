@@ -15,7 +15,8 @@ QcOptions resolveQcOptions(const AnalysisOptions& options, CoordinateKind coordi
     qc.vmax_m_s = *options.vmax_m_s;
   }
   if (options.gap_threshold_s) {
-    if (!(*options.gap_threshold_s > 0.0)) throw std::invalid_argument("gap threshold must be positive");
+    if (!(*options.gap_threshold_s > 0.0))
+      throw std::invalid_argument("gap threshold must be positive");
     qc.gap_threshold_s = options.gap_threshold_s;
   }
   return qc;
@@ -37,8 +38,9 @@ namespace {
 QcTable analyse(Track track, const TrackFile& file, const AnalysisOptions& options,
                 PipelineTimings* timings) {
   StageTimings stage;
-  QcTable table = runQualityControl(std::move(track), file.coordinates, file.time_kind,
-                                    resolveQcOptions(options, file.coordinates), options.geo, &stage);
+  QcTable table =
+      runQualityControl(std::move(track), file.coordinates, file.time_kind,
+                        resolveQcOptions(options, file.coordinates), options.geo, &stage);
   if (timings) {
     timings->georef_ms += stage.georef_ms;
     timings->qc_ms += stage.qc_ms;

@@ -41,7 +41,8 @@ QcTable analyseIndividual(const TrackFile& file, std::size_t individual_index,
 // The same, moving the individual's fixes out of `file` (its fixes are left empty): for callers
 // that analyse each individual once, so a million fixes are never copied.
 QcTable takeAndAnalyseIndividual(TrackFile& file, std::size_t individual_index,
-                                 const AnalysisOptions& options, PipelineTimings* timings = nullptr);
+                                 const AnalysisOptions& options,
+                                 PipelineTimings* timings = nullptr);
 
 // Index of an individual by id; "" means the first. Throws std::invalid_argument listing the ids.
 std::size_t selectIndividual(const TrackFile& file, const std::string& id);

@@ -21,7 +21,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -72,20 +73,47 @@ Columns mapColumns(const std::vector<std::string_view>& header) {
   };
   for (int i = 0; i < static_cast<int>(header.size()); ++i) {
     switch (columnRoleFromName(header[i])) {
-      case ColumnRole::Time: take(c.time, i); break;
-      case ColumnRole::X: take(c.x, i); break;
-      case ColumnRole::Y: take(c.y, i); break;
-      case ColumnRole::Z: take(c.z, i); break;
-      case ColumnRole::Depth: take(c.depth, i); break;
-      case ColumnRole::Lon: take(c.lon, i); break;
-      case ColumnRole::Lat: take(c.lat, i); break;
-      case ColumnRole::IndividualId: take(c.individual_id, i); break;
-      case ColumnRole::TagId: take(c.tag_id, i); break;
-      case ColumnRole::GenericId: take(c.generic_id, i); break;
-      case ColumnRole::Visible: take(c.visible, i); break;
-      case ColumnRole::AlgorithmOutlier: take(c.algorithm_outlier, i); break;
-      case ColumnRole::ManualOutlier: take(c.manual_outlier, i); break;
-      case ColumnRole::None: break;
+      case ColumnRole::Time:
+        take(c.time, i);
+        break;
+      case ColumnRole::X:
+        take(c.x, i);
+        break;
+      case ColumnRole::Y:
+        take(c.y, i);
+        break;
+      case ColumnRole::Z:
+        take(c.z, i);
+        break;
+      case ColumnRole::Depth:
+        take(c.depth, i);
+        break;
+      case ColumnRole::Lon:
+        take(c.lon, i);
+        break;
+      case ColumnRole::Lat:
+        take(c.lat, i);
+        break;
+      case ColumnRole::IndividualId:
+        take(c.individual_id, i);
+        break;
+      case ColumnRole::TagId:
+        take(c.tag_id, i);
+        break;
+      case ColumnRole::GenericId:
+        take(c.generic_id, i);
+        break;
+      case ColumnRole::Visible:
+        take(c.visible, i);
+        break;
+      case ColumnRole::AlgorithmOutlier:
+        take(c.algorithm_outlier, i);
+        break;
+      case ColumnRole::ManualOutlier:
+        take(c.manual_outlier, i);
+        break;
+      case ColumnRole::None:
+        break;
     }
   }
   // Movebank's individual beats its tag, which beats a plain id column.
@@ -118,13 +146,15 @@ class RowParser {
   void parse(const detail::CsvRecord& record, Fix& fix, TimeKind& time_kind, bool& time_known) {
     const auto& f = record.fields;
     if (f.size() < header_.size()) {
-      fail(record.line, "", "expected " + std::to_string(header_.size()) +
-                                " fields as in the header, found " + std::to_string(f.size()));
+      fail(record.line, "",
+           "expected " + std::to_string(header_.size()) + " fields as in the header, found " +
+               std::to_string(f.size()));
     }
     for (std::size_t i = header_.size(); i < f.size(); ++i) {
       if (!trim(f[i]).empty()) {
-        fail(record.line, "", "expected " + std::to_string(header_.size()) +
-                                  " fields as in the header, found " + std::to_string(f.size()));
+        fail(record.line, "",
+             "expected " + std::to_string(header_.size()) + " fields as in the header, found " +
+                 std::to_string(f.size()));
       }
     }
     fix.row = record.line;
@@ -222,15 +252,17 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
     if (low.find("y is up") != std::string::npos || low.find("y up") != std::string::npos) {
       comment_says_y_up = true;
     }
-    if (end >= text.size()) throw ReadError(path, 0, "", "no header line: the file has only comments or blank lines");
+    if (end >= text.size())
+      throw ReadError(path, 0, "", "no header line: the file has only comments or blank lines");
     pos = end + 1;
     ++line;
   }
   std::size_t header_end = text.find('\n', pos);
   if (header_end == std::string::npos) header_end = text.size();
   if (header_end - pos > kMaxCsvRecordBytes) {
-    throw ReadError(path, line, "", "line is longer than " + std::to_string(kMaxCsvRecordBytes) +
-                                         " bytes; expected a CSV header line");
+    throw ReadError(path, line, "",
+                    "line is longer than " + std::to_string(kMaxCsvRecordBytes) +
+                        " bytes; expected a CSV header line");
   }
   const char separator = detail::detectSeparator(text.substr(pos, header_end - pos));
   detail::CsvTokenizer tokenizer(data, size, separator, pos, line);
@@ -262,7 +294,8 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
                     : "csv";
   bool swap_y_z = false;
   if (!geographic && columns.z >= 0) {
-    swap_y_z = options.up_axis == UpAxis::Y || (options.up_axis == UpAxis::Auto && comment_says_y_up);
+    swap_y_z =
+        options.up_axis == UpAxis::Y || (options.up_axis == UpAxis::Auto && comment_says_y_up);
   }
 
   RowParser parser(path, header, columns, geographic, swap_y_z, separator == ';');
@@ -278,11 +311,13 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
     try {
       if (status == detail::CsvTokenizer::Status::UnterminatedQuote) {
         // The rest of the file is inside the quote: nothing after it can be read.
-        throw ReadError(path, record.line, "", "unterminated quoted field (a '\"' without its closing '\"')");
+        throw ReadError(path, record.line, "",
+                        "unterminated quoted field (a '\"' without its closing '\"')");
       }
       if (record.bytes > kMaxCsvRecordBytes) {
         throw ReadError(path, record.line, "",
-                        "line is " + std::to_string(record.bytes) + " bytes long; expected a track row of at most " +
+                        "line is " + std::to_string(record.bytes) +
+                            " bytes long; expected a track row of at most " +
                             std::to_string(kMaxCsvRecordBytes) + " bytes");
       }
       parser.parse(record, fix, file.time_kind, time_known);
@@ -292,7 +327,8 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
       if (status == detail::CsvTokenizer::Status::UnterminatedQuote) break;
       continue;
     }
-    const std::string_view id = columns.id >= 0 ? trim(record.fields[columns.id]) : std::string_view();
+    const std::string_view id =
+        columns.id >= 0 ? trim(record.fields[columns.id]) : std::string_view();
     if (!have_last || id != last_id) {
       auto [it, inserted] = individual_index.try_emplace(std::string(id), file.individuals.size());
       if (inserted) {
@@ -312,11 +348,11 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
     ++file.rows_read;
   }
   if (file.rows_read == 0) {
-    throw ReadError(path, header_line, "",
-                    file.skipped_rows.empty()
-                        ? "no data rows after the header; expected at least one fix"
-                        : "no readable data rows (" + std::to_string(file.skipped_rows.size()) +
-                              " skipped)");
+    throw ReadError(
+        path, header_line, "",
+        file.skipped_rows.empty()
+            ? "no data rows after the header; expected at least one fix"
+            : "no readable data rows (" + std::to_string(file.skipped_rows.size()) + " skipped)");
   }
   return file;
 }

@@ -6,11 +6,7 @@ namespace sharksim::detail {
 
 CsvTokenizer::CsvTokenizer(char* data, std::size_t size, char separator, std::size_t start_offset,
                            std::int64_t start_line)
-    : data_(data),
-      size_(size),
-      pos_(start_offset),
-      separator_(separator),
-      line_(start_line) {}
+    : data_(data), size_(size), pos_(start_offset), separator_(separator), line_(start_line) {}
 
 CsvTokenizer::Status CsvTokenizer::next(CsvRecord& record) {
   record.fields.clear();

@@ -11,8 +11,8 @@ namespace sharksim::detail {
 
 struct CsvRecord {
   std::vector<std::string_view> fields;
-  std::int64_t line = 0;    // physical line the record starts on (1-based)
-  std::size_t bytes = 0;    // length of the record's text
+  std::int64_t line = 0;  // physical line the record starts on (1-based)
+  std::size_t bytes = 0;  // length of the record's text
 };
 
 class CsvTokenizer {

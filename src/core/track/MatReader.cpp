@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string_view>
 #include <unordered_map>
@@ -55,7 +56,9 @@ std::string lowerCase(std::string_view text) {
 int slotFromName(std::string_view name) {
   if (lowerCase(name) == "datenum") return kDatenum;
   const ColumnRole role = columnRoleFromName(name);
-  return role == ColumnRole::None ? -1 : slotOf(role);
+  // A role added to ColumnNames after ManualOutlier has no slot here until this reader uses it.
+  if (role == ColumnRole::None || slotOf(role) >= kDatenum) return -1;
+  return slotOf(role);
 }
 
 bool isPreferredName(std::string_view name) {
@@ -80,7 +83,7 @@ std::size_t elementCount(const matvar_t& var) {
 }
 
 bool isVector(const matvar_t& var) {
-  return var.rank == 2 && (var.dims[0] <= 1 || var.dims[1] <= 1);
+  return var.rank == 2 && var.dims != nullptr && (var.dims[0] <= 1 || var.dims[1] <= 1);
 }
 
 std::string dimsText(const matvar_t& var) {
@@ -109,8 +112,9 @@ std::vector<std::string> fieldNames(matvar_t& var) {
   std::vector<std::string> out;
   const unsigned count = Mat_VarGetNumberOfFields(&var);
   char* const* names = Mat_VarGetStructFieldnames(&var);
-  for (unsigned i = 0; names != nullptr && i < count; ++i)
+  for (unsigned i = 0; names != nullptr && i < count; ++i) {
     out.emplace_back(names[i] ? names[i] : "");
+  }
   return out;
 }
 
@@ -293,14 +297,18 @@ class Reader {
       fail("", "cannot open: it is a directory; expected a .mat file");
     }
     // Probe first: matio reports a missing file and a foreign one alike (a null mat_t*).
-    if (std::FILE* probe = std::fopen(path_.c_str(), "rb")) {
-      std::fclose(probe);
-    } else {
-      fail("", std::string("cannot open: ") + std::strerror(errno));
+    std::FILE* probe = std::fopen(path_.c_str(), "rb");
+    if (probe == nullptr) {
+      const int error = errno;  // before anything else can overwrite it
+      fail("",
+           std::string("cannot open: ") + std::strerror(error) + "; expected a readable .mat file");
     }
+    std::fclose(probe);
     std::error_code size_error;
     if (std::filesystem::file_size(path_, size_error) == 0 && !size_error) {
-      fail("", "not a MATLAB .mat file: the file is empty (0 bytes)");
+      fail("",
+           "not a MATLAB .mat file: the file is empty (0 bytes); expected a MAT v5, v7 or v7.3 "
+           "file");
     }
     mat_.reset(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
     if (!mat_) {
@@ -503,6 +511,8 @@ class Reader {
       const int s = slotOf(role);
       if (!scan.has(s)) continue;
       const matvar_t& var = *vars[scan.slot[s]];
+      // A numeric matrix named "track" is a matrix layout the named vectors took precedence over.
+      if (isMatrixLike(var) && !isVector(var)) continue;
       c.ids = ids(var, label(s));
       const bool single = var.class_type == MAT_C_CHAR && var.rank == 2 && var.dims[0] == 1;
       if (single) c.ids.assign(c.time_s.size(), c.ids.front());
@@ -570,10 +580,14 @@ class Reader {
     // Depth is vertical by definition, so only x/y/z data can be in a y-up frame.
     const bool y_up = options_.up_axis == UpAxis::Y && !c.geographic && !c.from_depth;
     file.has_depth = !c.vertical.empty() || y_up;
+    if (c.time_s.size() > std::numeric_limits<std::uint32_t>::max()) {
+      fail("", "holds " + std::to_string(c.time_s.size()) + " fixes; expected at most " +
+                   std::to_string(std::numeric_limits<std::uint32_t>::max()) + " (Fix::row)");
+    }
     std::unordered_map<std::string, std::size_t> index;
     for (std::size_t i = 0; i < c.time_s.size(); ++i) {
       Fix fix;
-      fix.row = static_cast<std::int64_t>(i) + 1;
+      fix.row = static_cast<std::uint32_t>(i + 1);
       fix.time_s = c.time_s[i];
       if (c.geographic) {
         fix.lon_deg = c.a[i];

@@ -13,7 +13,8 @@ namespace {
 void appendNumber(std::string& line, double value, int decimals) {
   if (!std::isfinite(value)) return;
   char buffer[64];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   line.append(buffer, result.ptr);
 }
 

@@ -11,31 +11,48 @@ const std::vector<QcFlag>& allQcFlags() {
 
 std::string_view qcFlagName(QcFlag flag) {
   switch (flag) {
-    case kExactDuplicate: return "exact_duplicate";
-    case kDuplicateTime: return "duplicate_time";
-    case kTimeReversal: return "time_reversal";
-    case kInvalid: return "invalid";
-    case kGapBefore: return "gap_before";
-    case kSpeed: return "speed";
-    case kSpike: return "spike";
-    case kNotVisible: return "not_visible";
-    case kMarkedOutlier: return "marked_outlier";
+    case kExactDuplicate:
+      return "exact_duplicate";
+    case kDuplicateTime:
+      return "duplicate_time";
+    case kTimeReversal:
+      return "time_reversal";
+    case kInvalid:
+      return "invalid";
+    case kGapBefore:
+      return "gap_before";
+    case kSpeed:
+      return "speed";
+    case kSpike:
+      return "spike";
+    case kNotVisible:
+      return "not_visible";
+    case kMarkedOutlier:
+      return "marked_outlier";
   }
   return "unknown";
 }
 
 std::string_view qcFlagDescription(QcFlag flag) {
   switch (flag) {
-    case kExactDuplicate: return "Same time and position as an earlier fix; the earlier one is kept.";
+    case kExactDuplicate:
+      return "Same time and position as an earlier fix; the earlier one is kept.";
     case kDuplicateTime:
       return "Same time as an earlier fix but another position; the earlier one is kept.";
-    case kTimeReversal: return "Earlier than the row before it in the file; the track is sorted.";
-    case kInvalid: return "Coordinate is missing, NaN or out of range; never used.";
-    case kGapBefore: return "Interval since the previous used fix exceeds the gap threshold.";
-    case kSpeed: return "RMS speed to its neighbours exceeds vmax (McConnell et al. 1992).";
-    case kSpike: return "Sharp out-and-back spike: small angle, long steps (Freitas et al. 2008).";
-    case kNotVisible: return "Marked visible=false in the Movebank file.";
-    case kMarkedOutlier: return "Marked as an outlier in the Movebank file.";
+    case kTimeReversal:
+      return "Earlier than the row before it in the file; the track is sorted.";
+    case kInvalid:
+      return "Coordinate is missing, NaN or out of range; never used.";
+    case kGapBefore:
+      return "Interval since the previous used fix exceeds the gap threshold.";
+    case kSpeed:
+      return "RMS speed to its neighbours exceeds vmax (McConnell et al. 1992).";
+    case kSpike:
+      return "Sharp out-and-back spike: small angle, long steps (Freitas et al. 2008).";
+    case kNotVisible:
+      return "Marked visible=false in the Movebank file.";
+    case kMarkedOutlier:
+      return "Marked as an outlier in the Movebank file.";
   }
   return "";
 }

@@ -23,8 +23,8 @@ enum QcFlag : std::uint32_t {
 constexpr int kQcFlagCount = 9;
 
 // Flags that keep a fix out of the path (the others only inform).
-constexpr std::uint32_t kExcludingFlags = kExactDuplicate | kDuplicateTime | kInvalid | kSpeed |
-                                          kSpike | kNotVisible | kMarkedOutlier;
+constexpr std::uint32_t kExcludingFlags =
+    kExactDuplicate | kDuplicateTime | kInvalid | kSpeed | kSpike | kNotVisible | kMarkedOutlier;
 
 // Name of a single flag bit ("exact_duplicate", ...), as written to CSV and JSON.
 std::string_view qcFlagName(QcFlag flag);

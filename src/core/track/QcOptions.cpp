@@ -14,7 +14,8 @@ const std::vector<QcPreset>& qcPresets() {
       {"argos-marine-mammal",
        "Argos fixes of a seal or whale, lon/lat: vmax = 2 m/s and spike limits 15/25 deg, "
        "2500/5000 m, as argosfilter::sdafilter"},
-      {"gps", "GPS fixes of a fast swimmer or flyer: vmax = 30 m/s, spikes 10x/20x the median step"},
+      {"gps",
+       "GPS fixes of a fast swimmer or flyer: vmax = 30 m/s, spikes 10x/20x the median step"},
       {"none", "no speed or spike filter (duplicates, reversals, invalid values and gaps only)"},
   };
   return presets;

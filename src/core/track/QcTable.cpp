@@ -7,7 +7,8 @@ namespace sharksim {
 void QcTable::setOverride(std::size_t index, UseOverride value) {
   overrides.at(index) = value;
   const bool automatic = (fixes[index].flags & kExcludingFlags) == 0;
-  const bool now_used = value == UseOverride::Automatic ? automatic : value == UseOverride::ForceUse;
+  const bool now_used =
+      value == UseOverride::Automatic ? automatic : value == UseOverride::ForceUse;
   if (now_used != static_cast<bool>(used[index])) {
     used[index] = now_used;
     if (now_used) {

@@ -19,10 +19,10 @@ struct QcSummary {
   double start_time_s = 0.0;  // time of the first fix (time order), in the file's time base
   double end_time_s = 0.0;
   double duration_s = 0.0;
-  double raw_length_m = 0.0;  // consecutive valid fixes in time order (geodesic for lon/lat)
+  double raw_length_m = 0.0;       // consecutive valid fixes in time order (geodesic for lon/lat)
   double median_interval_s = 0.0;  // over positive intervals between valid fixes
   double median_step_m = 0.0;
-  double gap_threshold_s = 0.0;    // the value actually applied
+  double gap_threshold_s = 0.0;                    // the value actually applied
   std::map<std::string, std::size_t> flag_counts;  // every flag name, zero included
 };
 

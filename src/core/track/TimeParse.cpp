@@ -27,7 +27,9 @@ bool expect(std::string_view s, std::size_t& pos, char c) {
   return false;
 }
 
-bool isLeap(int year) { return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0; }
+bool isLeap(int year) {
+  return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+}
 
 int daysInMonth(int year, int month) {
   static constexpr int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
@@ -102,9 +104,10 @@ std::optional<double> parseUtcDateTime(std::string_view s) {
     }
   }
   if (pos != s.size()) return std::nullopt;
-  const long long days = daysFromCivil(year, static_cast<unsigned>(month), static_cast<unsigned>(day));
-  const double whole = static_cast<double>(days * 86400LL + hour * 3600LL + minute * 60LL + second -
-                                           offset_s);
+  const long long days =
+      daysFromCivil(year, static_cast<unsigned>(month), static_cast<unsigned>(day));
+  const double whole =
+      static_cast<double>(days * 86400LL + hour * 3600LL + minute * 60LL + second - offset_s);
   return whole + fraction;
 }
 

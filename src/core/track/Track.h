@@ -28,8 +28,8 @@ struct TrackFile {
   std::string format;  // "csv", "movebank-csv", "mat-v5", "mat-v7.3"
   CoordinateKind coordinates = CoordinateKind::LocalMetres;
   TimeKind time_kind = TimeKind::Seconds;
-  bool has_depth = false;        // a z or depth column was present
-  std::int64_t rows_read = 0;    // data rows turned into fixes (all individuals)
+  bool has_depth = false;          // a z or depth column was present
+  std::int64_t rows_read = 0;      // data rows turned into fixes (all individuals)
   std::vector<Track> individuals;  // in order of first appearance in the file
   std::vector<SkippedRow> skipped_rows;
 

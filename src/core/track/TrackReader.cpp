@@ -7,9 +7,9 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <optional>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "core/track/CsvReader.h"
 #include "core/track/MatReader.h"
@@ -61,7 +61,8 @@ TrackFile readTrackFile(const std::string& path, const ReadOptions& options) {
     throw ReadError(path, 0, "", "no such file");
   }
   if (std::filesystem::is_directory(status)) {
-    throw ReadError(path, 0, "", "is a directory; expected a track file (.csv, .txt, .tsv or .mat)");
+    throw ReadError(path, 0, "",
+                    "is a directory; expected a track file (.csv, .txt, .tsv or .mat)");
   }
   std::optional<MappedFile> mapped;
   mapped.emplace(path);

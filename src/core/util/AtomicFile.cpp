@@ -60,8 +60,7 @@ void AtomicFile::commit() {
   // mkstemp creates 0600; outputs should be readable like any file the user writes.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  std::filesystem::permissions(temporary_,
-                               static_cast<std::filesystem::perms>(0666 & ~mask),
+  std::filesystem::permissions(temporary_, static_cast<std::filesystem::perms>(0666 & ~mask),
                                std::filesystem::perm_options::replace);
   if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
     throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
