@@ -7,6 +7,7 @@
 #include "CommonOptions.h"
 #include "core/Version.h"
 #include "core/track/ReadError.h"
+#include "core/util/AtomicFile.h"
 
 int main(int argc, char** argv) {
   using namespace sharksim::cli;
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("qc")) return qc();
     return kExitBadInput;
   } catch (const sharksim::ReadError& e) {
+    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const sharksim::OutputError& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const UsageError& e) {

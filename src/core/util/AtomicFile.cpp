@@ -19,10 +19,10 @@ AtomicFile::AtomicFile(std::string target, const std::string& protected_input)
   std::error_code ec;
   if (!protected_input.empty() && fs::exists(target_, ec) &&
       fs::equivalent(target_, protected_input, ec)) {
-    throw std::runtime_error(target_ + ": refusing to overwrite the input file");
+    throw OutputError(target_ + ": refusing to overwrite the input file");
   }
   if (fs::is_directory(target_, ec)) {
-    throw std::runtime_error(target_ + ": is a directory; expected an output file name");
+    throw OutputError(target_ + ": is a directory; expected an output file name");
   }
   // mkstemp gives a unique name in the target's directory, so the final rename stays on one
   // file system and is atomic.
@@ -32,14 +32,14 @@ AtomicFile::AtomicFile(std::string target, const std::string& protected_input)
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
   if (fd < 0) {
-    throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
+    throw OutputError(target_ + ": cannot write: " + std::strerror(errno));
   }
   ::close(fd);
   temporary_ = name.data();
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) {
     std::remove(temporary_.c_str());
-    throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
+    throw OutputError(target_ + ": cannot write: " + std::strerror(errno));
   }
 }
 
@@ -55,7 +55,7 @@ void AtomicFile::commit() {
   const bool ok = static_cast<bool>(out_);
   out_.close();
   if (!ok || out_.fail()) {
-    throw std::runtime_error(target_ + ": write failed (disk full?)");
+    throw OutputError(target_ + ": write failed (disk full?)");
   }
   // mkstemp creates 0600; outputs should be readable like any file the user writes.
   const mode_t mask = ::umask(0);
@@ -63,7 +63,7 @@ void AtomicFile::commit() {
   std::filesystem::permissions(temporary_, static_cast<std::filesystem::perms>(0666 & ~mask),
                                std::filesystem::perm_options::replace);
   if (std::rename(temporary_.c_str(), target_.c_str()) != 0) {
-    throw std::runtime_error(target_ + ": cannot write: " + std::strerror(errno));
+    throw OutputError(target_ + ": cannot write: " + std::strerror(errno));
   }
   committed_ = true;
 }

@@ -3,13 +3,20 @@
 #pragma once
 
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 namespace sharksim {
 
+// The output cannot be written (no such directory, no permission, disk full, or it is the input).
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class AtomicFile {
  public:
-  // Throws std::runtime_error when the directory cannot take a file. `protected_input` (if not
+  // Throws OutputError when the directory cannot take a file. `protected_input` (if not
   // empty) is a path that must never be overwritten: the input the output was computed from.
   explicit AtomicFile(std::string target, const std::string& protected_input = "");
   ~AtomicFile();  // removes the temporary file unless commit() succeeded
@@ -18,7 +25,7 @@ class AtomicFile {
 
   std::ofstream& stream() { return out_; }
   const std::string& temporaryPath() const { return temporary_; }
-  // Flushes, closes and renames; throws std::runtime_error on any failure.
+  // Flushes, closes and renames; throws OutputError on any failure.
   void commit();
 
  private:

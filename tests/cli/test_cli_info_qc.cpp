@@ -1,0 +1,171 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <sstream>
+
+#include "CliRunner.h"
+
+namespace sharksim::testing {
+namespace {
+
+std::string dataFile(const std::string& name) {
+  return std::string(SHARKSIM_DATA_DIR) + "/" + name;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(CliInfo, JsonOnTheSealFile) {
+  const CliResult r = runCli({"info", dataFile("bearded_seal_argos_alaska.csv"), "--json"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["fixes"], 27547);
+  ASSERT_EQ(j["individuals"].size(), 3u);
+  const auto& seal = j["individuals"][0];
+  EXPECT_EQ(seal["id"], "EB2011_3000");
+  EXPECT_EQ(seal["fixes"], 9701);
+  EXPECT_EQ(seal["start"], "2011-06-16T22:55:10Z");
+  EXPECT_EQ(seal["end"], "2012-04-02T00:52:07Z");
+  EXPECT_DOUBLE_EQ(seal["duration_s"].get<double>(), 25063017.0);  // Python datetime difference
+  EXPECT_GT(seal["raw_length_m"].get<double>(), 1e6);
+  EXPECT_GT(seal["median_interval_s"].get<double>(), 0.0);
+  EXPECT_EQ(seal["flags"]["exact_duplicate"], 1);
+  EXPECT_LT(seal["used"].get<int>(), 9701);
+  for (const char* stage : {"parse", "georef", "qc"}) {
+    EXPECT_TRUE(j["timings_ms"].contains(stage)) << stage;
+    EXPECT_GE(j["timings_ms"][stage].get<double>(), 0.0);
+  }
+  EXPECT_GT(j["peak_rss_mb"].get<double>(), 1.0);
+}
+
+TEST(CliInfo, OneIndividualAndLocalTimes) {
+  const CliResult r = runCli(
+      {"info", dataFile("bearded_seal_argos_alaska.csv"), "--json", "--individual", "EB2011_3001"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["individuals"].size(), 1u);
+  EXPECT_EQ(j["individuals"][0]["fixes"], 7581);
+
+  const CliResult local = runCli({"info", dataFile("thesis_appendix_a.csv"), "--json"});
+  ASSERT_EQ(local.exit_status, 0) << local.err;
+  const auto k = nlohmann::json::parse(local.out);
+  EXPECT_DOUBLE_EQ(k["individuals"][0]["start"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(k["individuals"][0]["end"].get<double>(), 6.254);
+  EXPECT_DOUBLE_EQ(k["individuals"][0]["duration_s"].get<double>(), 6.254);
+}
+
+TEST(CliInfo, UnknownIndividualIsBadInput) {
+  const CliResult r =
+      runCli({"info", dataFile("bearded_seal_argos_alaska.csv"), "--individual", "nobody"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("EB2011_3000"), std::string::npos) << r.err;  // lists what there is
+}
+
+TEST(CliInfo, TextSummary) {
+  const CliResult r = runCli({"info", dataFile("sample_leopard_shark_auv.csv")});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.out.find("678 fixes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("exact_duplicate"), std::string::npos) << r.out;
+}
+
+TEST(CliQc, WritesOneRowPerFix) {
+  const std::string dir = makeTempDir();
+  const std::string out = dir + "/flags.csv";
+  const CliResult r = runCli({"qc", dataFile("sample_leopard_shark_auv.csv"), "--out", out});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = lines(readFile(out));
+  ASSERT_EQ(rows.size(), 679u);
+  EXPECT_EQ(rows[0], "individual,row,timestamp,t_s,x_m,y_m,z_m,lon,lat,speed_m_s,flags,used");
+  std::size_t unused = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    if (rows[i].back() == '0') ++unused;
+  }
+  EXPECT_EQ(unused, 9u);
+  // Nothing but the output in the directory: the temporary file was renamed.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliQc, GeographicColumnsAndVmaxOverride) {
+  const CliResult r = runCli({"qc", dataFile("bearded_seal_argos_alaska.csv"), "--individual",
+                              "EB2011_3002", "--vmax", "1e9"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 10266u);
+  EXPECT_EQ(rows[1].rfind("EB2011_3002,", 0), 0u) << rows[1];
+  EXPECT_NE(rows[1].find("2011-06-18T03:37:50Z,0.000,0.000,0.000,0.000,-"), std::string::npos)
+      << rows[1];
+  EXPECT_EQ(r.out.find(",speed,"), std::string::npos);  // 1e9 m/s flags nothing
+  const CliResult strict =
+      runCli({"qc", dataFile("bearded_seal_argos_alaska.csv"), "--individual", "EB2011_3002"});
+  EXPECT_NE(strict.out.find(",speed,"), std::string::npos);  // the 2 m/s default does
+}
+
+TEST(CliQc, BadInputExitsTwoAndWritesNothing) {
+  const std::string dir = makeTempDir();
+  const std::string bad = dir + "/bad.csv";
+  writeFile(bad, "t,x,y\n0,1,2\n1,oops,3\n");
+  const std::string out = dir + "/flags.csv";
+  const CliResult r = runCli({"qc", bad, "--out", out});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("bad.csv:3: column 'x': expected a number, found 'oops'"), std::string::npos)
+      << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1);  // only bad.csv
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliQc, SkipBadRowsWarnsPerRow) {
+  const std::string dir = makeTempDir();
+  const std::string bad = dir + "/bad.csv";
+  writeFile(bad, "t,x,y\n0,1,2\n1,oops,3\n2,3\n3,4,5\n");
+  const CliResult r = runCli({"qc", bad, "--skip-bad-rows"});
+  EXPECT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_NE(r.err.find("bad.csv:3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.csv:4"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.out).size(), 3u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliQc, RefusesToOverwriteTheInput) {
+  const std::string dir = makeTempDir();
+  const std::string input = dir + "/track.csv";
+  const std::string content = "t,x,y\n0,1,2\n1,2,3\n";
+  writeFile(input, content);
+  const CliResult r = runCli({"qc", input, "--out", input});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("input"), std::string::npos) << r.err;
+  EXPECT_EQ(readFile(input), content);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliQc, UnwritableOutputIsAClearError) {
+  const CliResult r =
+      runCli({"qc", dataFile("thesis_appendix_a.csv"), "--out", "/nonexistent-dir/flags.csv"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("/nonexistent-dir/flags.csv"), std::string::npos) << r.err;
+}
+
+TEST(CliQc, FileErrorsExitTwo) {
+  const std::string dir = makeTempDir();
+  for (const auto& [path, text] : std::vector<std::pair<std::string, std::string>>{
+           {dir + "/missing.csv", "no such file"},
+           {dir, "is a directory"},
+       }) {
+    const CliResult r = runCli({"qc", path});
+    EXPECT_EQ(r.exit_status, 2) << path;
+    EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
+  }
+  writeFile(dir + "/empty.csv", "");
+  EXPECT_EQ(runCli({"info", dir + "/empty.csv"}).exit_status, 2);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sharksim::testing
