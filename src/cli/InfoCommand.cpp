@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "Commands.h"
 #include "CommonOptions.h"
@@ -40,6 +41,22 @@ nlohmann::json individualJson(const QcTable& table) {
   return j;
 }
 
+// "34.9 min", "290.1 days": a duration a person reads at a glance.
+std::string humanDuration(double seconds) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(1);
+  if (seconds < 120) {
+    out << seconds << " s";
+  } else if (seconds < 7200) {
+    out << seconds / 60 << " min";
+  } else if (seconds < 172800) {
+    out << seconds / 3600 << " h";
+  } else {
+    out << seconds / 86400 << " days";
+  }
+  return out.str();
+}
+
 void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
   std::cout << file.path << ": " << file.format << ", "
             << (file.coordinates == CoordinateKind::Geographic ? "lon/lat" : "local metres")
@@ -52,7 +69,8 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
               << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes << " fixes, "
               << s.used << " used\n"
               << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
-              << formatTrackTime(s.end_time_s, t.time_kind) << " (" << s.duration_s << " s)\n"
+              << formatTrackTime(s.end_time_s, t.time_kind) << " (" << humanDuration(s.duration_s)
+              << ")\n"
               << "  raw length " << std::fixed << std::setprecision(1) << s.raw_length_m
               << " m, median interval " << std::setprecision(2) << s.median_interval_s
               << " s, median step " << s.median_step_m << " m\n"

@@ -24,7 +24,7 @@ TEST(GeoReference, GeodesicDistanceMatchesGeographicLibReference) {
 
 TEST(GeoReference, AntimeridianIsShortNotAroundTheWorld) {
   EXPECT_NEAR(geodesicDistance_m(lonLat(179.99, 0.0), lonLat(-179.99, 0.0)), 2226.3898159, 1e-6);
-  std::vector<Fix> fixes{lonLat(179.99, 0.0), lonLat(-179.99, 0.0)};
+  FixVector fixes{lonLat(179.99, 0.0), lonLat(-179.99, 0.0)};
   geoReference(fixes, {});
   EXPECT_NEAR(fixes[1].x_m, 2226.39, 0.5);  // east, across the line, not 40,000 km west
   EXPECT_NEAR(fixes[1].y_m, 0.0, 0.01);
@@ -32,7 +32,7 @@ TEST(GeoReference, AntimeridianIsShortNotAroundTheWorld) {
 
 TEST(GeoReference, NearThePole) {
   EXPECT_NEAR(geodesicDistance_m(lonLat(0.0, 89.99), lonLat(180.0, 89.99)), 2233.8795910, 1e-6);
-  std::vector<Fix> fixes{lonLat(0.0, 89.99), lonLat(180.0, 89.99)};
+  FixVector fixes{lonLat(0.0, 89.99), lonLat(180.0, 89.99)};
   geoReference(fixes, {});
   EXPECT_NEAR(std::hypot(fixes[1].x_m, fixes[1].y_m), 2233.88, 0.5);
 }
@@ -40,8 +40,8 @@ TEST(GeoReference, NearThePole) {
 TEST(GeoReference, LocalFrameIsEastNorthAtTheFirstFix) {
   // Points 1000 m north and 1000 m east of the origin by GeographicLib's Direct problem
   // (reference values from python3-geographiclib).
-  std::vector<Fix> fixes{lonLat(-163.03, 66.7), lonLat(-163.03, 66.7089671932213),
-                         lonLat(-163.00735342068702, 66.69999837235169)};
+  FixVector fixes{lonLat(-163.03, 66.7), lonLat(-163.03, 66.7089671932213),
+                  lonLat(-163.00735342068702, 66.69999837235169)};
   const GeoFrame frame = geoReference(fixes, {});
   EXPECT_EQ(frame.projection, GeoProjection::LocalCartesian);
   EXPECT_DOUBLE_EQ(fixes[0].x_m, 0.0);
@@ -53,7 +53,7 @@ TEST(GeoReference, LocalFrameIsEastNorthAtTheFirstFix) {
 }
 
 TEST(GeoReference, UserOriginAndInvalidFixesSkipped) {
-  std::vector<Fix> fixes{lonLat(NAN, 10.0), lonLat(10.0, 50.0)};
+  FixVector fixes{lonLat(NAN, 10.0), lonLat(10.0, 50.0)};
   GeoOptions options;
   options.origin = GeoOrigin{50.0, 10.0};
   const GeoFrame frame = geoReference(fixes, options);
@@ -64,7 +64,7 @@ TEST(GeoReference, UserOriginAndInvalidFixesSkipped) {
 
 TEST(GeoReference, WideTrackUsesAzimuthalEquidistantAboutItsCentre) {
   // 2000 km of longitude along 60 N, centred on the antimeridian.
-  std::vector<Fix> fixes;
+  FixVector fixes;
   for (double lon = 162.0; lon <= 198.0; lon += 2.0)
     fixes.push_back(lonLat(lon > 180 ? lon - 360 : lon, 60.0));
   const GeoFrame frame = geoReference(fixes, {});

@@ -1,18 +1,15 @@
-// readMatFile against files written by matio (v5, v5 + zlib, v7.3) and by SciPy (tests/data/mat).
+// readMatFile layouts, against files written by matio (v5, v5 + zlib, v7.3) and by SciPy
+// (tests/data/mat). Error cases: test_mat_reader_errors.cpp.
 #include <gtest/gtest.h>
 #include <matio.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include "core/track/ColumnNames.h"
+#include "MatFixtures.h"
 #include "core/track/MatReader.h"
 #include "core/track/QcFlags.h"
 
@@ -24,135 +21,21 @@ namespace sharksim {
 namespace {
 
 namespace fs = std::filesystem;
-
-// gtest only (no gmock): the suite links GTest::gtest_main.
-::testing::AssertionResult contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure()
-         << "\"" << text << "\"\n  does not contain \"" << part << "\"";
-}
-
-struct VarFreer {
-  void operator()(matvar_t* var) const { Mat_VarFree(var); }
-};
-using Var = std::unique_ptr<matvar_t, VarFreer>;
-
-struct Format {
-  mat_ft version;
-  matio_compression compression;
-  const char* expected;
-};
-const Format kV5{MAT_FT_MAT5, MAT_COMPRESSION_NONE, "mat-v5"};
-const Format kV5Zlib{MAT_FT_MAT5, MAT_COMPRESSION_ZLIB, "mat-v5"};
-const Format kV73{MAT_FT_MAT73, MAT_COMPRESSION_NONE, "mat-v7.3"};
-
-// Column-major, as MATLAB stores it: `values` lists column 1, then column 2, ...
-template <typename T>
-Var numeric(const char* name, matio_classes cls, matio_types type, std::vector<T> values,
-            std::size_t rows, std::size_t cols) {
-  std::size_t dims[2] = {rows, cols};
-  return Var(Mat_VarCreate(name, cls, type, 2, dims, values.data(), 0));
-}
-Var doubles(const char* name, std::vector<double> values, std::size_t rows, std::size_t cols) {
-  return numeric(name, MAT_C_DOUBLE, MAT_T_DOUBLE, std::move(values), rows, cols);
-}
-Var column(const char* name, std::vector<double> values) {
-  const std::size_t n = values.size();
-  return doubles(name, std::move(values), n, 1);
-}
-Var text(const char* name, const std::string& value) {
-  std::size_t dims[2] = {1, value.size()};
-  return Var(
-      Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims, const_cast<char*>(value.data()), 0));
-}
-// A blank-padded char matrix, one string per row, as MATLAB's char({...}) makes.
-Var charMatrix(const char* name, const std::vector<std::string>& rows, std::size_t width) {
-  std::vector<char> data(rows.size() * width, ' ');
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (std::size_t j = 0; j < rows[i].size(); ++j) data[i + j * rows.size()] = rows[i][j];
-  }
-  std::size_t dims[2] = {rows.size(), width};
-  return Var(Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UINT8, 2, dims, data.data(), 0));
-}
-Var cellOfText(const char* name, const std::vector<std::string>& values) {
-  std::size_t dims[2] = {values.size(), 1};
-  Var cell(Mat_VarCreate(name, MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0));
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    Mat_VarSetCell(cell.get(), static_cast<int>(i), text(nullptr, values[i]).release());
-  }
-  return cell;
-}
-Var structOf(const char* name, std::vector<Var> fields) {
-  std::vector<const char*> names;
-  for (const auto& field : fields) names.push_back(field->name);
-  names.push_back(nullptr);
-  std::size_t dims[2] = {1, 1};
-  Var var(Mat_VarCreateStruct2(name, 2, dims, names.data()));
-  for (auto& field : fields) {
-    Mat_VarSetStructFieldByName(var.get(), field->name, 0, field.get());
-    field.release();
-  }
-  return var;
-}
-
-std::vector<Var> vars() {
-  return {};
-}
-template <typename... Rest>
-std::vector<Var> vars(Var first, Rest... rest) {
-  std::vector<Var> out = vars(std::move(rest)...);
-  out.insert(out.begin(), std::move(first));
-  return out;
-}
-
-std::string tempPath(const std::string& name) {
-  // One directory per process, removed at exit, so parallel runs do not share fixtures.
-  static const struct Dir {
-    fs::path path = fs::path(::testing::TempDir()) / ("sharksim_mat_" + std::to_string(::getpid()));
-    Dir() { fs::create_directories(path); }
-    ~Dir() {
-      std::error_code ignored;
-      fs::remove_all(path, ignored);
-    }
-  } dir;
-  return (dir.path / name).string();
-}
-
-std::string writeMat(const std::string& name, const Format& format, std::vector<Var> variables) {
-  const std::string path = tempPath(name);
-  fs::remove(path);
-  mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, format.version);
-  EXPECT_NE(mat, nullptr) << path;
-  for (auto& var : variables) EXPECT_EQ(Mat_VarWrite(mat, var.get(), format.compression), 0);
-  Mat_Close(mat);
-  return path;
-}
-
-TrackFile readWith(const std::string& path, UpAxis up = UpAxis::Auto) {
-  ReadOptions options;
-  options.up_axis = up;
-  return readMatFile(path, options);
-}
-
-// The ReadError message of reading `path`; fails the test if nothing is thrown.
-std::string errorOf(const std::string& path) {
-  try {
-    readWith(path);
-  } catch (const ReadError& error) {
-    EXPECT_EQ(error.path(), path);
-    EXPECT_EQ(error.line(), 0);
-    EXPECT_TRUE(contains(error.what(), path));
-    return error.what();
-  }
-  ADD_FAILURE() << "no ReadError for " << path;
-  return "";
-}
-
-Var sampleMatrix(const char* name, std::size_t cols) {
-  std::vector<double> values = {0, 1.5, 3, 10, 11, 12, -5, -6, -7, 1, 2, 3};
-  values.resize(3 * cols);
-  return doubles(name, values, 3, cols);
-}
+using testing::cellOfText;
+using testing::charMatrix;
+using testing::column;
+using testing::doubles;
+using testing::Format;
+using testing::kV5;
+using testing::kV5Zlib;
+using testing::kV73;
+using testing::numeric;
+using testing::readWith;
+using testing::sampleMatrix;
+using testing::structOf;
+using testing::text;
+using testing::vars;
+using testing::writeMat;
 
 TEST(MatReader, ReadsNx4DoubleMatrixV5) {
   const auto path = writeMat("nx4.mat", kV5, vars(sampleMatrix("track", 4)));
@@ -211,8 +94,7 @@ TEST(MatReader, ReadsTransposedMatrix) {
     for (double v : {fix * 2.0, fix + 0.25, -fix * 1.0, -0.5 * fix}) values.push_back(v);
   }
   const auto path = writeMat("transposed.mat", kV5Zlib, vars(doubles("track", values, 4, 5)));
-  const std::vector<Fix> fixes =
-      readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
+  const auto fixes = readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
   ASSERT_EQ(fixes.size(), 5u);
   EXPECT_EQ(fixes[3].row, 4u);
   EXPECT_EQ(fixes[3].time_s, 6.0);
@@ -225,8 +107,7 @@ TEST(MatReader, PrefersNamedMatrixOverEarlierOnes) {
   const auto path =
       writeMat("named.mat", kV5,
                vars(doubles("R", {1, 0, 0, 0, 1, 0, 0, 0, 1}, 3, 3), sampleMatrix("Positions", 3)));
-  const std::vector<Fix> fixes =
-      readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
+  const auto fixes = readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
   ASSERT_EQ(fixes.size(), 3u);
   EXPECT_EQ(fixes[0].x_m, 10.0);
 }
@@ -385,8 +266,7 @@ TEST(MatReader, NanValuesPassThrough) {
   const double nan = std::nan("");
   const auto path =
       writeMat("nan.mat", kV5Zlib, vars(doubles("track", {0, 1, 2, nan, 4, 5, 6, nan, 8}, 3, 3)));
-  const std::vector<Fix> fixes =
-      readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
+  const auto fixes = readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
   ASSERT_EQ(fixes.size(), 3u);
   EXPECT_TRUE(std::isnan(fixes[0].x_m));
   EXPECT_TRUE(std::isnan(fixes[1].y_m));
@@ -400,8 +280,7 @@ TEST(MatReader, VisibleAndOutlierFieldsSetSourceFlags) {
                vars(structOf("s", vars(column("t", {0, 1, 2}), column("x", {0, 1, 2}),
                                        column("y", {0, 1, 2}), column("visible", {1, 0, nan}),
                                        column("manually_marked_outlier", {0, 0, 1})))));
-  const std::vector<Fix> fixes =
-      readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
+  const auto fixes = readWith(path).individuals.at(0).fixes;  // a copy: the file is a temporary
   ASSERT_EQ(fixes.size(), 3u);
   EXPECT_EQ(fixes[0].flags, 0u);
   EXPECT_EQ(fixes[1].flags, static_cast<std::uint32_t>(kNotVisible));
@@ -447,138 +326,6 @@ TEST(MatReader, ReadsScipyMatrix) {
   EXPECT_EQ(fixes[3].x_m, 3.75);
   EXPECT_EQ(fixes[3].y_m, 1.5);
   EXPECT_EQ(fixes[3].z_m, -2.5);
-}
-
-TEST(MatReaderErrors, MissingFile) {
-  const std::string path = tempPath("does_not_exist.mat");
-  const std::string message = errorOf(path);
-  EXPECT_TRUE(contains(message, "cannot open"));
-  EXPECT_TRUE(contains(message, "No such file or directory; expected a readable .mat file"));
-}
-
-TEST(MatReaderErrors, NotAMatFile) {
-  const std::string path = tempPath("not_mat.mat");
-  std::ofstream(path) << "t,x,y\n0,1,2\n1,2,3\n";
-  EXPECT_TRUE(contains(errorOf(path), "not a MATLAB .mat file; expected a MAT v5, v7 or v7.3"));
-  std::ofstream(path, std::ios::trunc).flush();
-  EXPECT_TRUE(contains(errorOf(path), "not a MATLAB .mat file: the file is empty"));
-  std::ofstream(path, std::ios::binary) << std::string(200, '\x07');
-  EXPECT_TRUE(contains(errorOf(path), "not a MATLAB"));
-}
-
-TEST(MatReaderErrors, NothingRecognised) {
-  std::size_t dims[2] = {1, 2};
-  const char* fields[] = {"t", nullptr};
-  Var array(Mat_VarCreateStruct2("fixes", 2, dims, fields));
-  for (std::size_t i = 0; i < 2; ++i) {
-    Mat_VarSetStructFieldByName(array.get(), "t", i, doubles(nullptr, {1.0 * i}, 1, 1).release());
-  }
-  const auto path =
-      writeMat("nothing.mat", kV5,
-               vars(text("note", "abc"), doubles("n", {5}, 1, 1),
-                    structOf("meta", vars(column("gain", {1, 2}))), std::move(array)));
-  const std::string message = errorOf(path);
-  EXPECT_TRUE(contains(message, "no numeric matrix or recognised variables"));
-  EXPECT_TRUE(contains(message, "note (char 1x3)"));
-  EXPECT_TRUE(contains(message, "n (double 1x1)"));
-  EXPECT_TRUE(contains(message, "meta (struct 1x1 with fields gain)"));
-  EXPECT_TRUE(contains(message, "fixes (struct 1x2 with fields t: a struct array; expected a 1x1"));
-  EXPECT_TRUE(contains(message, acceptedNames(ColumnRole::Time)));
-  EXPECT_TRUE(contains(message, acceptedNames(ColumnRole::Lat)));
-  EXPECT_TRUE(contains(message, "N x 3 (t, x, y) or N x 4 (t, x, y, z)"));
-}
-
-TEST(MatReaderErrors, NoVariablesAtAll) {
-  EXPECT_TRUE(contains(errorOf(writeMat("empty_file.mat", kV73, vars())), "found no variables"));
-}
-
-TEST(MatReaderErrors, IncompleteStructSaysWhatIsMissing) {
-  const auto path = writeMat("partial.mat", kV5,
-                             vars(structOf("track", vars(column("t", {0, 1}), column("x", {0, 1}))),
-                                  doubles("ab", {1, 2}, 1, 2)));
-  const std::string message = errorOf(path);
-  EXPECT_TRUE(contains(message, "column 'track': struct has fields t, x"));
-  EXPECT_TRUE(contains(message, "but no y (" + acceptedNames(ColumnRole::Y) + ") to go with x"));
-  const auto top = writeMat("partial_top.mat", kV73,
-                            vars(column("lon", {0, 1}), column("latitude_deg", {0, 1})));
-  const std::string top_message = errorOf(top);
-  EXPECT_TRUE(contains(top_message, "found variables lon but no time (t, time,"));
-  EXPECT_TRUE(contains(top_message, "no lat (lat, latitude, location_lat) to go with lon"));
-}
-
-TEST(MatReaderErrors, VectorsOfDifferentLengths) {
-  const auto path =
-      writeMat("lengths.mat", kV5Zlib,
-               vars(column("t", {0, 1, 2}), column("x", {0, 1}), column("y", {0, 1, 2})));
-  EXPECT_TRUE(contains(errorOf(path), "vectors of different lengths (t has 3, x has 2, y has 3)"));
-}
-
-TEST(MatReaderErrors, EmptyMatrixAndEmptyVectors) {
-  const auto matrix = writeMat("empty.mat", kV5, vars(doubles("track", {}, 0, 4)));
-  EXPECT_TRUE(contains(errorOf(matrix), "column 'track': is empty (0x4); expected an N x 3"));
-  const auto vectors =
-      writeMat("empty_vectors.mat", kV73,
-               vars(structOf("s", vars(column("t", {}), column("x", {}), column("y", {})))));
-  EXPECT_TRUE(contains(errorOf(vectors), "the vectors are empty (s.t has 0, s.x has 0"));
-}
-
-TEST(MatReaderErrors, WrongNumberOfColumns) {
-  const auto named = writeMat(
-      "five.mat", kV5,
-      vars(doubles("track", std::vector<double>(10, 1.0), 2, 5), sampleMatrix("other", 3)));
-  EXPECT_TRUE(contains(errorOf(named),
-                       "column 'track': is 2x5: found 5 columns; expected an "
-                       "N x 3 (t, x, y) or N x 4 (t, x, y, z) matrix"));
-  const auto unnamed = writeMat("two.mat", kV73, vars(doubles("xy", {0, 1, 2, 3, 4, 5}, 3, 2)));
-  EXPECT_TRUE(contains(errorOf(unnamed), "column 'xy': is 3x2: found 2 columns; expected"));
-}
-
-TEST(MatReaderErrors, NonNumericWhereNumbersAreExpected) {
-  const auto field = writeMat("char_time.mat", kV5,
-                              vars(structOf("s", vars(cellOfText("t", {"a", "b"}),
-                                                      column("x", {0, 1}), column("y", {0, 1})))));
-  EXPECT_TRUE(contains(errorOf(field), "column 's.t': expected numbers, found cell 2x1"));
-  const auto matrix = writeMat("char_track.mat", kV5Zlib, vars(text("data", "1 2 3")));
-  EXPECT_TRUE(contains(errorOf(matrix), "column 'data': expected numbers, found char 1x5"));
-  const auto shape =
-      writeMat("matrix_time.mat", kV5,
-               vars(doubles("t", {0, 1, 2, 3}, 2, 2), column("x", {0, 1}), column("y", {0, 1})));
-  EXPECT_TRUE(contains(errorOf(shape), "column 't': is double 2x2; expected a vector"));
-}
-
-TEST(MatReaderErrors, ComplexData) {
-  std::vector<double> re = {0, 1, 2, 3, 4, 5}, im(6, 1.0);
-  mat_complex_split_t split{re.data(), im.data()};
-  std::size_t dims[2] = {2, 3};
-  Var var(Mat_VarCreate("track", MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, &split, MAT_F_COMPLEX));
-  const auto path = writeMat("complex.mat", kV5Zlib, vars(std::move(var)));
-  EXPECT_TRUE(
-      contains(errorOf(path), "column 'track': is complex double 2x3; expected real numbers"));
-}
-
-TEST(MatReaderErrors, SparseData) {
-  // 5 x 3, one non-zero per column.
-  std::vector<double> values = {1, 2, 3};
-  std::vector<mat_uint32_t> ir = {0, 2, 4}, jc = {0, 1, 2, 3};
-  mat_sparse_t sparse{};
-  sparse.nzmax = 3;
-  sparse.ir = ir.data();
-  sparse.nir = 3;
-  sparse.jc = jc.data();
-  sparse.njc = 4;
-  sparse.ndata = 3;
-  sparse.data = values.data();
-  std::size_t dims[2] = {5, 3};
-  Var var(Mat_VarCreate("fixes", MAT_C_SPARSE, MAT_T_DOUBLE, 2, dims, &sparse, 0));
-  const auto path = writeMat("sparse.mat", kV5, vars(std::move(var)));
-  EXPECT_TRUE(contains(errorOf(path), "column 'fixes': is sparse; expected a full numeric array"));
-}
-
-TEST(MatReaderErrors, TwoNamesForOneQuantity) {
-  const auto path = writeMat(
-      "twice.mat", kV5,
-      vars(column("t", {0, 1}), column("time", {0, 1}), column("x", {0, 1}), column("y", {0, 1})));
-  EXPECT_TRUE(contains(errorOf(path), "both 't' and 'time' name the same quantity"));
 }
 
 }  // namespace

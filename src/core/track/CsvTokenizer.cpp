@@ -1,7 +1,5 @@
 #include "core/track/CsvTokenizer.h"
 
-#include <cstring>
-
 namespace sharksim::detail {
 
 CsvTokenizer::CsvTokenizer(char* data, std::size_t size, char separator, std::size_t start_offset,
@@ -62,14 +60,9 @@ CsvTokenizer::Status CsvTokenizer::next(CsvRecord& record) {
       pos_ = read;
     } else {
       const std::size_t field_start = pos_;
-      const void* hit_sep = std::memchr(data_ + pos_, separator_, size_ - pos_);
-      const void* hit_nl = std::memchr(data_ + pos_, '\n', size_ - pos_);
-      std::size_t end = size_;
-      if (hit_sep) end = static_cast<std::size_t>(static_cast<const char*>(hit_sep) - data_);
-      if (hit_nl) {
-        const std::size_t nl = static_cast<std::size_t>(static_cast<const char*>(hit_nl) - data_);
-        if (nl < end) end = nl;
-      }
+      // Fields are a few bytes long: a plain loop beats two memchr calls per field.
+      std::size_t end = pos_;
+      while (end < size_ && data_[end] != separator_ && data_[end] != '\n') ++end;
       std::size_t field_end = end;
       if (field_end > field_start && data_[field_end - 1] == '\r') --field_end;
       record.fields.emplace_back(data_ + field_start, field_end - field_start);

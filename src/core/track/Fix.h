@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/util/BigVector.h"
+
 namespace sharksim {
 
 // 56 bytes: a million fixes must fit in memory several times over (file, QC table, GUI).
@@ -20,5 +22,8 @@ struct Fix {
   std::uint32_t row = 0;    // 1-based physical line in the source file (header = line 1 for CSV)
   std::uint32_t flags = 0;  // QcFlag bits; readers may set the source flags (kNotVisible, ...)
 };
+
+// The fixes of a track: huge-page backed, since tracks run to millions of fixes.
+using FixVector = BigVector<Fix>;
 
 }  // namespace sharksim

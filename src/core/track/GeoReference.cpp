@@ -12,7 +12,7 @@ namespace {
 
 // Centre of the track: mean of the fixes' earth-centred unit vectors, so a track across the
 // antimeridian is centred on it rather than on the far side of the globe.
-GeoOrigin trackCentre(const std::vector<Fix>& fixes) {
+GeoOrigin trackCentre(const FixVector& fixes) {
   const auto& earth = GeographicLib::Geocentric::WGS84();
   double sx = 0, sy = 0, sz = 0;
   for (std::size_t i = 0; i < fixes.size(); ++i) {
@@ -42,7 +42,7 @@ double geodesicDistance_m(const Fix& a, const Fix& b) {
   return s12;
 }
 
-GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options) {
+GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   GeoFrame frame;
   const Fix* first = nullptr;
   for (std::size_t i = 0; i < fixes.size(); ++i) {

@@ -31,7 +31,7 @@ struct GeoFrame {
 
 // Fills x_m, y_m of every valid geographic fix (z_m is left as read: -depth or 0).
 // `fixes` must be in time order for the default origin to be the first fix.
-GeoFrame geoReference(std::vector<Fix>& fixes, const GeoOptions& options);
+GeoFrame geoReference(FixVector& fixes, const GeoOptions& options);
 
 // Geodesic distance on WGS84 between two valid geographic fixes, metres (horizontal only).
 double geodesicDistance_m(const Fix& a, const Fix& b);

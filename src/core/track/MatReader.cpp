@@ -3,7 +3,6 @@
 #include <matio.h>
 
 #include <array>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
@@ -11,131 +10,21 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
-#include <memory>
-#include <string_view>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/track/ColumnNames.h"
+#include "core/track/MatVariables.h"
 #include "core/track/QcFlags.h"
 
 namespace sharksim {
 namespace {
 
-struct MatCloser {
-  void operator()(mat_t* mat) const { Mat_Close(mat); }
-};
-struct VarFreer {
-  void operator()(matvar_t* var) const { Mat_VarFree(var); }
-};
-using MatPtr = std::unique_ptr<mat_t, MatCloser>;
-using VarPtr = std::unique_ptr<matvar_t, VarFreer>;
+using namespace detail;  // MatVariables.h: this reader's own helpers
 
 constexpr double kDatenumOfUnixEpoch = 719529.0;  // datenum(1970, 1, 1)
 constexpr double kSecondsPerDay = 86400.0;
-
-// A named vector fills the slot of its ColumnRole, or the extra one for MATLAB datenums (days),
-// which ColumnNames does not know: CSV files have no datenums.
-constexpr int slotOf(ColumnRole role) {
-  return static_cast<int>(role);
-}
-constexpr int kTime = slotOf(ColumnRole::Time), kX = slotOf(ColumnRole::X),
-              kY = slotOf(ColumnRole::Y), kZ = slotOf(ColumnRole::Z),
-              kDepth = slotOf(ColumnRole::Depth), kLon = slotOf(ColumnRole::Lon),
-              kLat = slotOf(ColumnRole::Lat), kVisible = slotOf(ColumnRole::Visible);
-constexpr int kDatenum = slotOf(ColumnRole::ManualOutlier) + 1;
-constexpr int kSlotCount = kDatenum + 1;
-
-std::string lowerCase(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
-int slotFromName(std::string_view name) {
-  if (lowerCase(name) == "datenum") return kDatenum;
-  const ColumnRole role = columnRoleFromName(name);
-  // A role added to ColumnNames after ManualOutlier has no slot here until this reader uses it.
-  if (role == ColumnRole::None || slotOf(role) >= kDatenum) return -1;
-  return slotOf(role);
-}
-
-bool isPreferredName(std::string_view name) {
-  const std::string key = lowerCase(name);
-  return key == "track" || key == "tracks" || key == "data" || key == "positions" ||
-         key == "position";
-}
-
-bool isNumeric(const matvar_t& var) {
-  return var.class_type >= MAT_C_DOUBLE && var.class_type <= MAT_C_UINT64;
-}
-// What could be meant as a matrix of numbers, so that it earns a specific error, not a skip.
-bool isMatrixLike(const matvar_t& var) {
-  return isNumeric(var) || var.class_type == MAT_C_SPARSE || var.class_type == MAT_C_EMPTY;
-}
-
-std::size_t elementCount(const matvar_t& var) {
-  if (var.rank <= 0 || var.dims == nullptr) return 0;
-  std::size_t count = 1;
-  for (int i = 0; i < var.rank; ++i) count *= var.dims[i];
-  return count;
-}
-
-bool isVector(const matvar_t& var) {
-  return var.rank == 2 && var.dims != nullptr && (var.dims[0] <= 1 || var.dims[1] <= 1);
-}
-
-std::string dimsText(const matvar_t& var) {
-  std::string out;
-  for (int i = 0; i < var.rank && var.dims != nullptr; ++i) {
-    if (i > 0) out += 'x';
-    out += std::to_string(var.dims[i]);
-  }
-  return out.empty() ? "0x0" : out;
-}
-
-std::string className(const matvar_t& var) {
-  static constexpr std::array<const char*, 18> kNames{
-      "empty",  "cell",   "struct",          "object",       "char",   "sparse", "double",
-      "single", "int8",   "uint8",           "int16",        "uint16", "int32",  "uint32",
-      "int64",  "uint64", "function handle", "opaque object"};
-  std::string name = var.class_type >= 0 && var.class_type < static_cast<int>(kNames.size())
-                         ? kNames[var.class_type]
-                         : "unknown class";
-  if (var.isLogical) name = "logical";
-  if (var.isComplex) name = "complex " + name;
-  return name + " " + dimsText(var);
-}
-
-std::vector<std::string> fieldNames(matvar_t& var) {
-  std::vector<std::string> out;
-  const unsigned count = Mat_VarGetNumberOfFields(&var);
-  char* const* names = Mat_VarGetStructFieldnames(&var);
-  for (unsigned i = 0; names != nullptr && i < count; ++i) {
-    out.emplace_back(names[i] ? names[i] : "");
-  }
-  return out;
-}
-
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : ", ") + item;
-  return out;
-}
-
-std::string describe(matvar_t& var) {
-  std::string out = std::string(var.name) + " (" + className(var);
-  if (var.class_type == MAT_C_STRUCT) out += " with fields " + joined(fieldNames(var));
-  if (var.class_type == MAT_C_STRUCT && elementCount(var) != 1) {
-    out += ": a struct array; expected a 1x1 struct of vectors (in MATLAB: t = [s.t]', ...)";
-  }
-  // MATLAB tables, datetimes and strings are MCOS objects, which matio cannot decode.
-  if (var.class_type == MAT_C_OBJECT || var.class_type == MAT_C_OPAQUE) {
-    out += ": tables, datetime and string arrays cannot be read, convert them to numbers/cellstr";
-  }
-  return out + ")";
-}
 
 // The accepted names, for messages that have to say what was expected.
 std::string expectedLayouts() {
@@ -145,58 +34,6 @@ std::string expectedLayouts() {
          acceptedNames(ColumnRole::Time) + "; or datenum) and either x/y (" +
          acceptedNames(ColumnRole::X) + " / " + acceptedNames(ColumnRole::Y) + ") or lon/lat (" +
          acceptedNames(ColumnRole::Lon) + " / " + acceptedNames(ColumnRole::Lat) + ")";
-}
-
-std::string numberText(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.15g", value);
-  return buffer;
-}
-
-void appendUtf8(std::string& out, std::uint32_t code) {
-  if (code < 0x80) {
-    out += static_cast<char>(code);
-  } else if (code < 0x800) {
-    out += static_cast<char>(0xC0 | (code >> 6));
-    out += static_cast<char>(0x80 | (code & 0x3F));
-  } else {
-    out += static_cast<char>(0xE0 | ((code >> 12) & 0x0F));
-    out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (code & 0x3F));
-  }
-}
-
-// Row `row` of a column-major char array, without MATLAB's blank padding of char matrices.
-std::string charRow(const matvar_t& var, std::size_t row) {
-  const std::size_t rows = var.dims[0];
-  std::string out;
-  if (var.data == nullptr) return out;
-  if (var.data_type == MAT_T_UTF8 && rows == 1) {
-    // matio keeps UTF-8 as bytes while dims count characters, so take the bytes as they are.
-    out.assign(static_cast<const char*>(var.data), var.nbytes);
-  } else {
-    const std::size_t unit = var.data_size == 2 || var.data_size == 4 ? var.data_size : 1;
-    const std::size_t cols = elementCount(var) / (rows == 0 ? 1 : rows);
-    for (std::size_t j = 0; j < cols; ++j) {
-      const std::size_t k = row + j * rows;
-      if ((k + 1) * unit > var.nbytes) break;
-      if (unit == 2) {
-        appendUtf8(out, static_cast<const std::uint16_t*>(var.data)[k]);
-      } else if (unit == 4) {
-        appendUtf8(out, static_cast<const std::uint32_t*>(var.data)[k]);
-      } else {
-        appendUtf8(out, static_cast<const unsigned char*>(var.data)[k]);
-      }
-    }
-  }
-  while (!out.empty() && (out.back() == ' ' || out.back() == '\0')) out.pop_back();
-  return out;
-}
-
-template <typename T>
-std::vector<double> widened(const void* data, std::size_t count) {
-  const T* values = static_cast<const T*>(data);
-  return std::vector<double>(values, values + count);
 }
 
 // One value per fix, taken from the named vectors or from the matrix.
@@ -412,67 +249,6 @@ class Reader {
                  (found.empty() ? std::string("no variables") : "variables " + joined(found)));
   }
 
-  std::vector<double> numbers(const matvar_t& var, const std::string& label) const {
-    if (var.class_type == MAT_C_EMPTY) return {};
-    if (var.class_type == MAT_C_SPARSE) {
-      fail(label, "is sparse; expected a full numeric array (save full(...) instead)");
-    }
-    if (!isNumeric(var)) fail(label, "expected numbers, found " + className(var));
-    if (var.isComplex) fail(label, "is " + className(var) + "; expected real numbers");
-    const std::size_t count = elementCount(var);
-    if (count == 0) return {};
-    if (var.data == nullptr || var.data_size != static_cast<int>(Mat_SizeOfClass(var.class_type))) {
-      fail(label, "data could not be read (damaged file or unsupported data)");
-    }
-    // clang-format off
-    switch (var.class_type) {
-      case MAT_C_DOUBLE: return widened<double>(var.data, count);
-      case MAT_C_SINGLE: return widened<float>(var.data, count);
-      case MAT_C_INT8: return widened<std::int8_t>(var.data, count);
-      case MAT_C_UINT8: return widened<std::uint8_t>(var.data, count);
-      case MAT_C_INT16: return widened<std::int16_t>(var.data, count);
-      case MAT_C_UINT16: return widened<std::uint16_t>(var.data, count);
-      case MAT_C_INT32: return widened<std::int32_t>(var.data, count);
-      case MAT_C_UINT32: return widened<std::uint32_t>(var.data, count);
-      case MAT_C_INT64: return widened<std::int64_t>(var.data, count);
-      default: return widened<std::uint64_t>(var.data, count);
-    }
-    // clang-format on
-  }
-
-  std::vector<double> vectorNumbers(const matvar_t& var, const std::string& label) const {
-    if (!isVector(var)) {
-      fail(label, "is " + className(var) + "; expected a vector (N x 1 or 1 x N)");
-    }
-    return numbers(var, label);
-  }
-
-  // Numbers, text or a cell of either; a single char row is one id for every fix.
-  std::vector<std::string> ids(const matvar_t& var, const std::string& label) const {
-    std::vector<std::string> out;
-    if (var.class_type == MAT_C_CHAR) {
-      for (std::size_t i = 0; var.rank == 2 && i < var.dims[0]; ++i) out.push_back(charRow(var, i));
-    } else if (var.class_type == MAT_C_CELL) {
-      if (!isVector(var)) fail(label, "is " + className(var) + "; expected a cell vector");
-      for (std::size_t i = 0; i < elementCount(var); ++i) {
-        const matvar_t* cell = Mat_VarGetCell(const_cast<matvar_t*>(&var), static_cast<int>(i));
-        if (cell != nullptr && cell->class_type == MAT_C_CHAR && cell->rank == 2) {
-          out.push_back(cell->dims[0] > 0 ? charRow(*cell, 0) : "");
-        } else if (cell != nullptr && isNumeric(*cell) && elementCount(*cell) == 1) {
-          out.push_back(numberText(numbers(*cell, label).front()));
-        } else if (cell == nullptr || elementCount(*cell) == 0) {
-          out.emplace_back();
-        } else {
-          fail(label, "cell " + std::to_string(i + 1) + " holds " + className(*cell) +
-                          "; expected text or a number");
-        }
-      }
-    } else {
-      for (double value : vectorNumbers(var, label)) out.push_back(numberText(value));
-    }
-    return out;
-  }
-
   Columns fromStruct(matvar_t& var, const std::vector<std::string>& names, const Scan& scan) {
     std::vector<const matvar_t*> fields(names.size(), nullptr);
     for (int s : scan.slot) {
@@ -489,7 +265,7 @@ class Reader {
     std::vector<std::pair<std::string, std::size_t>> lengths;
     auto label = [&](int s) { return prefix + names[scan.slot[s]]; };
     auto column = [&](int s) {
-      std::vector<double> values = vectorNumbers(*vars[scan.slot[s]], label(s));
+      std::vector<double> values = vectorNumbers(*vars[scan.slot[s]], path_, label(s));
       lengths.emplace_back(label(s), values.size());
       return values;
     };
@@ -513,7 +289,8 @@ class Reader {
       const matvar_t& var = *vars[scan.slot[s]];
       // A numeric matrix named "track" is a matrix layout the named vectors took precedence over.
       if (isMatrixLike(var) && !isVector(var)) continue;
-      c.ids = ids(var, label(s));
+      // Numbers, text or a cell of either; a single char row is one id for every fix.
+      c.ids = textValues(var, path_, label(s));
       const bool single = var.class_type == MAT_C_CHAR && var.rank == 2 && var.dims[0] == 1;
       if (single) c.ids.assign(c.time_s.size(), c.ids.front());
       lengths.emplace_back(label(s), c.ids.size());
@@ -546,7 +323,7 @@ class Reader {
 
   Columns fromMatrix(const matvar_t& var) const {
     const std::string label = var.name;
-    const std::vector<double> values = numbers(var, label);
+    const std::vector<double> values = numbers(var, path_, label);
     const std::string expected = "expected an N x 3 (t, x, y) or N x 4 (t, x, y, z) matrix";
     if (var.rank != 2) fail(label, "is " + className(var) + "; " + expected);
     if (values.empty()) fail(label, "is empty (" + dimsText(var) + "); " + expected);

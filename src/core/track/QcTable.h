@@ -36,10 +36,10 @@ class QcTable {
   QcOptions options;
   QcSummary summary;
   // One entry per fix, time order (stable: equal times keep file order). Fix::row names the line.
-  std::vector<Fix> fixes;         // x/y/z filled by geo-referencing, flags by QC
-  std::vector<double> speed_m_s;  // from the previous used fix; NaN when there is none or dt = 0
-  std::vector<UseOverride> overrides;
-  std::vector<char> used;  // derived from flags and override
+  FixVector fixes;              // x/y/z filled by geo-referencing, flags by QC
+  BigVector<double> speed_m_s;  // from the previous used fix; NaN when there is none or dt = 0
+  BigVector<UseOverride> overrides;
+  BigVector<char> used;  // derived from flags and override
 
   std::size_t size() const { return fixes.size(); }
   // Seconds since the individual's first fix.

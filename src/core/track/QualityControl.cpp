@@ -24,7 +24,7 @@ double elapsedMs(Clock::time_point since) {
 }
 
 // Median of `values`; reorders them.
-double median(std::vector<double>& values) {
+double median(BigVector<double>& values) {
   if (values.empty()) return 0.0;
   const std::size_t mid = values.size() / 2;
   std::nth_element(values.begin(), values.begin() + mid, values.end());
@@ -48,7 +48,7 @@ bool samePosition(const Fix& a, const Fix& b, CoordinateKind kind) {
 
 // Same-time fixes: the first in file order is kept (as Movebank keeps the first of its
 // duplicates); the others are exact_duplicate or duplicate_time and never used.
-void flagDuplicates(std::vector<Fix>& fixes, const std::vector<char>& valid, CoordinateKind kind) {
+void flagDuplicates(FixVector& fixes, const BigVector<char>& valid, CoordinateKind kind) {
   std::size_t kept = std::numeric_limits<std::size_t>::max();
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     if (!valid[i]) continue;
@@ -81,7 +81,7 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
   table.options = options;
 
   auto qc_start = Clock::now();
-  std::vector<Fix>& fixes = table.fixes;
+  FixVector& fixes = table.fixes;
   fixes = std::move(track.fixes);
   const std::size_t n = fixes.size();
   for (std::size_t i = 1; i < n; ++i) {
@@ -95,7 +95,7 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
   if (!std::is_sorted(fixes.begin(), fixes.end(), by_time)) {
     std::sort(fixes.begin(), fixes.end(), by_time);
   }
-  std::vector<char> valid(n);
+  BigVector<char> valid(n);
   for (std::size_t i = 0; i < n; ++i) {
     valid[i] = isValid(fixes[i], kind);
     if (!valid[i]) fixes[i].flags |= kInvalid;
@@ -110,12 +110,12 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
   flagDuplicates(fixes, valid, kind);
   const detail::FixMetric metric(kind);
 
-  std::vector<std::size_t> candidates;
+  BigVector<std::size_t> candidates;
   candidates.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (valid[i] && (fixes[i].flags & kExcludingFlags) == 0) candidates.push_back(i);
   }
-  std::vector<double> scratch;  // intervals, then step lengths
+  BigVector<double> scratch;  // intervals, then step lengths
   scratch.reserve(candidates.size());
   for (std::size_t k = 1; k < candidates.size(); ++k) {
     scratch.push_back(fixes[candidates[k]].time_s - fixes[candidates[k - 1]].time_s);
@@ -124,7 +124,7 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
 
   const std::vector<bool> too_fast =
       detail::mcConnellSpeedFilter(fixes, candidates, options.vmax_m_s, metric);
-  std::vector<std::size_t>& kept = candidates;  // filtered in place: the candidates are done
+  BigVector<std::size_t>& kept = candidates;  // filtered in place: the candidates are done
   std::size_t kept_count = 0;
   for (std::size_t k = 0; k < candidates.size(); ++k) {
     if (too_fast[k]) {

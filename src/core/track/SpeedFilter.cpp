@@ -14,8 +14,7 @@ constexpr Index kNone = -1;
 
 class Filter {
  public:
-  Filter(const std::vector<Fix>& fixes, const std::vector<std::size_t>& candidates,
-         const FixMetric& metric)
+  Filter(const FixVector& fixes, const BigVector<std::size_t>& candidates, const FixMetric& metric)
       : fixes_(fixes), c_(candidates), metric_(metric) {
     if (c_.size() >= static_cast<std::size_t>(INT32_MAX)) {
       throw std::length_error("speed filter: more than 2^31 fixes in one track");
@@ -114,17 +113,17 @@ class Filter {
     return {p == kNone ? kNone : prev_[p], p, n, n == kNone ? kNone : next_[n]};
   }
 
-  const std::vector<Fix>& fixes_;
-  const std::vector<std::size_t>& c_;
+  const FixVector& fixes_;
+  const BigVector<std::size_t>& c_;
   const FixMetric& metric_;
-  std::vector<Index> prev_, next_;
-  std::vector<double> d1_, d2_;
+  BigVector<Index> prev_, next_;
+  BigVector<double> d1_, d2_;
 };
 
 }  // namespace
 
-std::vector<bool> mcConnellSpeedFilter(const std::vector<Fix>& fixes,
-                                       const std::vector<std::size_t>& candidates, double vmax_m_s,
+std::vector<bool> mcConnellSpeedFilter(const FixVector& fixes,
+                                       const BigVector<std::size_t>& candidates, double vmax_m_s,
                                        const FixMetric& metric) {
   Filter filter(fixes, candidates, metric);
   return filter.run(vmax_m_s);

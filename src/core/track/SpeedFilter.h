@@ -14,8 +14,8 @@ namespace sharksim::detail {
 // previous, second previous, next and second next remaining fix is highest, while it is above
 // vmax; only the neighbours of a removed fix need their RMS recomputed, so the filter is
 // O(n log n) however many fixes it removes.
-std::vector<bool> mcConnellSpeedFilter(const std::vector<Fix>& fixes,
-                                       const std::vector<std::size_t>& candidates, double vmax_m_s,
+std::vector<bool> mcConnellSpeedFilter(const FixVector& fixes,
+                                       const BigVector<std::size_t>& candidates, double vmax_m_s,
                                        const FixMetric& metric);
 
 }  // namespace sharksim::detail

@@ -4,7 +4,7 @@
 
 namespace sharksim::detail {
 
-std::vector<bool> spikeFilter(const std::vector<Fix>& fixes, const std::vector<std::size_t>& kept,
+std::vector<bool> spikeFilter(const FixVector& fixes, const BigVector<std::size_t>& kept,
                               const SpikeLimits& limits, const FixMetric& metric) {
   std::vector<bool> spike(kept.size(), false);
   for (std::size_t k = 1; k + 1 < kept.size(); ++k) {

@@ -14,7 +14,7 @@ enum class TimeKind { Seconds, UtcDateTime };
 
 struct Track {
   std::string individual;  // "" when the file has no id column
-  std::vector<Fix> fixes;  // file order
+  FixVector fixes;         // file order
 };
 
 // A row that --skip-bad-rows skipped, with the message it would have raised.

@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(sharksim_bench bench_track_pipeline.cpp)
+target_link_libraries(sharksim_bench PRIVATE sharksim_core benchmark::benchmark)

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Second command of the README (and all that CI runs): install what is missing, build, and run the
+# whole test suite under a virtual X display (VTK needs one to render).
+# Usage: scripts/test.sh [--asan]   (--asan: AddressSanitizer + UBSan build in build-asan)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/setup.sh"
+build_dir="$root/build"
+if [ "${1:-}" = "--asan" ]; then
+  build_dir="$root/build-asan"
+  "$root/scripts/build.sh" --asan "$build_dir"
+  # Qt, Mesa and VTK keep allocations alive until exit by design; report leaks of our own code
+  # only through tests that exercise core, so leak detection stays on but does not fail on them.
+  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
+else
+  "$root/scripts/build.sh" "$build_dir"
+fi
+cd "$build_dir"
+xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure --timeout 600 -j "$(nproc)"
