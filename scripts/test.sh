@@ -9,9 +9,7 @@ build_dir="$root/build"
 if [ "${1:-}" = "--asan" ]; then
   build_dir="$root/build-asan"
   "$root/scripts/build.sh" --asan "$build_dir"
-  # Qt, Mesa and VTK keep allocations alive until exit by design; report leaks of our own code
-  # only through tests that exercise core, so leak detection stays on but does not fail on them.
-  export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:${ASAN_OPTIONS:-}"
+  export ASAN_OPTIONS="detect_leaks=1:${ASAN_OPTIONS:-}"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
 else
   "$root/scripts/build.sh" "$build_dir"
