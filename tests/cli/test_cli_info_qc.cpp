@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -165,6 +166,53 @@ TEST(CliQc, FileErrorsExitTwo) {
   writeFile(dir + "/empty.csv", "");
   EXPECT_EQ(runCli({"info", dir + "/empty.csv"}).exit_status, 2);
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sharksim::testing
+
+namespace sharksim::testing {
+namespace {
+
+TEST(CliQc, OriginMovesTheLocalFrame) {
+  // First seal fix is -163.03, 66.7; with the origin 0.001 deg of latitude south of it, the
+  // first fix sits 111.52 m away (geodesic, python3-geographiclib). The seals span hundreds of
+  // km, so the frame is the azimuthal equidistant one about the track centre, whose north is
+  // not exactly +y here: check the distance, not the components.
+  const CliResult r = runCli({"qc", dataFile("bearded_seal_argos_alaska.csv"), "--origin",
+                              "66.699,-163.03", "--preset", "none"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  const auto rows = lines(r.out);
+  std::vector<std::string> cells;
+  std::istringstream row(rows[1]);
+  for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+  ASSERT_GE(cells.size(), 6u);
+  EXPECT_NEAR(std::hypot(std::stod(cells[4]), std::stod(cells[5])), 111.52, 0.05) << rows[1];
+}
+
+TEST(CliQc, BadOptionValuesAreUsageErrors) {
+  const std::string file = dataFile("thesis_appendix_a.csv");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"qc", file, "--origin", "north"},
+        std::vector<std::string>{"qc", file, "--origin", "95,0"},
+        std::vector<std::string>{"qc", file, "--vmax", "-1"},
+        std::vector<std::string>{"qc", file, "--preset", "seagull"},
+        std::vector<std::string>{"qc", file, "--up-axis", "x"}}) {
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exit_status, 2) << args[2] << " " << args[3];
+    EXPECT_FALSE(r.err.empty());
+  }
+}
+
+TEST(CliQc, PresetNoneAndGapOverride) {
+  const std::string file = dataFile("sample_leopard_shark_auv.csv");
+  const CliResult none = runCli({"info", file, "--json", "--preset", "none", "--gap", "1000"});
+  ASSERT_EQ(none.exit_status, 0) << none.err;
+  const auto j = nlohmann::json::parse(none.out)["individuals"][0];
+  EXPECT_EQ(j["flags"]["speed"], 0);
+  EXPECT_EQ(j["flags"]["gap_before"], 0);
+  EXPECT_DOUBLE_EQ(j["gap_threshold_s"].get<double>(), 1000.0);
+  EXPECT_EQ(j["qc"]["preset"], "none");
 }
 
 }  // namespace
