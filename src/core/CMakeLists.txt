@@ -5,5 +5,6 @@ add_library(sharksim_core STATIC ${SHARKSIM_CORE_SOURCES})
 target_include_directories(sharksim_core PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                 ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(sharksim_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(sharksim_core PUBLIC ${GeographicLib_LIBRARIES} glm::glm
+find_package(Threads REQUIRED)
+target_link_libraries(sharksim_core PUBLIC ${GeographicLib_LIBRARIES} glm::glm Threads::Threads
                                     PRIVATE PkgConfig::MATIO)

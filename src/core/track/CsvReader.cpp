@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
+#include <exception>
 #include <limits>
+#include <thread>
 #include <unordered_map>
 
 #include "core/track/ColumnNames.h"
@@ -134,16 +137,20 @@ bool isTrue(std::string_view s) {
 class RowParser {
  public:
   RowParser(const std::string& path, const std::vector<std::string>& header, const Columns& columns,
-            bool geographic, bool swap_y_z, bool decimal_comma)
+            bool geographic, bool swap_y_z, char separator)
       : path_(path),
         header_(header),
         c_(columns),
         geographic_(geographic),
         swap_y_z_(swap_y_z),
-        decimal_comma_(decimal_comma) {}
+        separator_(separator),
+        decimal_comma_(separator == ';') {}
+
+  char separator() const { return separator_; }
 
   // Fills `fix` from a record; throws ReadError naming line and column.
-  void parse(const detail::CsvRecord& record, Fix& fix, TimeKind& time_kind, bool& time_known) {
+  void parse(const detail::CsvRecord& record, Fix& fix, TimeKind& time_kind,
+             bool& time_known) const {
     const auto& f = record.fields;
     if (f.size() < header_.size()) {
       fail(record.line, "",
@@ -180,17 +187,18 @@ class RowParser {
   }
 
  private:
-  [[noreturn]] void fail(std::int64_t line, const std::string& column, const std::string& what) {
+  [[noreturn]] void fail(std::int64_t line, const std::string& column,
+                         const std::string& what) const {
     throw ReadError(path_, line, column, what);
   }
 
-  double number(std::int64_t line, int column, std::string_view text) {
+  double number(std::int64_t line, int column, std::string_view text) const {
     if (auto v = parseNumber(text, decimal_comma_)) return *v;
     if (isMissing(trim(text))) return kNaN;  // QC flags it invalid; a missing value is not an error
     fail(line, header_[column], "expected a number, found " + quoteForMessage(text));
   }
 
-  double parseTime(std::int64_t line, std::string_view text, TimeKind& kind, bool& known) {
+  double parseTime(std::int64_t line, std::string_view text, TimeKind& kind, bool& known) const {
     const std::string_view t = trim(text);
     if (t.empty()) fail(line, header_[c_.time], "expected a time, found an empty field");
     const auto as_number = parseNumber(t, decimal_comma_);
@@ -215,6 +223,7 @@ class RowParser {
   const Columns& c_;
   bool geographic_;
   bool swap_y_z_;
+  char separator_;
   bool decimal_comma_;
 };
 
@@ -222,6 +231,119 @@ std::string joinHeader(const std::vector<std::string>& header) {
   std::string out;
   for (const auto& h : header) out += (out.empty() ? "" : ", ") + h;
   return out;
+}
+
+// What a run of records produced: the individuals in order of first appearance.
+struct RecordsOut {
+  std::vector<Track> individuals;
+  std::vector<SkippedRow> skipped_rows;
+  std::int64_t rows_read = 0;
+  TimeKind time_kind = TimeKind::Seconds;
+  bool time_known = false;
+};
+
+void parseRecords(detail::CsvTokenizer& tokenizer, const RowParser& parser, const Columns& columns,
+                  const ReadOptions& options, const std::string& path, std::size_t reserve_fixes,
+                  RecordsOut& out) {
+  std::unordered_map<std::string, std::size_t> individual_index;
+  std::string last_id;
+  std::size_t last_index = 0;
+  bool have_last = false;
+  detail::CsvRecord record;
+  Fix fix;
+  for (;;) {
+    const auto status = tokenizer.next(record);
+    if (status == detail::CsvTokenizer::Status::End) break;
+    try {
+      if (status == detail::CsvTokenizer::Status::UnterminatedQuote) {
+        // The rest of the file is inside the quote: nothing after it can be read.
+        throw ReadError(path, record.line, "",
+                        "unterminated quoted field (a '\"' without its closing '\"')");
+      }
+      if (record.bytes > kMaxCsvRecordBytes) {
+        throw ReadError(path, record.line, "",
+                        "line is " + std::to_string(record.bytes) +
+                            " bytes long; expected a track row of at most " +
+                            std::to_string(kMaxCsvRecordBytes) + " bytes");
+      }
+      parser.parse(record, fix, out.time_kind, out.time_known);
+    } catch (const ReadError& error) {
+      if (!options.skip_bad_rows) throw;
+      out.skipped_rows.push_back({error.line(), error.what()});
+      if (status == detail::CsvTokenizer::Status::UnterminatedQuote) break;
+      continue;
+    }
+    const std::string_view id =
+        columns.id >= 0 ? trim(record.fields[columns.id]) : std::string_view();
+    if (!have_last || id != last_id) {
+      auto [it, inserted] = individual_index.try_emplace(std::string(id), out.individuals.size());
+      if (inserted) {
+        out.individuals.push_back(Track{std::string(id), {}});
+        // Most files hold one animal: reserving a fix per line avoids regrowing a million-fix
+        // vector (untouched reserved pages cost no memory).
+        if (out.individuals.size() == 1) out.individuals.back().fixes.reserve(reserve_fixes);
+      }
+      last_id.assign(id);
+      last_index = it->second;
+      have_last = true;
+    }
+    out.individuals[last_index].fixes.push_back(fix);
+    ++out.rows_read;
+  }
+}
+
+// Files this large are parsed by two threads, one per half (split at a line end).
+constexpr std::size_t kParallelMinBytes = 4u << 20;
+
+// The fast path for large files without quotes. Returns false (and leaves `file` alone) when
+// anything is irregular, so the sequential parse can report it exactly as it always does.
+bool parseInTwoHalves(char* data, std::size_t size, std::size_t body, std::int64_t body_line,
+                      const RowParser& parser, const Columns& columns, const std::string& path,
+                      TrackFile& file) {
+  const char* mid = static_cast<const char*>(
+      std::memchr(data + body + (size - body) / 2, '\n', size - body - (size - body) / 2));
+  if (!mid) return false;
+  const std::size_t split = static_cast<std::size_t>(mid - data) + 1;
+  const ReadOptions strict;
+  RecordsOut first, second;
+  std::exception_ptr second_error;
+  std::thread worker([&] {
+    try {
+      const std::int64_t line =
+          body_line + static_cast<std::int64_t>(std::count(data + body, data + split, '\n'));
+      detail::CsvTokenizer tokenizer(data, size, parser.separator(), split, line);
+      parseRecords(tokenizer, parser, columns, strict, path,
+                   static_cast<std::size_t>(std::count(data + split, data + size, '\n') + 1),
+                   second);
+    } catch (...) {
+      second_error = std::current_exception();
+    }
+  });
+  bool ok = true;
+  try {
+    detail::CsvTokenizer tokenizer(data, split, parser.separator(), body, body_line);
+    // The first half's vector takes the second half too, so it is reserved for the whole file.
+    parseRecords(tokenizer, parser, columns, strict, path,
+                 static_cast<std::size_t>(std::count(data + body, data + size, '\n') + 1), first);
+  } catch (const ReadError&) {
+    ok = false;
+  }
+  worker.join();
+  if (!ok || second_error || first.rows_read == 0) return false;
+  if (second.time_known && second.time_kind != first.time_kind) return false;
+  file.individuals = std::move(first.individuals);
+  file.rows_read = first.rows_read + second.rows_read;
+  file.time_kind = first.time_kind;
+  for (Track& track : second.individuals) {
+    const int index = file.findIndividual(track.individual);
+    if (index < 0) {
+      file.individuals.push_back(std::move(track));
+      continue;
+    }
+    FixVector& fixes = file.individuals[static_cast<std::size_t>(index)].fixes;
+    fixes.insert(fixes.end(), track.fixes.begin(), track.fixes.end());
+  }
+  return true;
 }
 
 }  // namespace
@@ -298,54 +420,21 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
         options.up_axis == UpAxis::Y || (options.up_axis == UpAxis::Auto && comment_says_y_up);
   }
 
-  RowParser parser(path, header, columns, geographic, swap_y_z, separator == ';');
-  std::unordered_map<std::string, std::size_t> individual_index;
-  std::string last_id;
-  std::size_t last_index = 0;
-  bool have_last = false;
-  bool time_known = false;
-  Fix fix;
-  for (;;) {
-    const auto status = tokenizer.next(record);
-    if (status == detail::CsvTokenizer::Status::End) break;
-    try {
-      if (status == detail::CsvTokenizer::Status::UnterminatedQuote) {
-        // The rest of the file is inside the quote: nothing after it can be read.
-        throw ReadError(path, record.line, "",
-                        "unterminated quoted field (a '\"' without its closing '\"')");
-      }
-      if (record.bytes > kMaxCsvRecordBytes) {
-        throw ReadError(path, record.line, "",
-                        "line is " + std::to_string(record.bytes) +
-                            " bytes long; expected a track row of at most " +
-                            std::to_string(kMaxCsvRecordBytes) + " bytes");
-      }
-      parser.parse(record, fix, file.time_kind, time_known);
-    } catch (const ReadError& error) {
-      if (!options.skip_bad_rows) throw;
-      file.skipped_rows.push_back({error.line(), error.what()});
-      if (status == detail::CsvTokenizer::Status::UnterminatedQuote) break;
-      continue;
-    }
-    const std::string_view id =
-        columns.id >= 0 ? trim(record.fields[columns.id]) : std::string_view();
-    if (!have_last || id != last_id) {
-      auto [it, inserted] = individual_index.try_emplace(std::string(id), file.individuals.size());
-      if (inserted) {
-        file.individuals.push_back(Track{std::string(id), {}});
-        // Most files hold one animal: reserving a fix per remaining line avoids regrowing a
-        // million-fix vector (untouched reserved pages cost no memory).
-        if (file.individuals.size() == 1) {
-          file.individuals.back().fixes.reserve(static_cast<std::size_t>(
-              std::count(data + std::min(size, header_end), data + size, '\n') + 1));
-        }
-      }
-      last_id.assign(id);
-      last_index = it->second;
-      have_last = true;
-    }
-    file.individuals[last_index].fixes.push_back(fix);
-    ++file.rows_read;
+  const RowParser parser(path, header, columns, geographic, swap_y_z, separator);
+  const std::size_t body = std::min(size, header_end + 1);
+  bool parsed = false;
+  if (!options.skip_bad_rows && size - body >= kParallelMinBytes &&
+      std::thread::hardware_concurrency() > 1 && !std::memchr(data + pos, '"', size - pos)) {
+    parsed = parseInTwoHalves(data, size, body, tokenizer.line(), parser, columns, path, file);
+  }
+  if (!parsed) {
+    RecordsOut out;
+    const auto reserve = static_cast<std::size_t>(std::count(data + body, data + size, '\n') + 1);
+    parseRecords(tokenizer, parser, columns, options, path, reserve, out);
+    file.individuals = std::move(out.individuals);
+    file.skipped_rows = std::move(out.skipped_rows);
+    file.rows_read = out.rows_read;
+    file.time_kind = out.time_kind;
   }
   if (file.rows_read == 0) {
     throw ReadError(
