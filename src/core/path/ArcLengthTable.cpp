@@ -1,0 +1,131 @@
+#include "core/path/ArcLengthTable.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sharksim {
+namespace {
+
+// 8-point Gauss-Legendre on [-1, 1]: exact for polynomials of degree 15; |P'(u)| of a cubic is
+// the square root of a quartic, smooth unless the segment nearly stops.
+constexpr std::array<double, 8> kNodes{
+    -0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+    0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+constexpr std::array<double, 8> kWeights{0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                         0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                         0.2223810344533745, 0.1012285362903763};
+// 4-point Gauss-Legendre: only to estimate the 8-point rule's error on a panel.
+constexpr std::array<double, 4> kNodes4{-0.8611363115940526, -0.3399810435848563,
+                                        0.3399810435848563, 0.8611363115940526};
+constexpr std::array<double, 4> kWeights4{0.3478548451374538, 0.6521451548625461,
+                                          0.6521451548625461, 0.3478548451374538};
+constexpr int kMaxLevel = 12;
+
+// |8-point - 4-point| over [a, b]: an upper bound, by orders of magnitude, on the 8-point error.
+double panelErrorEstimate(const HermiteSegment& s, double a, double b, double gl8) {
+  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k)
+    sum += kWeights4[k] * glm::length(s.derivative(mid + half * kNodes4[k]));
+  return std::fabs(sum * half - gl8);
+}
+
+double panel(const HermiteSegment& s, double a, double b) {
+  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  double sum = 0.0;
+  for (int k = 0; k < 8; ++k)
+    sum += kWeights[k] * glm::length(s.derivative(mid + half * kNodes[k]));
+  return sum * half;
+}
+
+double lengthWithPanels(const HermiteSegment& s, int level, double u) {
+  const int panels = 1 << level;
+  const double width = 1.0 / panels;
+  double total = 0.0;
+  for (int p = 0; p < panels; ++p) {
+    const double a = p * width;
+    if (a >= u) break;
+    total += panel(s, a, std::min(a + width, u));
+  }
+  return total;
+}
+
+}  // namespace
+
+ArcLengthTable::ArcLengthTable(const SpaceCurve& curve) {
+  const std::size_t segments = curve.segmentCount();
+  cumulative_m_.assign(curve.knotCount() == 0 ? 0 : curve.knotCount(), 0.0);
+  levels_.assign(segments, 0);
+  double total = 0.0;
+  for (std::size_t i = 0; i < segments; ++i) {
+    const HermiteSegment s = curve.segment(i);
+    // The fewest panels whose 8-point rule agrees with the 4-point one to a micrometre (or
+    // 1e-10 of a long gap segment): far inside the 1 mm the path needs, and on ordinary
+    // segments a single panel, 12 evaluations of |P'| per segment.
+    int level = 0;
+    double length = 0.0;
+    for (;; ++level) {
+      const int panels = 1 << level;
+      const double width = 1.0 / panels;
+      double error = 0.0;
+      length = 0.0;
+      for (int p = 0; p < panels; ++p) {
+        const double gl8 = panel(s, p * width, (p + 1) * width);
+        length += gl8;
+        error += panelErrorEstimate(s, p * width, (p + 1) * width, gl8);
+      }
+      if (level == kMaxLevel || error <= std::max(1e-6, 1e-10 * length)) break;
+    }
+    levels_[i] = static_cast<std::uint8_t>(level);
+    total += length;
+    cumulative_m_[i + 1] = total;
+  }
+}
+
+std::size_t ArcLengthTable::segmentAt(double s_m) const {
+  if (cumulative_m_.size() < 2) return 0;
+  const auto it = std::upper_bound(cumulative_m_.begin(), cumulative_m_.end(), s_m);
+  const std::size_t index =
+      it == cumulative_m_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_m_.begin()) - 1;
+  return std::min(index, cumulative_m_.size() - 2);
+}
+
+double ArcLengthTable::lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const {
+  return lengthWithPanels(curve.segment(segment), levels_[segment], std::clamp(u, 0.0, 1.0));
+}
+
+double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
+                                   double s_in_segment_m) const {
+  const double length = segmentLength_m(segment);
+  if (!(length > 0.0)) return std::clamp(s_in_segment_m, 0.0, 1.0);  // zero-length: any u
+  const double target = std::clamp(s_in_segment_m, 0.0, length);
+  const HermiteSegment s = curve.segment(segment);
+  const int level = levels_[segment];
+  // Newton on L(u) - target with a bisection bracket: the speed |P'| may vanish at a segment's
+  // end (zero tangent at a resting knot), where plain Newton would jump out of [0, 1].
+  double lo = 0.0, hi = 1.0, u = target / length;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    const double f = lengthWithPanels(s, level, u) - target;
+    if (std::fabs(f) <= 1e-9 * std::max(1.0, length)) break;
+    if (f > 0) {
+      hi = u;
+    } else {
+      lo = u;
+    }
+    const double speed = glm::length(s.derivative(u));
+    double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo < 1e-15) break;
+    u = next;
+  }
+  return u;
+}
+
+std::size_t ArcLengthTable::memoryBytes() const {
+  return cumulative_m_.capacity() * sizeof(double) + levels_.capacity();
+}
+
+}  // namespace sharksim

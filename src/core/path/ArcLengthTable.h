@@ -1,0 +1,40 @@
+// Arc length along the space curve, and its inverse (thesis 4.2.3, SPEC 7).
+//
+// The thesis samples every segment 100 times into a table of chord lengths (1.6 kB per fix).
+// Here each segment stores its cumulative start length (8 bytes) and the subdivision its
+// Gauss-Legendre quadrature needed (1 byte); lengths inside a segment are integrated on demand
+// and inverted by safeguarded Newton steps, to far better than 1 mm.
+#pragma once
+
+#include <cstdint>
+
+#include "core/path/SpaceCurve.h"
+
+namespace sharksim {
+
+class ArcLengthTable {
+ public:
+  ArcLengthTable() = default;
+  explicit ArcLengthTable(const SpaceCurve& curve);
+
+  double totalLength_m() const { return cumulative_m_.empty() ? 0.0 : cumulative_m_.back(); }
+  double segmentStart_m(std::size_t segment) const { return cumulative_m_[segment]; }
+  double segmentLength_m(std::size_t segment) const {
+    return cumulative_m_[segment + 1] - cumulative_m_[segment];
+  }
+  // Segment holding distance s (clamped to the path), by binary search.
+  std::size_t segmentAt(double s_m) const;
+
+  // Length of segment `segment` from u = 0 to u.
+  double lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const;
+  // The parameter u at distance `s_in_segment_m` from the segment's start.
+  double parameterAt(const SpaceCurve& curve, std::size_t segment, double s_in_segment_m) const;
+
+  std::size_t memoryBytes() const;
+
+ private:
+  BigVector<double> cumulative_m_;  // knot count entries: where each segment starts; last = total
+  BigVector<std::uint8_t> levels_;  // 2^level Gauss-Legendre panels per segment
+};
+
+}  // namespace sharksim

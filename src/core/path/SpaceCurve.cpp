@@ -1,0 +1,161 @@
+#include "core/path/SpaceCurve.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sharksim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Below this, two directions count as parallel (|A x B| relative to |A||B|).
+constexpr double kParallelSine = 1e-9;
+
+}  // namespace
+
+SplineKind splineKindFromName(const std::string& name) {
+  if (name == "thesis") return SplineKind::Thesis;
+  if (name == "catmull-rom") return SplineKind::CatmullRom;
+  if (name == "centripetal") return SplineKind::Centripetal;
+  throw std::invalid_argument("unknown spline '" + name +
+                              "'; expected thesis, catmull-rom or centripetal");
+}
+
+std::string splineKindName(SplineKind kind) {
+  switch (kind) {
+    case SplineKind::Thesis:
+      return "thesis";
+    case SplineKind::CatmullRom:
+      return "catmull-rom";
+    case SplineKind::Centripetal:
+      return "centripetal";
+  }
+  return "unknown";
+}
+
+// Hermite basis M = [[2,-2,1,1],[-3,3,-2,-1],[0,0,1,0],[1,0,0,0]] (SPEC 6), expanded.
+glm::dvec3 HermiteSegment::position(double u) const {
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * p0 + (-2 * u3 + 3 * u2) * p1 + (u3 - 2 * u2 + u) * t0 +
+         (u3 - u2) * t1;
+}
+
+glm::dvec3 HermiteSegment::derivative(double u) const {
+  const double u2 = u * u;
+  return (6 * u2 - 6 * u) * (p0 - p1) + (3 * u2 - 4 * u + 1) * t0 + (3 * u2 - 2 * u) * t1;
+}
+
+glm::dvec3 HermiteSegment::secondDerivative(double u) const {
+  return (12 * u - 6) * (p0 - p1) + (6 * u - 4) * t0 + (6 * u - 2) * t1;
+}
+
+SpaceCurve::SpaceCurve(BigVector<glm::dvec3> knots, const SpaceCurveOptions& options)
+    : options_(options), knots_(std::move(knots)) {
+  const std::size_t n = knots_.size();
+  in_.assign(n, glm::dvec3(0.0));
+  out_.assign(n, glm::dvec3(0.0));
+  if (n < 2) return;
+  switch (options_.kind) {
+    case SplineKind::Thesis:
+      thesisTangents();
+      break;
+    case SplineKind::CatmullRom:
+      catmullRomTangents();
+      break;
+    case SplineKind::Centripetal:
+      centripetalTangents();
+      break;
+  }
+  limitHandles();
+}
+
+void SpaceCurve::thesisTangents() {
+  const std::size_t n = knots_.size();
+  const double scale = options_.handle_scale;
+  // End knots: along the one chord they have, at the straight-line (s_min) length.
+  out_[0] = scale * options_.min_fraction * (knots_[1] - knots_[0]);
+  in_[n - 1] = scale * options_.min_fraction * (knots_[n - 1] - knots_[n - 2]);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const glm::dvec3& p = knots_[i];
+    const glm::dvec3 a = p - knots_[i - 1];
+    glm::dvec3 b = knots_[i + 1] - p;
+    const double la = glm::length(a), lb = glm::length(b);
+    if (la == 0.0 || lb == 0.0) continue;  // resting: zero tangent, no loop
+    const double cos_phi = std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0);
+    const double phi = std::acos(cos_phi);
+    const double shorter = std::min(la, lb);
+    const double s_max = 0.5 * shorter;
+    const double s_min = std::min(options_.min_fraction * shorter, s_max);
+    const double s = s_min + (s_max - s_min) * (phi / kPi) * (phi / kPi);
+    glm::dvec3 direction;
+    const glm::dvec3 through = knots_[i + 1] - knots_[i - 1];
+    if (cos_phi >= options_.low_turn_cos && glm::length(through) > 0.0) {
+      direction = glm::normalize(through);
+    } else {
+      glm::dvec3 c = glm::cross(a, b);
+      // Exact reversal: look further ahead for a knot that is off the line of A.
+      for (std::size_t j = i + 2; glm::length(c) <= kParallelSine * la * glm::length(b) && j < n;
+           ++j) {
+        b = knots_[j] - p;
+        c = glm::cross(a, b);
+      }
+      if (glm::length(c) <= kParallelSine * la * glm::length(b)) {
+        // The whole rest of the track lies on this line: turn about the vertical.
+        c = glm::cross(a, glm::dvec3(0, 0, 1));
+        if (glm::length(c) == 0.0) c = glm::cross(a, glm::dvec3(1, 0, 0));
+      }
+      glm::dvec3 d = glm::cross(a, c);
+      if (glm::dot(d, b) < 0.0) d = -d;
+      direction = glm::normalize(d);
+    }
+    out_[i] = in_[i] = scale * s * direction;
+  }
+}
+
+void SpaceCurve::catmullRomTangents() {
+  const std::size_t n = knots_.size();
+  out_[0] = knots_[1] - knots_[0];
+  in_[n - 1] = knots_[n - 1] - knots_[n - 2];
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    out_[i] = in_[i] = 0.5 * (knots_[i + 1] - knots_[i - 1]);
+  }
+}
+
+void SpaceCurve::centripetalTangents() {
+  // Barry-Goldman with knot spacing |chord|^0.5, written as Hermite tangents per side: the
+  // derivative in the centripetal parameter times that side's parameter span.
+  const std::size_t n = knots_.size();
+  out_[0] = knots_[1] - knots_[0];
+  in_[n - 1] = knots_[n - 1] - knots_[n - 2];
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const glm::dvec3 a = knots_[i] - knots_[i - 1];
+    const glm::dvec3 b = knots_[i + 1] - knots_[i];
+    const double d0 = std::sqrt(glm::length(a)), d1 = std::sqrt(glm::length(b));
+    if (d0 == 0.0 || d1 == 0.0) continue;
+    const glm::dvec3 m = a / d0 - (knots_[i + 1] - knots_[i - 1]) / (d0 + d1) + b / d1;
+    out_[i] = m * d1;
+    in_[i] = m * d0;
+  }
+}
+
+void SpaceCurve::limitHandles() {
+  // A Bezier handle (tangent / 3) longer than half its segment's chord lets the two handles of
+  // a segment cross, which is how cubic segments loop; uniform Catmull-Rom does that at uneven
+  // spacing. Limiting every kind the same way keeps their comparison fair.
+  for (std::size_t i = 0; i + 1 < knots_.size(); ++i) {
+    const double limit = 1.5 * glm::length(knots_[i + 1] - knots_[i]);
+    for (glm::dvec3* t : {&out_[i], &in_[i + 1]}) {
+      const double length = glm::length(*t);
+      if (length > limit) *t *= limit / length;
+    }
+  }
+}
+
+std::size_t SpaceCurve::memoryBytes() const {
+  return (knots_.capacity() + in_.capacity() + out_.capacity()) * sizeof(glm::dvec3);
+}
+
+}  // namespace sharksim
