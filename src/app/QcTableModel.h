@@ -1,0 +1,64 @@
+// The QC table as a Qt model: one row per fix (or per flagged fix), the columns a biologist
+// checks. Wraps a QcTable it does not own; formats, never computes.
+#pragma once
+
+#include <QAbstractTableModel>
+#include <QString>
+#include <vector>
+
+#include "core/track/QcTable.h"
+
+namespace sharksim::app {
+
+class QcTableModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  enum Column {
+    kRowColumn,  // the line in the file
+    kTimeColumn,
+    kTSecondsColumn,
+    kXColumn,
+    kYColumn,
+    kSpeedColumn,
+    kFlagsColumn,
+    kUsedColumn,
+    kColumnCount
+  };
+
+  explicit QcTableModel(QObject* parent = nullptr);
+
+  // `table` must outlive the model or be replaced first; nullptr empties the model.
+  void setTable(const QcTable* table);
+  const QcTable* table() const { return table_; }
+
+  // Only fixes with at least one flag (the default): what needs a look.
+  void setFlaggedOnly(bool flagged_only);
+  bool flaggedOnly() const { return flagged_only_; }
+
+  // Index into table()->fixes of a model row, and back (-1 when the fix is not shown).
+  std::size_t fixIndex(int row) const { return rows_.at(static_cast<std::size_t>(row)); }
+  int rowOfFix(std::size_t fix_index) const;
+
+  int rowCount(const QModelIndex& parent = QModelIndex()) const override;
+  int columnCount(const QModelIndex& parent = QModelIndex()) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation,
+                      int role = Qt::DisplayRole) const override;
+
+ private:
+  void rebuildRows();
+
+  const QcTable* table_ = nullptr;
+  bool flagged_only_ = true;
+  std::vector<std::size_t> rows_;
+};
+
+// "11 of 678 fixes flagged, 669 used: exact_duplicate 3, ..." for the dock's label.
+QString flagCountsText(const QcTable& table);
+// Every flag with a count and its description, as rich text for a tool tip.
+QString flagCountsToolTip(const QcTable& table);
+// "name: description" of each flag set in `flags`, one per line.
+QString flagDescriptions(std::uint32_t flags);
+
+}  // namespace sharksim::app

@@ -1,0 +1,147 @@
+// sharksim: the desktop application. Command line: sharksim [FILE] [--individual ID]
+// [--screenshot PATH] [--version] [--help].
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QIcon>
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "MainWindow.h"
+#include "core/Version.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternal = 1;
+constexpr int kExitBadInput = 2;
+
+struct Options {
+  QCommandLineOption individual{{"i", "individual"},
+                                "Individual (animal) to show in a multi-animal file; default: the "
+                                "first.",
+                                "ID"};
+  QCommandLineOption screenshot{
+      "screenshot",
+      "Open FILE, save a PNG of the whole window to PATH once it is shown, and quit (exit status "
+      "0 ok, 2 bad input, 1 cannot write).",
+      "PATH"};
+  QCommandLineOption window_size{
+      "window-size", "Window size in pixels, WIDTHxHEIGHT (default 1440x900).", "WxH", "1440x900"};
+};
+
+// The window grabbed whole (3D view, dock, toolbar), written via a temporary file and a rename.
+bool saveWindowPng(QWidget& window, const QString& path) {
+  const QImage image = window.grab().toImage();
+  const QString temporary = path + ".tmp.png";
+  if (image.isNull() || !image.save(temporary, "PNG")) {
+    QFile::remove(temporary);
+    return false;
+  }
+  if (std::rename(QFile::encodeName(temporary).constData(), QFile::encodeName(path).constData())) {
+    QFile::remove(temporary);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      "SharkSim: animal tracks in 3D, with their data-quality problems flagged.");
+  const QCommandLineOption help = parser.addHelpOption();
+  const QCommandLineOption version = parser.addVersionOption();
+  Options options;
+  parser.addOption(options.individual);
+  parser.addOption(options.screenshot);
+  parser.addOption(options.window_size);
+  parser.addPositionalArgument("FILE", "Track file: CSV, Movebank CSV or MATLAB .mat.", "[FILE]");
+
+  // Parsed before any QApplication exists, so --version and --help work without a display.
+  QStringList arguments;
+  for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+  if (!parser.parse(arguments)) {
+    std::cerr << "sharksim: error: " << parser.errorText().toStdString()
+              << "\nTry 'sharksim --help'.\n";
+    return kExitBadInput;
+  }
+  if (parser.isSet(version)) {
+    std::cout << "sharksim " << SHARKSIM_VERSION << "\n";
+    return kExitOk;
+  }
+  if (parser.isSet(help) || parser.isSet("help-all")) {
+    QCoreApplication core(argc, argv);  // helpText() names the program through the app object
+    std::cout << parser.helpText().toStdString();
+    return kExitOk;
+  }
+  const QStringList files = parser.positionalArguments();
+  if (files.size() > 1) {
+    std::cerr << "sharksim: error: one FILE at most, got " << files.size() << "\n";
+    return kExitBadInput;
+  }
+  const QStringList size = parser.value(options.window_size).split('x');
+  const int width = size.size() == 2 ? size[0].toInt() : 0;
+  const int height = size.size() == 2 ? size[1].toInt() : 0;
+  if (width <= 0 || height <= 0) {
+    std::cerr << "sharksim: error: --window-size: expected WIDTHxHEIGHT, found '"
+              << parser.value(options.window_size).toStdString() << "'\n";
+    return kExitBadInput;
+  }
+  const QString screenshot = parser.value(options.screenshot);
+  if (!screenshot.isEmpty() && files.isEmpty()) {
+    std::cerr << "sharksim: error: --screenshot needs a FILE to show\n";
+    return kExitBadInput;
+  }
+  // Debian's VTK renders through X11 only and aborts the process without a display.
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0') {
+    std::cerr << "sharksim: error: no X display (DISPLAY is not set); run it in a desktop "
+                 "session, or headless as xvfb-run -a -s \"-screen 0 1920x1080x24\" sharksim ...\n";
+    return kExitInternal;
+  }
+
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("SharkSim");
+  QApplication::setApplicationName("sharksim");
+  QApplication::setApplicationDisplayName("SharkSim");
+  QApplication::setApplicationVersion(SHARKSIM_VERSION);
+
+  sharksim::app::MainWindow window;
+  QApplication::setWindowIcon(window.windowIcon());
+  window.resize(width, height);
+  if (!screenshot.isEmpty()) window.setDialogsEnabled(false);
+  window.show();
+
+  const QString file = files.isEmpty() ? QString() : files.first();
+  const QString individual = parser.value(options.individual);
+  // After the first event-loop turn, so the view has its size and the camera fits it.
+  QTimer::singleShot(0, &window, [&] {
+    if (file.isEmpty()) return;
+    const bool opened = window.openFile(file, individual);
+    if (screenshot.isEmpty()) return;
+    if (!opened) {
+      std::cerr << "sharksim: error: " << window.lastError().toStdString() << "\n";
+      QApplication::exit(kExitBadInput);
+      return;
+    }
+    // Twice: layout settles the view's size, then the deferred camera fit renders.
+    QApplication::processEvents();
+    QApplication::processEvents();
+    if (!saveWindowPng(window, screenshot)) {
+      std::cerr << "sharksim: error: " << screenshot.toStdString() << ": cannot write\n";
+      QApplication::exit(kExitInternal);
+      return;
+    }
+    QApplication::exit(kExitOk);
+  });
+  return QApplication::exec();
+}

@@ -1,0 +1,9 @@
+# The render library: VTK scenes of tracks, offscreen screenshots. VTK, no Qt.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 InteractionStyle
+  RenderingAnnotation RenderingFreeType IOImage FiltersSources RenderingContextOpenGL2)
+
+file(GLOB SHARKSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sharksim_render STATIC ${SHARKSIM_RENDER_SOURCES})
+target_link_libraries(sharksim_render PUBLIC sharksim_core ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS sharksim_render MODULES ${VTK_LIBRARIES})

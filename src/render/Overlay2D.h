@@ -1,0 +1,65 @@
+// Drawing in pixels over the 3D view, anchored to a corner of the viewport so that legends and
+// bars keep their size and place when the window is resized.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+class vtkActor2D;
+class vtkCellArray;
+class vtkCoordinate;
+class vtkPoints;
+class vtkTextActor;
+class vtkUnsignedCharArray;
+
+namespace sharksim::render {
+
+enum class Corner { TopLeft, TopRight, BottomLeft, BottomRight };
+
+using Rgba8 = std::array<unsigned char, 4>;
+
+// A coordinate at the corner, in normalized viewport units: the reference of every overlay.
+vtkSmartPointer<vtkCoordinate> cornerCoordinate(Corner corner);
+
+// Filled shapes in pixels relative to a corner (x to the right, y upwards). Later shapes cover
+// earlier ones.
+class OverlayShapes {
+ public:
+  OverlayShapes();
+  void polygon(const std::vector<std::array<double, 2>>& corners, const Rgba8& colour);
+  void rect(double x0, double y0, double x1, double y1, const Rgba8& colour);
+  void disc(double cx, double cy, double r, const Rgba8& colour);
+  void ring(double cx, double cy, double r_out, double r_in, const Rgba8& colour);
+  vtkSmartPointer<vtkActor2D> makeActor(Corner corner) const;
+
+ private:
+  vtkSmartPointer<vtkPoints> points_;
+  vtkSmartPointer<vtkCellArray> polys_;
+  vtkSmartPointer<vtkUnsignedCharArray> colours_;
+};
+
+struct OverlayFont {
+  int size_px = 13;
+  bool bold = false;
+  bool italic = false;
+  std::array<double, 3> rgb{0.08, 0.08, 0.1};
+};
+
+enum class TextAnchor { LeftCentre, LeftTop, CentreTop, CentreBottom };
+
+// A text whose anchor point is at (x, y) pixels from the corner.
+vtkSmartPointer<vtkTextActor> makeOverlayText(const std::string& text, const OverlayFont& font,
+                                              Corner corner, double x_px, double y_px,
+                                              TextAnchor anchor = TextAnchor::LeftCentre);
+
+// Width of a text in pixels as the text actor will draw it (72 dpi, VTK's default).
+int textWidthPx(const std::string& text, const OverlayFont& font);
+
+// The smallest of 1, 2, 5 x 10^k that divides `range` into at most `max_steps` steps; 1 for an
+// empty or non-finite range.
+double niceStep(double range, int max_steps);
+
+}  // namespace sharksim::render

@@ -1,0 +1,23 @@
+// A QC table rendered offscreen to a PNG file: the same scene as the desktop view, for docs,
+// reports and batch runs.
+#pragma once
+
+#include <string>
+
+#include "core/track/QcTable.h"
+#include "render/TrackScene.h"
+
+namespace sharksim::render {
+
+// Throws std::runtime_error when there is no X display to render with: Debian's VTK is built
+// for X11 only and would abort the whole process instead.
+void requireRenderDisplay();
+
+// Renders `table` at exactly width x height pixels and writes `png_path` atomically (a temporary
+// file beside it, then a rename): the file appears whole or not at all. Throws
+// std::invalid_argument for a non-positive size, std::runtime_error when it cannot render or
+// write (the message names the path and the reason).
+void renderTableToPng(const QcTable& table, const std::string& title, int width, int height,
+                      const std::string& png_path, const SceneOptions& options = {});
+
+}  // namespace sharksim::render

@@ -1,0 +1,181 @@
+#include "render/TrackGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "core/track/QcFlags.h"
+#include "render/FlagStyle.h"
+
+namespace sharksim::render {
+namespace {
+
+// Fixes excluded by the user without any flag: a neutral grey ring.
+constexpr Rgb8 kExcludedWithoutFlag{110, 110, 110};
+
+// Point sets whose every point is also a vertex cell, with one optional scalar array.
+struct PointSet {
+  vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+  vtkSmartPointer<vtkCellArray> cells = vtkSmartPointer<vtkCellArray>::New();
+  vtkSmartPointer<vtkDoubleArray> time;
+  vtkSmartPointer<vtkUnsignedCharArray> colour;
+
+  PointSet() { points->SetDataTypeToDouble(); }
+
+  vtkIdType add(const Fix& fix) {
+    const vtkIdType id = points->InsertNextPoint(fix.x_m, fix.y_m, fix.z_m);
+    cells->InsertNextCell(1, &id);
+    return id;
+  }
+
+  void useTime() {
+    time = vtkSmartPointer<vtkDoubleArray>::New();
+    time->SetName(kTimeArray);
+  }
+
+  void useColour() {
+    colour = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colour->SetName(kColourArray);
+    colour->SetNumberOfComponents(3);
+  }
+
+  vtkSmartPointer<vtkPolyData> finish(bool as_lines) const {
+    auto data = vtkSmartPointer<vtkPolyData>::New();
+    data->SetPoints(points);
+    if (as_lines) {
+      data->SetLines(cells);
+    } else {
+      data->SetVerts(cells);
+    }
+    if (time) data->GetPointData()->SetScalars(time);
+    if (colour) data->GetPointData()->SetScalars(colour);
+    return data;
+  }
+};
+
+Rgb8 markerColour(std::uint32_t flags) {
+  const auto family = markerFamily(flags);
+  return family ? flagFamilyStyle(*family).colour : kExcludedWithoutFlag;
+}
+
+// The polyline cells: one per run of used fixes without a gap in it.
+vtkSmartPointer<vtkPolyData> buildPath(const QcTable& table, const std::vector<std::size_t>& rows,
+                                       double seconds_per_unit) {
+  PointSet set;
+  set.useTime();
+  set.cells = vtkSmartPointer<vtkCellArray>::New();
+  std::vector<vtkIdType> run;
+  auto closeRun = [&]() {
+    if (run.size() >= 2) set.cells->InsertNextCell(static_cast<vtkIdType>(run.size()), run.data());
+    run.clear();
+  };
+  for (std::size_t i : rows) {
+    const Fix& fix = table.fixes[i];
+    if (fix.flags & kGapBefore) closeRun();
+    run.push_back(set.points->InsertNextPoint(fix.x_m, fix.y_m, fix.z_m));
+    set.time->InsertNextValue(table.t_s(i) / seconds_per_unit);
+  }
+  closeRun();
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(set.points);
+  data->SetLines(set.cells);
+  data->GetPointData()->SetScalars(set.time);
+  return data;
+}
+
+// Dash and space of equal length along the segment from a to b; at least 3 dashes so a short
+// gap still reads as dashed, at most 400 so a huge one stays cheap.
+void addDashes(const Fix& a, const Fix& b, double dash_length_m, vtkPoints* points,
+               vtkCellArray* cells) {
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, dz = b.z_m - a.z_m;
+  const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (!(length > 0.0)) return;
+  const double periods = std::clamp(std::floor(length / (2.0 * dash_length_m)), 3.0, 400.0);
+  const double step = 1.0 / periods;
+  for (int k = 0; k < static_cast<int>(periods); ++k) {
+    const double f0 = k * step, f1 = (k + 0.5) * step;
+    const vtkIdType ids[2] = {
+        points->InsertNextPoint(a.x_m + f0 * dx, a.y_m + f0 * dy, a.z_m + f0 * dz),
+        points->InsertNextPoint(a.x_m + f1 * dx, a.y_m + f1 * dy, a.z_m + f1 * dz)};
+    cells->InsertNextCell(2, ids);
+  }
+}
+
+}  // namespace
+
+bool hasPosition(const Fix& fix) {
+  return (fix.flags & kInvalid) == 0 && std::isfinite(fix.x_m) && std::isfinite(fix.y_m) &&
+         std::isfinite(fix.z_m);
+}
+
+TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
+                                 double dash_length_m) {
+  TrackGeometry geometry;
+  const std::vector<std::size_t> rows = table.usedRows();
+  geometry.path = buildPath(table, rows, seconds_per_unit);
+
+  PointSet gaps;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    const Fix& fix = table.fixes[rows[k]];
+    if (fix.flags & kGapBefore) {
+      addDashes(table.fixes[rows[k - 1]], fix, dash_length_m, gaps.points, gaps.cells);
+    }
+  }
+  geometry.gaps = gaps.finish(true);
+
+  PointSet raw, plain, flagged, excluded;
+  plain.useTime();
+  flagged.useColour();
+  excluded.useColour();
+  std::vector<vtkIdType> raw_ids;
+  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                  std::numeric_limits<double>::max()};
+  double hi[3] = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(),
+                  std::numeric_limits<double>::lowest()};
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Fix& fix = table.fixes[i];
+    if (!hasPosition(fix)) continue;
+    const double p[3] = {fix.x_m, fix.y_m, fix.z_m};
+    for (int c = 0; c < 3; ++c) {
+      lo[c] = std::min(lo[c], p[c]);
+      hi[c] = std::max(hi[c], p[c]);
+    }
+    raw_ids.push_back(raw.points->InsertNextPoint(p));
+    if (!table.used[i]) {
+      excluded.add(fix);
+      const Rgb8 c = markerColour(fix.flags);
+      excluded.colour->InsertNextTypedTuple(c.data());
+    } else if (fix.flags != 0) {
+      flagged.add(fix);
+      const Rgb8 c = markerColour(fix.flags);
+      flagged.colour->InsertNextTypedTuple(c.data());
+    } else {
+      plain.add(fix);
+      plain.time->InsertNextValue(table.t_s(i) / seconds_per_unit);
+    }
+  }
+  if (raw_ids.size() >= 2) {
+    raw.cells->InsertNextCell(static_cast<vtkIdType>(raw_ids.size()), raw_ids.data());
+  }
+  geometry.raw = raw.finish(true);
+  geometry.plain_fixes = plain.finish(false);
+  geometry.flagged_used = flagged.finish(false);
+  geometry.excluded = excluded.finish(false);
+  geometry.has_bounds = !raw_ids.empty();
+  if (geometry.has_bounds) {
+    for (int c = 0; c < 3; ++c) {
+      geometry.bounds[2 * c] = lo[c];
+      geometry.bounds[2 * c + 1] = hi[c];
+    }
+  }
+  return geometry;
+}
+
+}  // namespace sharksim::render

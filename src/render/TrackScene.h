@@ -1,0 +1,79 @@
+// One animal's track in a vtkRenderer: the used path coloured by time, every fix as a marker,
+// flagged fixes in their flag family's colour, gaps dashed, a metric grid underneath, a legend,
+// a time colour bar and a title. Owns nothing but the props it added.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "core/track/QcTable.h"
+#include "render/FlagStyle.h"
+#include "render/TimeColours.h"
+
+class vtkRenderer;
+
+namespace sharksim::render {
+
+// Sizes the scene derived from the track's own scale, so that a 1 m AUV track and a 1000 km
+// Argos track both look right.
+struct SceneMetrics {
+  double bounds[6] = {0, 0, 0, 0, 0, 0};  // of the fixes with a position
+  double diagonal_m = 0.0;
+  double marker_radius_m = 0.0;  // plain used fixes; flagged ones are drawn larger
+  double grid_spacing_m = 1.0;
+  TimeAxis time_axis;
+};
+
+// Marker radius: 0.4 of the median step (neighbours just apart), but kept between 1/500 and 1/110
+// of the track's diagonal so markers neither vanish on a long Argos track nor merge on a dense AUV
+// one.
+double chooseMarkerRadius_m(double median_step_m, double diagonal_m);
+
+// What to draw besides the track itself. Everything on by default; the image tests turn the
+// overlays off to look at the 3D geometry alone, and a user may want a bare figure.
+struct SceneOptions {
+  bool show_title = true;
+  bool show_legend = true;
+  bool show_time_bar = true;
+};
+
+// Flagged fixes stand out: larger than the plain ones, and at least 1/170 of the diagonal.
+double chooseFlaggedMarkerRadius_m(double marker_radius_m, double diagonal_m);
+
+class TrackScene {
+ public:
+  TrackScene();
+  ~TrackScene();
+  TrackScene(const TrackScene&) = delete;
+  TrackScene& operator=(const TrackScene&) = delete;
+
+  // Removes what an earlier build added and fills `renderer` with `table`; fits the camera.
+  void build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
+             const SceneOptions& options = {});
+  void clear();
+  bool empty() const;
+  // No track: the scene's background with one centred line of text (what to do next).
+  void showMessage(vtkRenderer* renderer, const std::string& message);
+
+  // Fit the whole track, looking north and down at 60 degrees.
+  void resetCamera();
+  // Moves the camera focal point (and the camera with it) onto a fix; false without a position.
+  bool focusOnFix(std::size_t fix_index);
+  // A halo around one fix (the selection in the QC table), or none.
+  void highlightFix(std::optional<std::size_t> fix_index);
+
+  const SceneMetrics& metrics() const;
+  // The legend row under a point in viewport pixels (origin bottom-left), for tool tips.
+  std::optional<FlagFamily> legendFamilyAt(int x_px, int y_px) const;
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+};
+
+}  // namespace sharksim::render

@@ -1,0 +1,15 @@
+# GUI smoke tests: the real main window under an X display. Run ctest as
+#   xvfb-run -a -s "-screen 0 1920x1080x24" ctest
+# Without DISPLAY the tests fail with a message saying so (Qt and VTK would abort).
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
+find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
+add_executable(sharksim_app_tests test_main_window.cpp)
+target_link_libraries(sharksim_app_tests PRIVATE sharksim_app GTest::gtest)
+add_dependencies(sharksim_app_tests sharksim-cli)
+target_compile_definitions(sharksim_app_tests PRIVATE
+  SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>"
+  SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SHARKSIM_APP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+vtk_module_autoinit(TARGETS sharksim_app_tests MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(sharksim_app_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS app TIMEOUT 300)

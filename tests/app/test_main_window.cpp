@@ -1,0 +1,227 @@
+// Smoke tests of the main window: open, errors, individuals, export, screenshots, selection.
+#include <gtest/gtest.h>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QItemSelectionModel>
+#include <QProcess>
+#include <QSet>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+
+#include "MainWindow.h"
+#include "QcTableModel.h"
+#include "core/sim/TrackLoader.h"
+#include "render/FlagStyle.h"
+
+namespace sharksim::app {
+namespace {
+
+const QString kDataDir = QStringLiteral(SHARKSIM_DATA_DIR);
+const QString kSample = kDataDir + "/sample_leopard_shark_auv.csv";
+const QString kSeals = kDataDir + "/bearded_seal_argos_alaska.csv";
+
+QString outputPath(const QString& name) {
+  QDir().mkpath(SHARKSIM_APP_TEST_OUTPUT_DIR);
+  return QString(SHARKSIM_APP_TEST_OUTPUT_DIR) + "/" + name;
+}
+
+std::size_t flaggedFixes(const QcTable& table) {
+  std::size_t n = 0;
+  for (const Fix& fix : table.fixes) n += fix.flags != 0;
+  return n;
+}
+
+QByteArray readAll(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (qApp == nullptr) {
+      FAIL() << "no X display (DISPLAY is not set): run as "
+                "xvfb-run -a -s \"-screen 0 1920x1080x24\" ctest";
+    }
+    window_ = std::make_unique<MainWindow>();
+    window_->setDialogsEnabled(false);
+    window_->resize(1280, 800);
+    window_->show();
+    QApplication::processEvents();
+  }
+
+  void TearDown() override { window_.reset(); }
+
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(MainWindowTest, OpeningTheSampleListsItsFlaggedFixes) {
+  ASSERT_TRUE(window_->openFile(kSample)) << window_->lastError().toStdString();
+  ASSERT_NE(window_->table(), nullptr);
+  EXPECT_EQ(window_->table()->size(), 678u);
+  // 3 exact and 3 time duplicates, 2 gaps, 3 speed outliers (data/*.truth.json).
+  EXPECT_EQ(flaggedFixes(*window_->table()), 11u);
+  EXPECT_EQ(window_->qcModel()->rowCount(), 11);
+  window_->qcModel()->setFlaggedOnly(false);
+  EXPECT_EQ(window_->qcModel()->rowCount(), 678);
+  EXPECT_EQ(window_->individuals().size(), 1);
+}
+
+TEST_F(MainWindowTest, ABadFileReportsTheReadersMessageAndKeepsTheTrack) {
+  ASSERT_TRUE(window_->openFile(kSample));
+  QTemporaryDir dir;
+  const QString bad = dir.filePath("bad.csv");
+  {
+    std::ofstream out(bad.toStdString());
+    out << "t,x\n1,2\n";
+  }
+  std::string expected;
+  try {
+    loadTrackFile(bad.toStdString(), AnalysisOptions{});
+  } catch (const std::exception& e) {
+    expected = e.what();
+  }
+  ASSERT_FALSE(expected.empty()) << "the core accepted a file without y";
+
+  QStringList errors;
+  QObject::connect(window_.get(), &MainWindow::errorOccurred,
+                   [&](const QString& message) { errors << message; });
+  EXPECT_FALSE(window_->openFile(bad));
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_EQ(errors.first().toStdString(), expected);
+  EXPECT_EQ(window_->lastError().toStdString(), expected);
+  // Still the sample, whole.
+  ASSERT_NE(window_->table(), nullptr);
+  EXPECT_EQ(window_->table()->size(), 678u);
+  EXPECT_EQ(window_->qcModel()->rowCount(), 11);
+}
+
+TEST_F(MainWindowTest, AMissingFileIsAnErrorNamingIt) {
+  EXPECT_FALSE(window_->openFile("/no/such/track.csv"));
+  EXPECT_TRUE(window_->lastError().contains("/no/such/track.csv"))
+      << window_->lastError().toStdString();
+  EXPECT_EQ(window_->table(), nullptr);
+  EXPECT_EQ(window_->qcModel()->rowCount(), 0);
+}
+
+TEST_F(MainWindowTest, TheSealFileOffersThreeIndividuals) {
+  ASSERT_TRUE(window_->openFile(kSeals, "EB2011_3001"));
+  EXPECT_EQ(window_->individuals(), (QStringList{"EB2011_3000", "EB2011_3001", "EB2011_3002"}));
+  EXPECT_EQ(window_->table()->individual, "EB2011_3001");
+  ASSERT_TRUE(window_->selectIndividual(2));
+  EXPECT_EQ(window_->table()->individual, "EB2011_3002");
+  EXPECT_EQ(window_->table()->size(), 10265u);
+  EXPECT_EQ(static_cast<std::size_t>(window_->qcModel()->rowCount()),
+            flaggedFixes(*window_->table()));
+  EXPECT_FALSE(window_->selectIndividual(3));
+  EXPECT_FALSE(window_->openFile(kSeals, "EB2011_9999"));
+  EXPECT_TRUE(window_->lastError().contains("EB2011_3000")) << window_->lastError().toStdString();
+  EXPECT_EQ(window_->table()->individual, "EB2011_3002");
+}
+
+TEST_F(MainWindowTest, ExportedQcCsvIsWhatTheCommandLineWrites) {
+  ASSERT_TRUE(window_->openFile(kSeals, "EB2011_3002"));
+  const QString gui = outputPath("seal3002_gui_qc.csv");
+  const QString cli = outputPath("seal3002_cli_qc.csv");
+  QFile::remove(gui);
+  QFile::remove(cli);
+  ASSERT_TRUE(window_->exportQcCsv(gui)) << window_->lastError().toStdString();
+  const int status =
+      QProcess::execute(SHARKSIM_CLI, {"qc", kSeals, "--individual", "EB2011_3002", "--out", cli});
+  ASSERT_EQ(status, 0);
+  const QByteArray expected = readAll(cli);
+  EXPECT_GT(expected.size(), 100000);
+  EXPECT_TRUE(readAll(gui) == expected) << "GUI export differs from sharksim-cli qc";
+  // The input is never overwritten.
+  EXPECT_FALSE(window_->exportQcCsv(kSeals));
+}
+
+TEST_F(MainWindowTest, SelectingAFixCentresTheViewOnIt) {
+  ASSERT_TRUE(window_->openFile(kSample));
+  auto* view = window_->findChild<QTableView*>("qcTableView");
+  ASSERT_NE(view, nullptr);
+  const int row = 5;
+  view->selectionModel()->select(window_->qcModel()->index(row, 0),
+                                 QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  const Fix& fix = window_->table()->fixes[window_->qcModel()->fixIndex(row)];
+  const double* focal = window_->renderer()->GetActiveCamera()->GetFocalPoint();
+  EXPECT_NEAR(focal[0], fix.x_m, 1e-6);
+  EXPECT_NEAR(focal[1], fix.y_m, 1e-6);
+}
+
+TEST_F(MainWindowTest, TheGrabbedWindowShowsTheTrackAndItsFlags) {
+  ASSERT_TRUE(window_->openFile(kSample));
+  QApplication::processEvents();
+  const QString path = outputPath("window_grab.png");
+  ASSERT_TRUE(window_->grab().save(path, "PNG"));
+  const QImage image = QImage(path).convertToFormat(QImage::Format_RGB32);
+  ASSERT_FALSE(image.isNull());
+  EXPECT_EQ(image.size(), window_->size() * window_->devicePixelRatioF());
+  QSet<QRgb> colours;
+  int speed_pixels = 0;
+  const auto& speed = render::flagFamilyStyle(render::FlagFamily::Speed).colour;
+  for (int y = 0; y < image.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
+    for (int x = 0; x < image.width(); ++x) {
+      colours.insert(line[x]);
+      speed_pixels += std::abs(qRed(line[x]) - speed[0]) <= 6 &&
+                      std::abs(qGreen(line[x]) - speed[1]) <= 6 &&
+                      std::abs(qBlue(line[x]) - speed[2]) <= 6;
+    }
+  }
+  EXPECT_GT(colours.size(), 1000);
+  EXPECT_GE(speed_pixels, 20) << "the 3D view's speed outliers are missing from the grab";
+}
+
+TEST_F(MainWindowTest, ScreenshotsHaveTheRequestedSize) {
+  EXPECT_FALSE(window_->saveScreenshot(outputPath("nothing.png")));  // nothing loaded yet
+  ASSERT_TRUE(window_->openFile(kSample));
+  const QString path = outputPath("screenshot_800x500.png");
+  ASSERT_TRUE(window_->saveScreenshot(path, QSize(800, 500))) << window_->lastError().toStdString();
+  EXPECT_EQ(QImage(path).size(), QSize(800, 500));
+  EXPECT_FALSE(window_->saveScreenshot("/no/such/dir/view.png", QSize(800, 500)));
+  EXPECT_TRUE(window_->lastError().contains("/no/such/dir/view.png"));
+}
+
+TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
+  ASSERT_TRUE(window_->openFile(kSample));
+  ASSERT_TRUE(window_->openFile(kSeals));
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  ASSERT_GE(recent.size(), 2);
+  EXPECT_EQ(recent[0], QFileInfo(kSeals).absoluteFilePath());
+  EXPECT_EQ(recent[1], QFileInfo(kSample).absoluteFilePath());
+}
+
+}  // namespace
+}  // namespace sharksim::app
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  std::unique_ptr<QApplication> app;
+  std::unique_ptr<QTemporaryDir> settings;
+  const char* display = std::getenv("DISPLAY");
+  if (display != nullptr && *display != '\0') {
+    vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    app = std::make_unique<QApplication>(argc, argv);
+    // Settings (the recent-files list) go to a throw-away folder, never the user's.
+    settings = std::make_unique<QTemporaryDir>();
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings->path());
+    QApplication::setOrganizationName("SharkSimTests");
+    QApplication::setApplicationName("sharksim_app_tests");
+  }
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,75 @@
+#include "RenderTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
+#include "core/sim/TrackLoader.h"
+
+namespace sharksim::render::test {
+
+QcTable loadDataTable(const std::string& file_name, const std::string& individual) {
+  const AnalysisOptions options;
+  const TrackFile file = loadTrackFile(std::string(SHARKSIM_DATA_DIR) + "/" + file_name, options);
+  return analyseIndividual(file, selectIndividual(file, individual), options);
+}
+
+std::size_t RgbImage::countNear(const Rgb8& colour, int tolerance) const {
+  std::size_t n = 0;
+  for (const Rgb8& p : pixels) {
+    bool near = true;
+    for (int c = 0; c < 3; ++c) near = near && std::abs(int(p[c]) - int(colour[c])) <= tolerance;
+    n += near;
+  }
+  return n;
+}
+
+std::size_t RgbImage::distinctColours() const {
+  std::set<std::uint32_t> colours;
+  for (const Rgb8& p : pixels) colours.insert((p[0] << 16) | (p[1] << 8) | p[2]);
+  return colours.size();
+}
+
+RgbImage readPng(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  RgbImage out;
+  int* dims = image->GetDimensions();
+  out.width = dims[0];
+  out.height = dims[1];
+  const int components = image->GetNumberOfScalarComponents();
+  if (components < 3) throw std::runtime_error(path + ": not an RGB image");
+  const auto* data = static_cast<const std::uint8_t*>(image->GetScalarPointer());
+  out.pixels.resize(static_cast<std::size_t>(out.width) * out.height);
+  for (std::size_t i = 0; i < out.pixels.size(); ++i) {
+    out.pixels[i] = {data[i * components], data[i * components + 1], data[i * components + 2]};
+  }
+  return out;
+}
+
+std::string renderOutputPath(const std::string& file_name) {
+  std::filesystem::create_directories(SHARKSIM_RENDER_OUTPUT_DIR);
+  return std::string(SHARKSIM_RENDER_OUTPUT_DIR) + "/" + file_name;
+}
+
+bool haveDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  if (display == nullptr || *display == '\0') {
+    ADD_FAILURE() << "DISPLAY is not set: render tests need an X server. Run them as "
+                     "xvfb-run -a -s \"-screen 0 1920x1080x24\" ctest";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace sharksim::render::test

@@ -1,0 +1,35 @@
+// Shared by the render tests: loading the bundled data, and reading a PNG back as pixels.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/track/QcTable.h"
+#include "render/FlagStyle.h"
+
+namespace sharksim::render::test {
+
+// The QC table of one individual of a file in data/ ("" = the first individual).
+QcTable loadDataTable(const std::string& file_name, const std::string& individual = "");
+
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<Rgb8> pixels;  // row-major, bottom row first (VTK's order)
+
+  // Pixels within `tolerance` (per channel) of `colour`.
+  std::size_t countNear(const Rgb8& colour, int tolerance) const;
+  std::size_t distinctColours() const;
+};
+
+RgbImage readPng(const std::string& path);
+
+// A directory for this test's renders (created), so a human can look at them afterwards.
+std::string renderOutputPath(const std::string& file_name);
+
+// Fails the current test (and returns false) when there is no X display.
+bool haveDisplay();
+
+}  // namespace sharksim::render::test
