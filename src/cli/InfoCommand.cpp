@@ -8,6 +8,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "core/path/Path.h"
 #include "core/track/QcCsv.h"
 
 namespace sharksim::cli {
@@ -107,6 +108,16 @@ Runner addInfoCommand(CLI::App& app) {
         tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis, &timings));
       }
     }
+    // The path stages too, so their cost shows beside parsing and QC.
+    PathTimings path_timings;
+    for (const QcTable& t : tables) {
+      if (t.summary.used == 0) continue;
+      PathTimings one;
+      const Path path(t, SpaceCurveOptions{}, &one);
+      path_timings.time_curve_ms += one.time_curve_ms;
+      path_timings.space_curve_ms += one.space_curve_ms;
+      path_timings.arc_length_ms += one.arc_length_ms;
+    }
     if (!args->json) {
       printText(file, tables);
       return kExitOk;
@@ -124,8 +135,12 @@ Runner addInfoCommand(CLI::App& app) {
     }
     j["individuals"] = nlohmann::json::array();
     for (const QcTable& t : tables) j["individuals"].push_back(individualJson(t));
-    j["timings_ms"] = {
-        {"parse", timings.parse_ms}, {"georef", timings.georef_ms}, {"qc", timings.qc_ms}};
+    j["timings_ms"] = {{"parse", timings.parse_ms},
+                       {"georef", timings.georef_ms},
+                       {"qc", timings.qc_ms},
+                       {"time_curve", path_timings.time_curve_ms},
+                       {"space_curve", path_timings.space_curve_ms},
+                       {"arc_length", path_timings.arc_length_ms}};
     j["peak_rss_mb"] = peakRssMb();
     std::cout << j.dump(2) << "\n";
     return kExitOk;

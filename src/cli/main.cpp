@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   const Runner info = addInfoCommand(app);
   const Runner qc = addQcCommand(app);
+  const Runner kinematics = addKinematicsCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("qc")) return qc();
+    if (app.got_subcommand("kinematics")) return kinematics();
     return kExitBadInput;
   } catch (const sharksim::ReadError& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";

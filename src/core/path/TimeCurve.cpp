@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace sharksim {
 
@@ -23,7 +25,7 @@ double edgeTangent(double h0, double h1, double m0, double m1) {
   return d;
 }
 
-[[noreturn]] void reject(const std::string& what, std::size_t i, const std::vector<double>& t) {
+[[noreturn]] void reject(const std::string& what, std::size_t i, const BigVector<double>& t) {
   std::ostringstream message;
   message.precision(17);
   message << "TimeCurve: " << what << " at knot " << i << " (t = " << t[i];
@@ -32,19 +34,29 @@ double edgeTangent(double h0, double h1, double m0, double m1) {
   throw std::invalid_argument(message.str());
 }
 
+constexpr double kSmallestStep_s = 1.0 / std::numeric_limits<double>::max();
+
 }  // namespace
 
-TimeCurve::TimeCurve(std::vector<double> knot_times_s) : times_s_(std::move(knot_times_s)) {
-  const std::vector<double>& t = times_s_;
+TimeCurve::TimeCurve(const std::vector<double>& knot_times_s)
+    : TimeCurve(BigVector<double>(knot_times_s.begin(), knot_times_s.end())) {}
+
+TimeCurve::TimeCurve(std::initializer_list<double> knot_times_s)
+    : TimeCurve(BigVector<double>(knot_times_s)) {}
+
+TimeCurve::TimeCurve(BigVector<double> knot_times_s) : times_s_(std::move(knot_times_s)) {
+  const BigVector<double>& t = times_s_;
   const std::size_t n = t.size();
   if (n == 0) throw std::invalid_argument("TimeCurve: no knots");
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(t[i])) reject("non-finite time", i, t);
     if (i == 0) continue;
     if (!(t[i] > t[i - 1])) reject("time not strictly increasing", i, t);
-    // A step so small that its secant 1/h overflows would make the tangents inf or NaN.
-    if (!std::isfinite(1.0 / (t[i] - t[i - 1]))) reject("times too close together", i, t);
-    if (!std::isfinite(t[i] - t[i - 1])) reject("step overflows", i, t);
+    // A step whose secant 1/h overflows (h up to 1 / DBL_MAX, about 5.6e-309 s) would make the
+    // tangents inf or NaN; compared without dividing, which would be the slowest part of this loop.
+    const double h = t[i] - t[i - 1];
+    if (h <= kSmallestStep_s) reject("times too close together", i, t);
+    if (!std::isfinite(h)) reject("step overflows", i, t);
   }
 
   // The secant of index against time over [t_k, t_{k+1}] is (k + 1 - k) / h_k = 1 / h_k; the

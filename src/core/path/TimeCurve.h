@@ -4,7 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <initializer_list>
 #include <vector>
+
+#include "core/util/BigVector.h"
 
 namespace sharksim {
 
@@ -13,8 +16,13 @@ class TimeCurve {
   // No knots: marker() is 0 and the times are 0; only a placeholder until a track is loaded.
   TimeCurve() = default;
   // `knot_times_s` must be finite and strictly increasing (QC removes duplicates and reversals
-  // first); at least one knot. Throws std::invalid_argument otherwise.
-  explicit TimeCurve(std::vector<double> knot_times_s);
+  // first); at least one knot. Throws std::invalid_argument otherwise. The storage is huge-page
+  // backed like the other per-fix arrays (first-touch page faults of two fresh 8 MB arrays
+  // would cost more than computing the tangents), so a BigVector is moved in and a
+  // std::vector copied; the list form is for literals, which the other two make ambiguous.
+  explicit TimeCurve(BigVector<double> knot_times_s);
+  explicit TimeCurve(const std::vector<double>& knot_times_s);
+  TimeCurve(std::initializer_list<double> knot_times_s);
 
   std::size_t size() const { return times_s_.size(); }
   double startTime_s() const { return times_s_.empty() ? 0.0 : times_s_.front(); }
@@ -31,20 +39,22 @@ class TimeCurve {
   double marker(double t_s, Cursor& cursor) const;
   // d marker / dt in 1/s; 0 outside the knots, the last tangent at t_{n-1}.
   double markerRate_per_s(double t_s) const;
-  // Inverse of marker() on [0, n-1] (clamped), to about 1e-15 of the segment's duration.
+  // Inverse of marker() on [0, n-1] (clamped): the time where the marker crosses `marker`, to
+  // 1e-12 relative to the segment's times (a few ulps in practice). timeAt_s(marker(t)) is t
+  // only as far as the marker's own rounding allows: to about 1e-16 n / markerRate_per_s(t).
   double timeAt_s(double marker) const;
 
-  const std::vector<double>& knotTimes_s() const { return times_s_; }
+  const BigVector<double>& knotTimes_s() const { return times_s_; }
   // d(index)/dt at each knot, in 1/s: SciPy's PCHIP derivatives.
-  const std::vector<double>& tangents() const { return tangents_per_s_; }
+  const BigVector<double>& tangents() const { return tangents_per_s_; }
   std::size_t memoryBytes() const;
 
  private:
   std::size_t segmentAt(double t_s) const;  // i with t_i <= t_s < t_{i+1}, t_s inside the knots
   double markerOn(std::size_t segment, double t_s) const;
 
-  std::vector<double> times_s_;
-  std::vector<double> tangents_per_s_;
+  BigVector<double> times_s_;
+  BigVector<double> tangents_per_s_;
 };
 
 }  // namespace sharksim

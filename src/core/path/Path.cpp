@@ -1,0 +1,95 @@
+#include "core/path/Path.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace sharksim {
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings) {
+  const std::vector<std::size_t> used = table.usedRows();
+  if (used.empty()) throw std::invalid_argument("no used fixes: nothing to build a path from");
+  auto start = std::chrono::steady_clock::now();
+  BigVector<double> times;
+  times.reserve(used.size());
+  knot_rows_.reserve(used.size());
+  for (std::size_t row : used) {
+    // Used fixes have distinct times (duplicates are excluded), but a user override can bring a
+    // same-time fix back: keep the first, as QC does.
+    if (!times.empty() && !(table.t_s(row) > times.back())) continue;
+    times.push_back(table.t_s(row));
+    knot_rows_.push_back(row);
+  }
+  time_ = TimeCurve(std::move(times));
+  if (timings) timings->time_curve_ms = msSince(start);
+
+  start = std::chrono::steady_clock::now();
+  BigVector<glm::dvec3> knots;
+  knots.reserve(knot_rows_.size());
+  for (std::size_t row : knot_rows_) {
+    const Fix& f = table.fixes[row];
+    knots.emplace_back(f.x_m, f.y_m, f.z_m);
+  }
+  space_ = SpaceCurve(std::move(knots), spline);
+  if (timings) timings->space_curve_ms = msSince(start);
+
+  start = std::chrono::steady_clock::now();
+  arc_ = ArcLengthTable(space_);
+  if (timings) timings->arc_length_ms = msSince(start);
+}
+
+double Path::marker(double t_s, TimeCurve::Cursor* cursor) const {
+  return cursor ? time_.marker(t_s, *cursor) : time_.marker(t_s);
+}
+
+double Path::distanceAtMarker_m(double marker) const {
+  if (space_.segmentCount() == 0) return 0.0;
+  const double clamped = std::clamp(marker, 0.0, static_cast<double>(space_.segmentCount()));
+  std::size_t segment = static_cast<std::size_t>(clamped);
+  if (segment >= space_.segmentCount()) segment = space_.segmentCount() - 1;
+  const double progress = clamped - static_cast<double>(segment);
+  return arc_.segmentStart_m(segment) + progress * arc_.segmentLength_m(segment);
+}
+
+double Path::speedAt_m_s(double t_s, TimeCurve::Cursor* cursor) const {
+  if (space_.segmentCount() == 0 || t_s < startTime_s() || t_s > endTime_s()) return 0.0;
+  const double m = marker(t_s, cursor);
+  std::size_t segment = static_cast<std::size_t>(m);
+  if (segment >= space_.segmentCount()) segment = space_.segmentCount() - 1;
+  return arc_.segmentLength_m(segment) * time_.markerRate_per_s(t_s);
+}
+
+glm::dvec3 Path::positionAtDistance(double s_m) const {
+  const std::size_t segments = space_.segmentCount();
+  if (segments == 0) return knotCount() ? space_.knot(0) : glm::dvec3(0.0);
+  const double total = arc_.totalLength_m();
+  auto straightOn = [](const glm::dvec3& from, const glm::dvec3& tangent, double distance) {
+    const double length = glm::length(tangent);
+    return length > 0.0 ? from + tangent * (distance / length) : from;
+  };
+  if (s_m <= 0.0) return straightOn(space_.knot(0), space_.tangentOut(0), s_m);
+  if (s_m >= total) {
+    return straightOn(space_.knot(segments), space_.tangentIn(segments), s_m - total);
+  }
+  const std::size_t segment = arc_.segmentAt(s_m);
+  const double u = arc_.parameterAt(space_, segment, s_m - arc_.segmentStart_m(segment));
+  return space_.segment(segment).position(u);
+}
+
+std::size_t Path::memoryBytes() const {
+  return time_.memoryBytes() + space_.memoryBytes() + arc_.memoryBytes() +
+         knot_rows_.capacity() * sizeof(std::size_t);
+}
+
+}  // namespace sharksim

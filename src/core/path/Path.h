@@ -1,0 +1,60 @@
+// The reconstructed path of one individual: time curve, space curve and arc length together,
+// built from the used fixes of a QC table. Answers "where is the shark at clock time t".
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+#include "core/path/ArcLengthTable.h"
+#include "core/path/SpaceCurve.h"
+#include "core/path/TimeCurve.h"
+#include "core/track/QcTable.h"
+
+namespace sharksim {
+
+struct PathTimings {
+  double time_curve_ms = 0.0;
+  double space_curve_ms = 0.0;
+  double arc_length_ms = 0.0;
+};
+
+class Path {
+ public:
+  Path() = default;
+  // Knots are the used fixes (QcTable::usedRows) at their t_s; throws std::invalid_argument when
+  // fewer than one fix is used.
+  Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings = nullptr);
+
+  std::size_t knotCount() const { return space_.knotCount(); }
+  double startTime_s() const { return time_.startTime_s(); }
+  double endTime_s() const { return time_.endTime_s(); }
+  double totalLength_m() const { return arc_.totalLength_m(); }
+  // Row of the QC table each knot came from.
+  const std::vector<std::size_t>& knotRows() const { return knot_rows_; }
+
+  // Location marker at clock time t (knot index + progress), and the distance along the path it
+  // stands for: progress maps to a fraction of its segment's length (SPEC 7), so constant
+  // progress is constant speed within a segment instead of pulsing with |dP/du|.
+  double marker(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
+  double distanceAtMarker_m(double marker) const;
+  // d(distance)/dt at time t: the segment's length times the marker's rate.
+  double speedAt_m_s(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
+
+  // Position at a distance along the path. Beyond either end the path continues straight along
+  // its end tangent, so look-ahead points near the end still give a heading.
+  glm::dvec3 positionAtDistance(double s_m) const;
+
+  const TimeCurve& timeCurve() const { return time_; }
+  const SpaceCurve& spaceCurve() const { return space_; }
+  const ArcLengthTable& arcLength() const { return arc_; }
+  std::size_t memoryBytes() const;
+
+ private:
+  TimeCurve time_;
+  SpaceCurve space_;
+  ArcLengthTable arc_;
+  std::vector<std::size_t> knot_rows_;
+};
+
+}  // namespace sharksim

@@ -1,0 +1,163 @@
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "core/path/PathAnalysis.h"
+#include "core/track/CsvReader.h"
+#include "core/track/QualityControl.h"
+
+namespace sharksim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+QcTable tableFrom(const std::string& csv) {
+  const TrackFile file = readCsvText("path.csv", csv, {});
+  return runQualityControl(file, 0, qcOptionsForPreset("none", file.coordinates));
+}
+
+// Knots on a counter-clockwise circle of radius r at constant speed v, one every `step` m.
+std::string circle(double r, double v, double step, int n, double z_rate = 0.0) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "t,x,y,z\n";
+  for (int i = 0; i < n; ++i) {
+    const double arc = i * step, angle = arc / r;
+    s << arc / v << "," << r * std::cos(angle) << "," << r * std::sin(angle) << ","
+      << z_rate * arc / v << "\n";
+  }
+  return s.str();
+}
+
+SpaceCurveOptions spline(SplineKind k) {
+  SpaceCurveOptions o;
+  o.kind = k;
+  return o;
+}
+
+TEST(PathAnalysis, StraightLineAtConstantSpeed) {
+  std::string csv = "t,x,y\n";
+  for (int i = 0; i < 30; ++i)
+    csv += std::to_string(2.0 * i) + "," + std::to_string(1.0 * i) + ",0\n";
+  const Path path(tableFrom(csv), spline(SplineKind::Centripetal));
+  PathAnalysisOptions options;
+  for (double t = 1.0; t < 50.0; t += 0.7) {
+    const PathState s = analysePath(path, t, options);
+    EXPECT_NEAR(s.speed_m_s, 0.5, 1e-6) << t;
+    EXPECT_NEAR(s.heading_deg, 90.0, 1e-6) << t;  // east
+    EXPECT_NEAR(s.turn_deg, 0.0, 1e-6) << t;
+    EXPECT_NEAR(s.root.x, 0.5 * t, 1e-6) << t;
+    EXPECT_EQ(s.vertical, VerticalState::Holding);
+    EXPECT_FALSE(s.illegal);
+  }
+}
+
+TEST(PathAnalysis, PassesThroughEveryKnotAtItsTime) {
+  const QcTable table = tableFrom(circle(5.0, 0.4, 1.3, 25));
+  const Path path(table, spline(SplineKind::Thesis));
+  for (std::size_t k = 0; k < path.knotCount(); ++k) {
+    const std::size_t row = path.knotRows()[k];
+    const PathState s = analysePath(path, table.t_s(row), {});
+    EXPECT_NEAR(s.marker, static_cast<double>(k), 1e-9);
+    EXPECT_LT(glm::length(s.root - glm::dvec3(table.fixes[row].x_m, table.fixes[row].y_m,
+                                              table.fixes[row].z_m)),
+              1e-6);
+  }
+}
+
+TEST(PathAnalysis, ConstantSpeedTrackDoesNotPulseAtFixes) {
+  // Fixes every 1.5 m and 2.5 s on a circle: the true speed is 0.6 m/s throughout. SPEC 7:
+  // mapping the marker's progress to distance keeps every spline within 5% of constant, where
+  // reading it as the Hermite parameter u makes the speed swing with |dP/du| at every fix.
+  const QcTable table = tableFrom(circle(8.0, 0.6, 1.5, 40));
+  for (SplineKind kind : {SplineKind::Thesis, SplineKind::CatmullRom, SplineKind::Centripetal}) {
+    const Path path(table, spline(kind));
+    double lo = 1e9, hi = 0.0, lo_u = 1e9, hi_u = 0.0;
+    for (double t = 2.0; t < path.endTime_s() - 2.0; t += 0.05) {
+      const double v = path.speedAt_m_s(t);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      // The naive reading: u = progress, speed = |dP/du| x d(marker)/dt.
+      const double m = path.marker(t);
+      const auto segment = static_cast<std::size_t>(m);
+      const double v_u = glm::length(path.spaceCurve().segment(segment).derivative(m - segment)) *
+                         path.timeCurve().markerRate_per_s(t);
+      lo_u = std::min(lo_u, v_u);
+      hi_u = std::max(hi_u, v_u);
+    }
+    EXPECT_GT(lo, 0.6 * 0.95) << splineKindName(kind);
+    EXPECT_LT(hi, 0.6 * 1.05) << splineKindName(kind);
+    if (kind == SplineKind::Thesis) {
+      EXPECT_GT(hi_u / lo_u, 1.1) << "the u reading should pulse: " << lo_u << " .. " << hi_u;
+    }
+  }
+}
+
+TEST(PathAnalysis, CircleGivesTangentHeadingAndLeftTurn) {
+  const double r = 5.0;
+  const Path path(tableFrom(circle(r, 0.5, 0.5, 80)), spline(SplineKind::Centripetal));
+  PathAnalysisOptions options;
+  options.body_length_m = 1.0;
+  for (double t = 5.0; t < 60.0; t += 3.1) {
+    const PathState s = analysePath(path, t, options);
+    const double angle = std::atan2(s.root.y, s.root.x);
+    EXPECT_NEAR(std::hypot(s.root.x, s.root.y), r, 0.01) << t;
+    // Heading of the chord to the nose (0.3 m ahead): tangent direction turned by half the
+    // subtended angle. Counter-clockwise travel at angle a heads along (-sin a, cos a).
+    const double chord_angle = angle + kPi / 2 + 0.5 * (0.3 / r);
+    const double expected_heading =
+        std::fmod(std::atan2(std::cos(chord_angle), std::sin(chord_angle)) * 180 / kPi + 360, 360);
+    double diff = std::fabs(s.heading_deg - expected_heading);
+    diff = std::min(diff, 360 - diff);
+    EXPECT_LT(diff, 0.5) << t;
+    // Inscribed angle: chords of arc 0.3 and 0.4 from the same point differ by 0.1 / (2 r).
+    EXPECT_NEAR(s.turn_deg, -0.1 / (2 * r) * 180 / kPi, 0.05) << t;  // left is negative
+    EXPECT_NEAR(s.speed_m_s, 0.5, 0.01) << t;
+  }
+}
+
+TEST(PathAnalysis, VerticalStatesAndIllegalSpeed) {
+  PathAnalysisOptions options;
+  options.vmax_m_s = 0.3;
+  const Path rising(tableFrom(circle(20.0, 0.5, 1.0, 40, 0.1)), spline(SplineKind::Centripetal));
+  const PathState up = analysePath(rising, 20.0, options);
+  EXPECT_EQ(up.vertical, VerticalState::Rising);
+  EXPECT_NEAR(up.climb_m_s, 0.1, 0.005);
+  EXPECT_TRUE(up.illegal);  // 0.5 m/s against 0.3
+  const Path sinking(tableFrom(circle(20.0, 0.2, 1.0, 40, -0.1)), spline(SplineKind::Centripetal));
+  const PathState down = analysePath(sinking, 50.0, options);
+  EXPECT_EQ(down.vertical, VerticalState::Sinking);
+  EXPECT_FALSE(down.illegal);
+  EXPECT_EQ(verticalStateName(down.vertical), "sinking");
+}
+
+TEST(PathAnalysis, SeekingEqualsPlaying) {
+  const Path path(tableFrom(circle(6.0, 0.5, 1.1, 50)), spline(SplineKind::Thesis));
+  TimeCurve::Cursor cursor;
+  for (double t = 0.0; t < path.endTime_s(); t += 1.0 / 60.0) {
+    const PathState played = analysePath(path, t, {}, &cursor);
+    const PathState sought = analysePath(path, t, {});
+    ASSERT_EQ(played.marker, sought.marker) << t;
+    ASSERT_EQ(played.root, sought.root) << t;
+    ASSERT_EQ(played.turn_deg, sought.turn_deg) << t;
+  }
+}
+
+TEST(PathAnalysis, OneAndTwoFixTracks) {
+  const Path one(tableFrom("t,x,y\n0,1,2\n"), spline(SplineKind::Thesis));
+  const PathState s1 = analysePath(one, 0.0, {});
+  EXPECT_EQ(s1.root, glm::dvec3(1, 2, 0));
+  EXPECT_EQ(s1.speed_m_s, 0.0);
+  const Path two(tableFrom("t,x,y\n0,0,0\n10,0,5\n"), spline(SplineKind::Thesis));
+  const PathState s2 = analysePath(two, 5.0, {});
+  EXPECT_NEAR(s2.root.y, 2.5, 1e-9);
+  EXPECT_NEAR(s2.heading_deg, 0.0, 1e-9);  // north
+  EXPECT_NEAR(s2.speed_m_s, 0.5, 1e-9);
+}
+
+}  // namespace
+}  // namespace sharksim
