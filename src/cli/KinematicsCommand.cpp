@@ -18,6 +18,7 @@ struct KinematicsArguments {
   std::optional<double> from_s, to_s;
   bool at_fixes = false;
   std::string spline = "centripetal";
+  std::string timing = "distance";
   std::string out;
 };
 
@@ -80,6 +81,11 @@ Runner addKinematicsCommand(CLI::App& app) {
       ->add_option("--spline", args->spline,
                    "Space curve: thesis, catmull-rom or centripetal (default)")
       ->check(CLI::IsMember({"thesis", "catmull-rom", "centripetal"}));
+  command
+      ->add_option("--timing", args->timing,
+                   "Clock to distance: distance (default; steady speed between irregular fixes) "
+                   "or marker (the thesis's time curve, progress mapped to segment length)")
+      ->check(CLI::IsMember({"distance", "marker"}));
   command->add_option("--out", args->out, "Output CSV (default: stdout); written atomically");
   return [args]() {
     finishTrackArguments(args->track);
@@ -89,7 +95,7 @@ Runner addKinematicsCommand(CLI::App& app) {
     const QcTable table = takeAndAnalyseIndividual(file, index, args->track.analysis);
     SpaceCurveOptions spline;
     spline.kind = splineKindFromName(args->spline);
-    const Path path(table, spline);
+    const Path path(table, spline, nullptr, pathTimingFromName(args->timing));
     PathAnalysisOptions options;
     options.body_length_m = args->track.analysis.body_length_m;
     options.vmax_m_s = table.options.vmax_m_s;

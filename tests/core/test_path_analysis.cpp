@@ -97,6 +97,42 @@ TEST(PathAnalysis, ConstantSpeedTrackDoesNotPulseAtFixes) {
   }
 }
 
+TEST(PathAnalysis, IrregularFixesAtConstantSpeedStaySteadyWithDistanceTiming) {
+  // Fixes 0.5-2 m apart at a true 0.6 m/s on a circle. The thesis's marker timing steps the
+  // speed at knots (its rate is a harmonic mean of neighbouring intervals); the distance timing
+  // (default) interpolates distance against time and keeps it steady.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> step(0.5, 2.0);
+  std::ostringstream s;
+  s.precision(17);
+  s << "t,x,y\n";
+  double arc = 0.0;
+  const double r = 8.0;
+  for (int i = 0; i < 40; ++i) {
+    s << arc / 0.6 << "," << r * std::cos(arc / r) << "," << r * std::sin(arc / r) << "\n";
+    arc += step(rng);
+  }
+  const QcTable table = tableFrom(s.str());
+  for (SplineKind kind : {SplineKind::Thesis, SplineKind::CatmullRom, SplineKind::Centripetal}) {
+    for (PathTiming timing : {PathTiming::Distance, PathTiming::Marker}) {
+      const Path path(table, spline(kind), nullptr, timing);
+      double lo = 1e9, hi = 0.0;
+      for (double t = 2.0; t < path.endTime_s() - 2.0; t += 0.05) {
+        lo = std::min(lo, path.speedAt_m_s(t));
+        hi = std::max(hi, path.speedAt_m_s(t));
+      }
+      if (timing == PathTiming::Distance) {
+        // Chords are a little shorter than the arcs they stand for, so the path speed runs
+        // slightly under 0.6 on the spline; it must not swing.
+        EXPECT_LT(hi / lo, 1.05) << splineKindName(kind) << ": " << lo << " .. " << hi;
+        EXPECT_NEAR(0.5 * (lo + hi), 0.6, 0.03) << splineKindName(kind);
+      } else {
+        EXPECT_GT(hi / lo, 1.5) << splineKindName(kind) << ": " << lo << " .. " << hi;
+      }
+    }
+  }
+}
+
 TEST(PathAnalysis, CircleGivesTangentHeadingAndLeftTurn) {
   const double r = 5.0;
   const Path path(tableFrom(circle(r, 0.5, 0.5, 80)), spline(SplineKind::Centripetal));

@@ -17,7 +17,15 @@ double msSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings) {
+PathTiming pathTimingFromName(const std::string& name) {
+  if (name == "distance") return PathTiming::Distance;
+  if (name == "marker") return PathTiming::Marker;
+  throw std::invalid_argument("unknown timing '" + name + "'; expected distance or marker");
+}
+
+Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings,
+           PathTiming timing)
+    : timing_(timing) {
   const std::vector<std::size_t> used = table.usedRows();
   if (used.empty()) throw std::invalid_argument("no used fixes: nothing to build a path from");
   auto start = std::chrono::steady_clock::now();
@@ -31,6 +39,7 @@ Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* t
     times.push_back(table.t_s(row));
     knot_rows_.push_back(row);
   }
+  BigVector<double> knot_times = times;  // the distance curve keeps its own copy
   time_ = TimeCurve(std::move(times));
   if (timings) timings->time_curve_ms = msSince(start);
 
@@ -46,6 +55,12 @@ Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* t
 
   start = std::chrono::steady_clock::now();
   arc_ = ArcLengthTable(space_);
+  if (timing_ == PathTiming::Distance) {
+    BigVector<double> knot_distances(knot_rows_.size());
+    for (std::size_t k = 0; k < knot_distances.size(); ++k)
+      knot_distances[k] = arc_.segmentStart_m(k);
+    distance_ = DistanceCurve(std::move(knot_times), std::move(knot_distances));
+  }
   if (timings) timings->arc_length_ms = msSince(start);
 }
 
@@ -62,8 +77,16 @@ double Path::distanceAtMarker_m(double marker) const {
   return arc_.segmentStart_m(segment) + progress * arc_.segmentLength_m(segment);
 }
 
+double Path::distanceAt_m(double t_s, TimeCurve::Cursor* cursor) const {
+  if (timing_ == PathTiming::Distance)
+    return distance_.distance_m(t_s, cursor ? &cursor->segment : nullptr);
+  return distanceAtMarker_m(marker(t_s, cursor));
+}
+
 double Path::speedAt_m_s(double t_s, TimeCurve::Cursor* cursor) const {
   if (space_.segmentCount() == 0 || t_s < startTime_s() || t_s > endTime_s()) return 0.0;
+  if (timing_ == PathTiming::Distance)
+    return distance_.speed_m_s(t_s, cursor ? &cursor->segment : nullptr);
   const double m = marker(t_s, cursor);
   std::size_t segment = static_cast<std::size_t>(m);
   if (segment >= space_.segmentCount()) segment = space_.segmentCount() - 1;
@@ -88,7 +111,7 @@ glm::dvec3 Path::positionAtDistance(double s_m) const {
 }
 
 std::size_t Path::memoryBytes() const {
-  return time_.memoryBytes() + space_.memoryBytes() + arc_.memoryBytes() +
+  return time_.memoryBytes() + distance_.memoryBytes() + space_.memoryBytes() + arc_.memoryBytes() +
          knot_rows_.capacity() * sizeof(std::size_t);
 }
 

@@ -6,12 +6,26 @@
 
 #include <vector>
 
+#include <string>
+
 #include "core/path/ArcLengthTable.h"
+#include "core/path/DistanceCurve.h"
 #include "core/path/SpaceCurve.h"
 #include "core/path/TimeCurve.h"
 #include "core/track/QcTable.h"
 
 namespace sharksim {
+
+// How clock time becomes distance along the path.
+enum class PathTiming {
+  // PCHIP of distance against time through the knots (default): the speed is continuous and a
+  // steady swimmer between irregular fixes stays steady.
+  Distance,
+  // The thesis's pipeline: the time curve's marker, progress mapped to segment length (SPEC 7);
+  // the speed steps at knots where neighbouring segments differ in length.
+  Marker,
+};
+PathTiming pathTimingFromName(const std::string& name);  // "distance", "marker"
 
 struct PathTimings {
   double time_curve_ms = 0.0;
@@ -24,7 +38,8 @@ class Path {
   Path() = default;
   // Knots are the used fixes (QcTable::usedRows) at their t_s; throws std::invalid_argument when
   // fewer than one fix is used.
-  Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings = nullptr);
+  Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings = nullptr,
+       PathTiming timing = PathTiming::Distance);
 
   std::size_t knotCount() const { return space_.knotCount(); }
   double startTime_s() const { return time_.startTime_s(); }
@@ -38,8 +53,11 @@ class Path {
   // progress is constant speed within a segment instead of pulsing with |dP/du|.
   double marker(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
   double distanceAtMarker_m(double marker) const;
-  // d(distance)/dt at time t: the segment's length times the marker's rate.
+  // Distance along the path at clock time t, by the path's timing.
+  double distanceAt_m(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
+  // d(distance)/dt at time t (exact, not a finite difference).
   double speedAt_m_s(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
+  PathTiming timing() const { return timing_; }
 
   // Position at a distance along the path. Beyond either end the path continues straight along
   // its end tangent, so look-ahead points near the end still give a heading.
@@ -51,7 +69,9 @@ class Path {
   std::size_t memoryBytes() const;
 
  private:
+  PathTiming timing_ = PathTiming::Distance;
   TimeCurve time_;
+  DistanceCurve distance_;
   SpaceCurve space_;
   ArcLengthTable arc_;
   std::vector<std::size_t> knot_rows_;

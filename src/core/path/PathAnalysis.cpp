@@ -28,8 +28,11 @@ PathState analysePath(const Path& path, double t_s, const PathAnalysisOptions& o
                       TimeCurve::Cursor* cursor) {
   PathState state;
   state.t_s = t_s;
+  // The cursor serves both curves: they share their knots. Copied so that the marker and the
+  // distance each walk from the previous frame's segment.
+  TimeCurve::Cursor distance_cursor = cursor ? *cursor : TimeCurve::Cursor{};
   state.marker = path.marker(t_s, cursor);
-  state.distance_m = path.distanceAtMarker_m(state.marker);
+  state.distance_m = path.distanceAt_m(t_s, cursor ? &distance_cursor : nullptr);
   state.root = path.positionAtDistance(state.distance_m);
 
   const double nose_m = options.root_to_nose_fraction * options.body_length_m;
@@ -55,8 +58,8 @@ PathState analysePath(const Path& path, double t_s, const PathAnalysisOptions& o
   const double dt = 0.05;
   const double t0 = std::max(path.startTime_s(), t_ahead - dt);
   if (t_ahead > t0) {
-    const double z1 = path.positionAtDistance(path.distanceAtMarker_m(path.marker(t_ahead))).z;
-    const double z0 = path.positionAtDistance(path.distanceAtMarker_m(path.marker(t0))).z;
+    const double z1 = path.positionAtDistance(path.distanceAt_m(t_ahead)).z;
+    const double z0 = path.positionAtDistance(path.distanceAt_m(t0)).z;
     state.climb_m_s = (z1 - z0) / (t_ahead - t0);
   }
   if (state.climb_m_s > options.vertical_dead_band_m_s) {
