@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <thread>
 
 namespace sharksim {
 namespace {
@@ -41,6 +42,15 @@ double panel(const HermiteSegment& s, double a, double b) {
   return sum * half;
 }
 
+// 4-point Gauss-Legendre over a short stretch [a, b] of one segment.
+double shortLength(const HermiteSegment& s, double a, double b) {
+  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
+  double sum = 0.0;
+  for (int k = 0; k < 4; ++k)
+    sum += kWeights4[k] * glm::length(s.derivative(mid + half * kNodes4[k]));
+  return sum * half;
+}
+
 double lengthWithPanels(const HermiteSegment& s, int level, double u) {
   const int panels = 1 << level;
   const double width = 1.0 / panels;
@@ -53,18 +63,12 @@ double lengthWithPanels(const HermiteSegment& s, int level, double u) {
   return total;
 }
 
-}  // namespace
-
-ArcLengthTable::ArcLengthTable(const SpaceCurve& curve) {
-  const std::size_t segments = curve.segmentCount();
-  cumulative_m_.assign(curve.knotCount() == 0 ? 0 : curve.knotCount(), 0.0);
-  levels_.assign(segments, 0);
-  double total = 0.0;
-  for (std::size_t i = 0; i < segments; ++i) {
-    const HermiteSegment s = curve.segment(i);
-    // The fewest panels whose 8-point rule agrees with the 4-point one to a micrometre (or
-    // 1e-10 of a long gap segment): far inside the 1 mm the path needs, and on ordinary
-    // segments a single panel, 12 evaluations of |P'| per segment.
+// Length of one segment, and the panel level it needed: the fewest 2^k panels whose 8-point rule
+// agrees with the 4-point one to 0.1 mm (or 1e-9 of a long gap segment); the 4-point rule is the
+// far worse of the two, so the 8-point length is good to micrometres, far inside the
+// 1 mm the path needs; ordinary segments take one panel, 12 evaluations of |P'|.
+double measureSegment(const HermiteSegment& s, std::uint8_t& level_out) {
+  {
     int level = 0;
     double length = 0.0;
     for (;; ++level) {
@@ -77,12 +81,33 @@ ArcLengthTable::ArcLengthTable(const SpaceCurve& curve) {
         length += gl8;
         error += panelErrorEstimate(s, p * width, (p + 1) * width, gl8);
       }
-      if (level == kMaxLevel || error <= std::max(1e-6, 1e-10 * length)) break;
+      if (level == kMaxLevel || error <= std::max(1e-4, 1e-9 * length)) break;
     }
-    levels_[i] = static_cast<std::uint8_t>(level);
-    total += length;
-    cumulative_m_[i + 1] = total;
+    level_out = static_cast<std::uint8_t>(level);
+    return length;
   }
+}
+
+}  // namespace
+
+ArcLengthTable::ArcLengthTable(const SpaceCurve& curve) {
+  const std::size_t segments = curve.segmentCount();
+  cumulative_m_.assign(curve.knotCount() == 0 ? 0 : curve.knotCount(), 0.0);
+  levels_.assign(segments, 0);
+  // Segment lengths are independent: two threads on long tracks, then one prefix sum.
+  auto measureRange = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      cumulative_m_[i + 1] = measureSegment(curve.segment(i), levels_[i]);
+    }
+  };
+  if (segments >= 100000 && std::thread::hardware_concurrency() > 1) {
+    std::thread worker(measureRange, segments / 2, segments);
+    measureRange(0, segments / 2);
+    worker.join();
+  } else {
+    measureRange(0, segments);
+  }
+  for (std::size_t i = 1; i < cumulative_m_.size(); ++i) cumulative_m_[i] += cumulative_m_[i - 1];
 }
 
 std::size_t ArcLengthTable::segmentAt(double s_m) const {
@@ -91,6 +116,22 @@ std::size_t ArcLengthTable::segmentAt(double s_m) const {
   const std::size_t index =
       it == cumulative_m_.begin() ? 0 : static_cast<std::size_t>(it - cumulative_m_.begin()) - 1;
   return std::min(index, cumulative_m_.size() - 2);
+}
+
+std::size_t ArcLengthTable::segmentAt(double s_m, std::size_t hint) const {
+  if (cumulative_m_.size() < 2) return 0;
+  const std::size_t last = cumulative_m_.size() - 2;
+  std::size_t s = std::min(hint, last);
+  for (int walk = 0; walk < 8; ++walk) {
+    if (s > 0 && s_m < cumulative_m_[s]) {
+      --s;
+    } else if (s < last && s_m >= cumulative_m_[s + 1]) {
+      ++s;
+    } else {
+      return s;
+    }
+  }
+  return segmentAt(s_m);
 }
 
 double ArcLengthTable::lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const {
@@ -103,22 +144,30 @@ double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
   if (!(length > 0.0)) return std::clamp(s_in_segment_m, 0.0, 1.0);  // zero-length: any u
   const double target = std::clamp(s_in_segment_m, 0.0, length);
   const HermiteSegment s = curve.segment(segment);
-  const int level = levels_[segment];
-  // Newton on L(u) - target with a bisection bracket: the speed |P'| may vanish at a segment's
-  // end (zero tangent at a resting knot), where plain Newton would jump out of [0, 1].
+  const double tolerance = 1e-9 * std::max(1.0, length);
+  // Newton on L(u) - target. L is integrated once, at the first guess; every later step adds
+  // the 4-point integral over the short step just taken (exact to far below the tolerance for
+  // steps of a few percent of the segment), so a solve costs about 20 evaluations of |P'|.
+  // The bisection bracket guards the steps where |P'| nearly vanishes (a resting knot).
   double lo = 0.0, hi = 1.0, u = target / length;
-  for (int iteration = 0; iteration < 50; ++iteration) {
-    const double f = lengthWithPanels(s, level, u) - target;
-    if (std::fabs(f) <= 1e-9 * std::max(1.0, length)) break;
+  double reached = lengthWithPanels(s, levels_[segment], u);
+  for (int iteration = 0; iteration < 60; ++iteration) {
+    const double f = reached - target;
+    if (std::fabs(f) <= tolerance) break;
     if (f > 0) {
       hi = u;
     } else {
       lo = u;
     }
+    if (hi - lo < 1e-15) break;
     const double speed = glm::length(s.derivative(u));
     double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (hi - lo < 1e-15) break;
+    if (std::fabs(next - u) < 0.05) {
+      reached += next > u ? shortLength(s, u, next) : -shortLength(s, next, u);
+    } else {
+      reached = lengthWithPanels(s, levels_[segment], next);  // a bisection jump: start afresh
+    }
     u = next;
   }
   return u;

@@ -22,8 +22,10 @@ class ArcLengthTable {
   double segmentLength_m(std::size_t segment) const {
     return cumulative_m_[segment + 1] - cumulative_m_[segment];
   }
-  // Segment holding distance s (clamped to the path), by binary search.
+  // Segment holding distance s (clamped to the path), by binary search; with a hint (the
+  // segment of a nearby distance), by walking a few segments from it first.
   std::size_t segmentAt(double s_m) const;
+  std::size_t segmentAt(double s_m, std::size_t hint) const;
 
   // Length of segment `segment` from u = 0 to u.
   double lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const;

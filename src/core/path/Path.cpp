@@ -93,21 +93,27 @@ double Path::speedAt_m_s(double t_s, TimeCurve::Cursor* cursor) const {
   return arc_.segmentLength_m(segment) * time_.markerRate_per_s(t_s);
 }
 
-glm::dvec3 Path::positionAtDistance(double s_m) const {
+Path::Point Path::locate(double s_m, std::size_t* segment_hint) const {
   const std::size_t segments = space_.segmentCount();
-  if (segments == 0) return knotCount() ? space_.knot(0) : glm::dvec3(0.0);
+  if (segments == 0) return {knotCount() ? space_.knot(0) : glm::dvec3(0.0), glm::dvec3(0.0)};
   const double total = arc_.totalLength_m();
   auto straightOn = [](const glm::dvec3& from, const glm::dvec3& tangent, double distance) {
     const double length = glm::length(tangent);
-    return length > 0.0 ? from + tangent * (distance / length) : from;
+    if (!(length > 0.0)) return Point{from, glm::dvec3(0.0)};
+    const glm::dvec3 direction = tangent / length;
+    return Point{from + direction * distance, direction};
   };
   if (s_m <= 0.0) return straightOn(space_.knot(0), space_.tangentOut(0), s_m);
-  if (s_m >= total) {
+  if (s_m >= total)
     return straightOn(space_.knot(segments), space_.tangentIn(segments), s_m - total);
-  }
-  const std::size_t segment = arc_.segmentAt(s_m);
+  const std::size_t segment =
+      segment_hint ? arc_.segmentAt(s_m, *segment_hint) : arc_.segmentAt(s_m);
+  if (segment_hint) *segment_hint = segment;
   const double u = arc_.parameterAt(space_, segment, s_m - arc_.segmentStart_m(segment));
-  return space_.segment(segment).position(u);
+  const HermiteSegment h = space_.segment(segment);
+  const glm::dvec3 d = h.derivative(u);
+  const double speed = glm::length(d);
+  return {h.position(u), speed > 0.0 ? d / speed : glm::dvec3(0.0)};
 }
 
 std::size_t Path::memoryBytes() const {

@@ -59,9 +59,16 @@ class Path {
   double speedAt_m_s(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
   PathTiming timing() const { return timing_; }
 
-  // Position at a distance along the path. Beyond either end the path continues straight along
-  // its end tangent, so look-ahead points near the end still give a heading.
-  glm::dvec3 positionAtDistance(double s_m) const;
+  // A point at a distance along the path: position and unit direction of travel (zero where the
+  // path stands still). Beyond either end the path continues straight along its end tangent, so
+  // look-ahead points near the end still give a heading. `segment_hint`, when given, is the
+  // segment of a nearby distance and is updated: playback then needs no binary search.
+  struct Point {
+    glm::dvec3 position{0.0};
+    glm::dvec3 direction{0.0};
+  };
+  Point locate(double s_m, std::size_t* segment_hint = nullptr) const;
+  glm::dvec3 positionAtDistance(double s_m) const { return locate(s_m).position; }
 
   const TimeCurve& timeCurve() const { return time_; }
   const SpaceCurve& spaceCurve() const { return space_; }

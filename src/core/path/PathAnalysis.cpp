@@ -28,21 +28,26 @@ PathState analysePath(const Path& path, double t_s, const PathAnalysisOptions& o
                       TimeCurve::Cursor* cursor) {
   PathState state;
   state.t_s = t_s;
-  // The cursor serves both curves: they share their knots. Copied so that the marker and the
-  // distance each walk from the previous frame's segment.
+  // The time and distance curves share their knots, so one cursor serves both; copies keep
+  // each walking from the previous frame's segment.
   TimeCurve::Cursor distance_cursor = cursor ? *cursor : TimeCurve::Cursor{};
+  TimeCurve::Cursor ahead_cursor = distance_cursor;
   state.marker = path.marker(t_s, cursor);
   state.distance_m = path.distanceAt_m(t_s, cursor ? &distance_cursor : nullptr);
-  state.root = path.positionAtDistance(state.distance_m);
+  // Root, nose and one bone further lie within a body length: the root's segment is the hint.
+  std::size_t segment = distance_cursor.segment;
+  std::size_t* hint = cursor ? &segment : nullptr;
+  state.root = path.locate(state.distance_m, hint).position;
 
   const double nose_m = options.root_to_nose_fraction * options.body_length_m;
   const double bone_m = options.spine_bone_fraction * options.body_length_m;
-  const glm::dvec3 a1 = path.positionAtDistance(state.distance_m + nose_m);
-  const glm::dvec3 a2 = path.positionAtDistance(state.distance_m + nose_m + bone_m);
+  const glm::dvec3 a1 = path.locate(state.distance_m + nose_m, hint).position;
+  const glm::dvec3 a2 = path.locate(state.distance_m + nose_m + bone_m, hint).position;
   const glm::dvec3 ahead = a1 - state.root;
   const double horizontal = std::hypot(ahead.x, ahead.y);
-  if (horizontal > 0.0)
+  if (horizontal > 0.0) {
     state.heading_deg = std::fmod(std::atan2(ahead.x, ahead.y) * kDegPerRad + 360.0, 360.0);
+  }
   state.pitch_path_deg = std::atan2(ahead.z, horizontal) * kDegPerRad;
   // Signed horizontal angle from root->a1 to root->a2; clockwise seen from above (a right turn)
   // is positive, as the thesis's rig expects.
@@ -52,16 +57,14 @@ PathState analysePath(const Path& path, double t_s, const PathAnalysisOptions& o
   if (horizontal > 0.0) state.turn_deg = -std::atan2(cross_z, dot) * kDegPerRad;
 
   // Speed and climb half a second ahead: the anticipation makes the shark seem to follow the
-  // path on purpose (thesis 4.2.4). Past the end of the track the shark has stopped.
+  // path on purpose (thesis 4.2.4). Past the end of the track the shark has stopped. The climb
+  // is the speed times the vertical part of the direction of travel there: exact, no finite
+  // difference.
   const double t_ahead = std::min(t_s + options.lookahead_s, path.endTime_s());
-  state.speed_m_s = path.speedAt_m_s(t_ahead);
-  const double dt = 0.05;
-  const double t0 = std::max(path.startTime_s(), t_ahead - dt);
-  if (t_ahead > t0) {
-    const double z1 = path.positionAtDistance(path.distanceAt_m(t_ahead)).z;
-    const double z0 = path.positionAtDistance(path.distanceAt_m(t0)).z;
-    state.climb_m_s = (z1 - z0) / (t_ahead - t0);
-  }
+  TimeCurve::Cursor* lookahead = cursor ? &ahead_cursor : nullptr;
+  state.speed_m_s = path.speedAt_m_s(t_ahead, lookahead);
+  const Path::Point at = path.locate(path.distanceAt_m(t_ahead, lookahead), hint);
+  state.climb_m_s = state.speed_m_s * at.direction.z;
   if (state.climb_m_s > options.vertical_dead_band_m_s) {
     state.vertical = VerticalState::Rising;
   } else if (state.climb_m_s < -options.vertical_dead_band_m_s) {
