@@ -134,10 +134,12 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
     }
   }
   kept.resize(kept_count);
-  scratch.clear();
+  BigVector<double> steps;  // kept[k] -> kept[k + 1]
+  steps.reserve(kept.size());
   for (std::size_t k = 1; k < kept.size(); ++k) {
-    scratch.push_back(metric.distance_m(fixes[kept[k - 1]], fixes[kept[k]]));
+    steps.push_back(metric.distance_m(fixes[kept[k - 1]], fixes[kept[k]]));
   }
+  scratch.assign(steps.begin(), steps.end());
   const double median_step_m = median(scratch);
   if (options.spike_filter) {
     detail::SpikeLimits limits;
@@ -147,7 +149,7 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
         options.spike_distance1_m.value_or(options.spike_distance1_steps * median_step_m);
     limits.distance2_m =
         options.spike_distance2_m.value_or(options.spike_distance2_steps * median_step_m);
-    const std::vector<bool> spikes = detail::spikeFilter(fixes, kept, limits, metric);
+    const std::vector<bool> spikes = detail::spikeFilter(fixes, kept, steps, limits, metric);
     for (std::size_t k = 0; k < kept.size(); ++k) {
       if (spikes[k]) fixes[kept[k]].flags |= kSpike;
     }

@@ -5,14 +5,15 @@
 namespace sharksim::detail {
 
 std::vector<bool> spikeFilter(const FixVector& fixes, const BigVector<std::size_t>& kept,
-                              const SpikeLimits& limits, const FixMetric& metric) {
+                              const BigVector<double>& steps_m, const SpikeLimits& limits,
+                              const FixMetric& metric) {
   std::vector<bool> spike(kept.size(), false);
   for (std::size_t k = 1; k + 1 < kept.size(); ++k) {
     const Fix& p = fixes[kept[k - 1]];
     const Fix& at = fixes[kept[k]];
     const Fix& n = fixes[kept[k + 1]];
-    const double d_prev = metric.distance_m(p, at);
-    const double d_next = metric.distance_m(at, n);
+    const double d_prev = steps_m[k - 1];
+    const double d_next = steps_m[k];
     const double shorter = std::min(d_prev, d_next);
     if (!(shorter > limits.distance1_m) && !(shorter > limits.distance2_m)) continue;
     const double angle = metric.angleAt_deg(at, p, n);

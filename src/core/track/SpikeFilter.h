@@ -17,7 +17,10 @@ struct SpikeLimits {
 // `kept`: indices into `fixes` in time order (fixes the speed filter left). Returns a flag per
 // entry: true where the fix is the tip of a spike: the angle at it between its neighbours is
 // below angle_k and both steps to them are longer than distance_k, for k = 1 or 2.
+// `steps_m[k]` is the distance from kept[k] to kept[k + 1] (QC has them already, for the median
+// step; geodesics cost a microsecond each).
 std::vector<bool> spikeFilter(const FixVector& fixes, const BigVector<std::size_t>& kept,
-                              const SpikeLimits& limits, const FixMetric& metric);
+                              const BigVector<double>& steps_m, const SpikeLimits& limits,
+                              const FixMetric& metric);
 
 }  // namespace sharksim::detail
