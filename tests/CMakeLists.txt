@@ -23,7 +23,13 @@ target_compile_definitions(sharksim_cli_tests PRIVATE
   SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(sharksim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-# Render and GUI tests need an X display (Xvfb); they live in their own folders.
+# Render and GUI tests need an X display (Xvfb); they live in their own folders. Under the
+# sanitizers, leak checking stays on for core and CLI tests but not for these: Mesa's llvmpipe
+# driver keeps about 100 bytes per process that it never frees (seen in every GL test).
+set(SHARKSIM_GL_TEST_ENV "")
+if(SHARKSIM_SANITIZE)
+  set(SHARKSIM_GL_TEST_ENV "ASAN_OPTIONS=detect_leaks=0")
+endif()
 if(TARGET sharksim_render AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()

@@ -92,7 +92,11 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar()->showMessage(tr("Open a track file (File > Open, or drop it on the window)."));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The members go before the QWidget base, which hides the table view while it dies, and the
+  // view then asks the model for its rows: the model must not point into the session any more.
+  model_->setTable(nullptr);
+}
 
 void MainWindow::connectActions() {
   connect(ui_->actionOpen, &QAction::triggered, this, [this] {

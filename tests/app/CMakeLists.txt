@@ -12,4 +12,5 @@ target_compile_definitions(sharksim_app_tests PRIVATE
   SHARKSIM_APP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 vtk_module_autoinit(TARGETS sharksim_app_tests MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(sharksim_app_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS app TIMEOUT 300 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS app TIMEOUT 300 RUN_SERIAL TRUE
+                                ENVIRONMENT "${SHARKSIM_GL_TEST_ENV}")

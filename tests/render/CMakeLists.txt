@@ -8,4 +8,4 @@ target_compile_definitions(sharksim_render_tests PRIVATE
   SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   SHARKSIM_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/renders")
 gtest_discover_tests(sharksim_render_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES LABELS render TIMEOUT 300)
+                     PROPERTIES LABELS render TIMEOUT 300 ENVIRONMENT "${SHARKSIM_GL_TEST_ENV}")
