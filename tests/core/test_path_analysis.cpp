@@ -197,3 +197,55 @@ TEST(PathAnalysis, OneAndTwoFixTracks) {
 
 }  // namespace
 }  // namespace sharksim
+
+#include "TestFiles.h"
+#include "core/path/DisplayOffset.h"
+#include "core/track/TrackReader.h"
+
+namespace sharksim {
+namespace {
+
+TEST(DisplayOffset, SineOfTheIndexUnderOneMetre) {
+  EXPECT_DOUBLE_EQ(displayLift_m(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(displayLift_m(2.0), 0.3 * std::sin(2.0));
+  double largest = 0.0;
+  for (double m = 0; m < 100; m += 0.01) largest = std::max(largest, std::fabs(displayLift_m(m)));
+  EXPECT_LT(largest, 1.0);
+  EXPECT_GT(largest, 0.29);
+  // Continuous between knots: no step larger than the slope allows.
+  EXPECT_LT(std::fabs(displayLift_m(3.001) - displayLift_m(3.0)), 0.001);
+}
+
+// Every real file: each individual's path passes its knots, never runs backwards, and gives
+// finite kinematics everywhere, including across the seals' multi-day gaps.
+TEST(PathOnRealFiles, EveryIndividualOfEveryBundledFile) {
+  for (const std::string name :
+       {"sample_leopard_shark_auv.csv", "thesis_appendix_a.csv", "bearded_seal_argos_alaska.csv"}) {
+    const TrackFile file = readTrackFile(testing::dataFile(name));
+    for (std::size_t i = 0; i < file.individuals.size(); ++i) {
+      const QcTable table =
+          runQualityControl(file, i, qcOptionsForPreset("auto", file.coordinates));
+      const Path path(table, SpaceCurveOptions{});
+      TimeCurve::Cursor cursor;
+      double previous = -1.0;
+      const double step = (path.endTime_s() - path.startTime_s()) / 5000.0;
+      for (double t = path.startTime_s(); t <= path.endTime_s(); t += step) {
+        const PathState s = analysePath(path, t, {}, &cursor);
+        ASSERT_TRUE(std::isfinite(s.root.x) && std::isfinite(s.root.y) &&
+                    std::isfinite(s.speed_m_s))
+            << name << " t=" << t;
+        ASSERT_GE(s.distance_m, previous - 1e-9) << name << " t=" << t;
+        previous = s.distance_m;
+      }
+      for (std::size_t k = 0; k < path.knotCount(); k += 97) {
+        const Fix& f = table.fixes[path.knotRows()[k]];
+        const PathState s = analysePath(path, table.t_s(path.knotRows()[k]), {});
+        EXPECT_LT(glm::length(s.root - glm::dvec3(f.x_m, f.y_m, f.z_m)), 1e-3)
+            << name << " knot " << k;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sharksim
