@@ -19,6 +19,7 @@ struct KinematicsArguments {
   bool at_fixes = false;
   std::string spline = "centripetal";
   std::string timing = "distance";
+  SpaceCurveOptions spline_options;
   std::string out;
 };
 
@@ -82,6 +83,15 @@ Runner addKinematicsCommand(CLI::App& app) {
                    "Space curve: thesis, catmull-rom or centripetal (default)")
       ->check(CLI::IsMember({"thesis", "catmull-rom", "centripetal"}));
   command
+      ->add_option(
+          "--handle-scale", args->spline_options.handle_scale,
+          "Thesis spline: tangent length = scale x s (default 3, the Bezier-handle reading)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--min-fraction", args->spline_options.min_fraction,
+                   "Thesis spline: s_min as a fraction of the shorter chord (default 0.4)")
+      ->check(CLI::Range(0.0, 0.5));
+  command
       ->add_option("--timing", args->timing,
                    "Clock to distance: distance (default; steady speed between irregular fixes) "
                    "or marker (the thesis's time curve, progress mapped to segment length)")
@@ -93,7 +103,7 @@ Runner addKinematicsCommand(CLI::App& app) {
     reportSkippedRows(file);
     const std::size_t index = selectIndividual(file, args->track.individual);
     const QcTable table = takeAndAnalyseIndividual(file, index, args->track.analysis);
-    SpaceCurveOptions spline;
+    SpaceCurveOptions spline = args->spline_options;
     spline.kind = splineKindFromName(args->spline);
     const Path path(table, spline, nullptr, pathTimingFromName(args->timing));
     PathAnalysisOptions options;
@@ -104,7 +114,7 @@ Runner addKinematicsCommand(CLI::App& app) {
     if (!(to >= from)) throw UsageError("--to must not be before --from");
     std::vector<double> times;
     if (args->at_fixes) {
-      for (std::size_t row : path.knotRows()) {
+      for (std::uint32_t row : path.knotRows()) {
         const double t = table.t_s(row);
         if (t >= from && t <= to) times.push_back(t);
       }

@@ -26,18 +26,20 @@ PathTiming pathTimingFromName(const std::string& name) {
 Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* timings,
            PathTiming timing)
     : timing_(timing) {
-  const std::vector<std::size_t> used = table.usedRows();
-  if (used.empty()) throw std::invalid_argument("no used fixes: nothing to build a path from");
+  if (table.summary.used == 0)
+    throw std::invalid_argument("no used fixes: nothing to build a path from");
+  if (table.size() > UINT32_MAX) throw std::length_error("more than 2^32 fixes in one track");
   auto start = std::chrono::steady_clock::now();
   BigVector<double> times;
-  times.reserve(used.size());
-  knot_rows_.reserve(used.size());
-  for (std::size_t row : used) {
+  times.reserve(table.summary.used);
+  knot_rows_.reserve(table.summary.used);
+  for (std::size_t row = 0; row < table.size(); ++row) {
+    if (!table.used[row]) continue;
     // Used fixes have distinct times (duplicates are excluded), but a user override can bring a
     // same-time fix back: keep the first, as QC does.
     if (!times.empty() && !(table.t_s(row) > times.back())) continue;
     times.push_back(table.t_s(row));
-    knot_rows_.push_back(row);
+    knot_rows_.push_back(static_cast<std::uint32_t>(row));
   }
   BigVector<double> knot_times = times;  // the distance curve keeps its own copy
   time_ = TimeCurve(std::move(times));
@@ -46,7 +48,7 @@ Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* t
   start = std::chrono::steady_clock::now();
   BigVector<glm::dvec3> knots;
   knots.reserve(knot_rows_.size());
-  for (std::size_t row : knot_rows_) {
+  for (std::uint32_t row : knot_rows_) {
     const Fix& f = table.fixes[row];
     knots.emplace_back(f.x_m, f.y_m, f.z_m);
   }
@@ -118,7 +120,7 @@ Path::Point Path::locate(double s_m, std::size_t* segment_hint) const {
 
 std::size_t Path::memoryBytes() const {
   return time_.memoryBytes() + distance_.memoryBytes() + space_.memoryBytes() + arc_.memoryBytes() +
-         knot_rows_.capacity() * sizeof(std::size_t);
+         knot_rows_.capacity() * sizeof(std::uint32_t);
 }
 
 }  // namespace sharksim

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include <cstdint>
 #include <string>
 
 #include "core/path/ArcLengthTable.h"
@@ -46,7 +47,7 @@ class Path {
   double endTime_s() const { return time_.endTime_s(); }
   double totalLength_m() const { return arc_.totalLength_m(); }
   // Row of the QC table each knot came from.
-  const std::vector<std::size_t>& knotRows() const { return knot_rows_; }
+  const BigVector<std::uint32_t>& knotRows() const { return knot_rows_; }
 
   // Location marker at clock time t (knot index + progress), and the distance along the path it
   // stands for: progress maps to a fraction of its segment's length (SPEC 7), so constant
@@ -81,7 +82,7 @@ class Path {
   DistanceCurve distance_;
   SpaceCurve space_;
   ArcLengthTable arc_;
-  std::vector<std::size_t> knot_rows_;
+  BigVector<std::uint32_t> knot_rows_;  // 4 bytes: QC tables index fixes with 32-bit rows too
 };
 
 }  // namespace sharksim
