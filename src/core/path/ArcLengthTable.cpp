@@ -25,15 +25,6 @@ constexpr std::array<double, 4> kWeights4{0.3478548451374538, 0.6521451548625461
                                           0.6521451548625461, 0.3478548451374538};
 constexpr int kMaxLevel = 12;
 
-// |8-point - 4-point| over [a, b]: an upper bound, by orders of magnitude, on the 8-point error.
-double panelErrorEstimate(const HermiteSegment& s, double a, double b, double gl8) {
-  const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
-  double sum = 0.0;
-  for (int k = 0; k < 4; ++k)
-    sum += kWeights4[k] * glm::length(s.derivative(mid + half * kNodes4[k]));
-  return std::fabs(sum * half - gl8);
-}
-
 double panel(const HermiteSegment& s, double a, double b) {
   const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
   double sum = 0.0;
@@ -49,6 +40,11 @@ double shortLength(const HermiteSegment& s, double a, double b) {
   for (int k = 0; k < 4; ++k)
     sum += kWeights4[k] * glm::length(s.derivative(mid + half * kNodes4[k]));
   return sum * half;
+}
+
+// |8-point - 4-point| over [a, b]: an upper bound, by orders of magnitude, on the 8-point error.
+double panelErrorEstimate(const HermiteSegment& s, double a, double b, double gl8) {
+  return std::fabs(shortLength(s, a, b) - gl8);
 }
 
 double lengthWithPanels(const HermiteSegment& s, int level, double u) {

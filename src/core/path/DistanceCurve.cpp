@@ -1,25 +1,13 @@
 #include "core/path/DistanceCurve.h"
 
+#include "core/path/PchipSlopes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace sharksim {
-namespace {
-
-int sign(double v) {
-  return v > 0 ? 1 : (v < 0 ? -1 : 0);
-}
-
-// SciPy's PchipInterpolator._edge_case (see TimeCurve.cpp).
-double edgeSlope(double h0, double h1, double m0, double m1) {
-  const double d = ((2 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
-  if (std::isnan(d) || sign(d) != sign(m0)) return 0.0;
-  if (sign(m0) != sign(m1) && std::abs(d) > 3 * std::abs(m0)) return 3 * m0;
-  return d;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 DistanceCurve::DistanceCurve(BigVector<double> times_s, BigVector<double> distances_m)
     : times_s_(std::move(times_s)), distances_m_(std::move(distances_m)) {
@@ -44,9 +32,9 @@ DistanceCurve::DistanceCurve(BigVector<double> times_s, BigVector<double> distan
     const double w1 = 2 * h1 + h0, w2 = h1 + 2 * h0;
     slopes_m_s_[k] = (w1 + w2) / (w1 / m0 + w2 / m1);
   }
-  slopes_m_s_[0] = edgeSlope(t[1] - t[0], t[2] - t[1], secant(0), secant(1));
-  slopes_m_s_[n - 1] =
-      edgeSlope(t[n - 1] - t[n - 2], t[n - 2] - t[n - 3], secant(n - 2), secant(n - 3));
+  slopes_m_s_[0] = detail::pchipEdgeSlope(t[1] - t[0], t[2] - t[1], secant(0), secant(1));
+  slopes_m_s_[n - 1] = detail::pchipEdgeSlope(t[n - 1] - t[n - 2], t[n - 2] - t[n - 3],
+                                              secant(n - 2), secant(n - 3));
 }
 
 std::size_t DistanceCurve::findSegment(double t_s, std::size_t* hint) const {

@@ -1,5 +1,7 @@
 #include "core/path/TimeCurve.h"
 
+#include "core/path/PchipSlopes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,19 +13,6 @@
 namespace sharksim {
 
 namespace {
-
-// SciPy's PchipInterpolator._edge_case: a one-sided three-point estimate of the end derivative,
-// from the end interval h0 with secant m0 and its neighbour h1 with m1, kept shape-preserving.
-// The secants of the time curve are all 1/h > 0, so the second rule never fires here; it is
-// kept so that this stays SciPy's function, term for term.
-double edgeTangent(double h0, double h1, double m0, double m1) {
-  const auto sign = [](double v) { return v > 0 ? 1 : (v < 0 ? -1 : 0); };
-  const double d = ((2 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
-  // np.sign(NaN) is NaN, unequal to any sign: the first rule also catches a NaN estimate.
-  if (std::isnan(d) || sign(d) != sign(m0)) return 0.0;
-  if (sign(m0) != sign(m1) && std::abs(d) > 3 * std::abs(m0)) return 3 * m0;
-  return d;
-}
 
 [[noreturn]] void reject(const std::string& what, std::size_t i, const BigVector<double>& t) {
   std::ostringstream message;
@@ -84,9 +73,9 @@ TimeCurve::TimeCurve(BigVector<double> knot_times_s) : times_s_(std::move(knot_t
     m_prev = m;
   }
   const double h0 = t[1] - t[0], h1 = t[2] - t[1];
-  tangents_per_s_[0] = edgeTangent(h0, h1, 1.0 / h0, 1.0 / h1);
+  tangents_per_s_[0] = detail::pchipEdgeSlope(h0, h1, 1.0 / h0, 1.0 / h1);
   const double hl = t[n - 1] - t[n - 2], hl1 = t[n - 2] - t[n - 3];
-  tangents_per_s_[n - 1] = edgeTangent(hl, hl1, 1.0 / hl, 1.0 / hl1);
+  tangents_per_s_[n - 1] = detail::pchipEdgeSlope(hl, hl1, 1.0 / hl, 1.0 / hl1);
 }
 
 std::size_t TimeCurve::segmentAt(double t_s) const {
