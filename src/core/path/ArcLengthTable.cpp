@@ -25,29 +25,41 @@ constexpr std::array<double, 4> kWeights4{0.3478548451374538, 0.6521451548625461
                                           0.6521451548625461, 0.3478548451374538};
 constexpr int kMaxLevel = 12;
 
-double panel(const HermiteSegment& s, double a, double b) {
+// |P'(u)| of one segment as a quadratic in u, c0 + u (c1 + u c2), expanded once: the quadrature
+// evaluates it tens of times per solve, and the expanded form is 9 multiply-adds.
+struct SegmentSpeed {
+  glm::dvec3 c0, c1, c2;
+  explicit SegmentSpeed(const HermiteSegment& h)
+      : c0(h.t0),
+        c1(6.0 * (h.p1 - h.p0) - 4.0 * h.t0 - 2.0 * h.t1),
+        c2(-6.0 * (h.p1 - h.p0) + 3.0 * h.t0 + 3.0 * h.t1) {}
+  double operator()(double u) const {
+    const glm::dvec3 d = c0 + u * (c1 + u * c2);
+    return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  }
+};
+
+double panel(const SegmentSpeed& s, double a, double b) {
   const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
   double sum = 0.0;
-  for (int k = 0; k < 8; ++k)
-    sum += kWeights[k] * glm::length(s.derivative(mid + half * kNodes[k]));
+  for (int k = 0; k < 8; ++k) sum += kWeights[k] * s(mid + half * kNodes[k]);
   return sum * half;
 }
 
 // 4-point Gauss-Legendre over a short stretch [a, b] of one segment.
-double shortLength(const HermiteSegment& s, double a, double b) {
+double shortLength(const SegmentSpeed& s, double a, double b) {
   const double half = 0.5 * (b - a), mid = 0.5 * (a + b);
   double sum = 0.0;
-  for (int k = 0; k < 4; ++k)
-    sum += kWeights4[k] * glm::length(s.derivative(mid + half * kNodes4[k]));
+  for (int k = 0; k < 4; ++k) sum += kWeights4[k] * s(mid + half * kNodes4[k]);
   return sum * half;
 }
 
 // |8-point - 4-point| over [a, b]: an upper bound, by orders of magnitude, on the 8-point error.
-double panelErrorEstimate(const HermiteSegment& s, double a, double b, double gl8) {
+double panelErrorEstimate(const SegmentSpeed& s, double a, double b, double gl8) {
   return std::fabs(shortLength(s, a, b) - gl8);
 }
 
-double lengthWithPanels(const HermiteSegment& s, int level, double u) {
+double lengthWithPanels(const SegmentSpeed& s, int level, double u) {
   const int panels = 1 << level;
   const double width = 1.0 / panels;
   double total = 0.0;
@@ -63,7 +75,7 @@ double lengthWithPanels(const HermiteSegment& s, int level, double u) {
 // agrees with the 4-point one to 0.1 mm (or 1e-9 of a long gap segment); the 4-point rule is the
 // far worse of the two, so the 8-point length is good to micrometres, far inside the
 // 1 mm the path needs; ordinary segments take one panel, 12 evaluations of |P'|.
-double measureSegment(const HermiteSegment& s, std::uint8_t& level_out) {
+double measureSegment(const SegmentSpeed& s, std::uint8_t& level_out) {
   {
     int level = 0;
     double length = 0.0;
@@ -93,7 +105,7 @@ ArcLengthTable::ArcLengthTable(const SpaceCurve& curve) {
   // Segment lengths are independent: two threads on long tracks, then one prefix sum.
   auto measureRange = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      cumulative_m_[i + 1] = measureSegment(curve.segment(i), levels_[i]);
+      cumulative_m_[i + 1] = measureSegment(SegmentSpeed(curve.segment(i)), levels_[i]);
     }
   };
   if (segments >= 100000 && std::thread::hardware_concurrency() > 1) {
@@ -131,7 +143,8 @@ std::size_t ArcLengthTable::segmentAt(double s_m, std::size_t hint) const {
 }
 
 double ArcLengthTable::lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const {
-  return lengthWithPanels(curve.segment(segment), levels_[segment], std::clamp(u, 0.0, 1.0));
+  return lengthWithPanels(SegmentSpeed(curve.segment(segment)), levels_[segment],
+                          std::clamp(u, 0.0, 1.0));
 }
 
 double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
@@ -139,8 +152,8 @@ double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
   const double length = segmentLength_m(segment);
   if (!(length > 0.0)) return std::clamp(s_in_segment_m, 0.0, 1.0);  // zero-length: any u
   const double target = std::clamp(s_in_segment_m, 0.0, length);
-  const HermiteSegment s = curve.segment(segment);
-  const double tolerance = 1e-9 * std::max(1.0, length);
+  const SegmentSpeed s(curve.segment(segment));
+  const double tolerance = 1e-7 * std::max(1.0, length);  // 0.1 um on metre segments
   // Newton on L(u) - target. L is integrated once, at the first guess; every later step adds
   // the 4-point integral over the short step just taken (exact to far below the tolerance for
   // steps of a few percent of the segment), so a solve costs about 20 evaluations of |P'|.
@@ -156,7 +169,7 @@ double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
       lo = u;
     }
     if (hi - lo < 1e-15) break;
-    const double speed = glm::length(s.derivative(u));
+    const double speed = s(u);
     double next = speed > 0.0 ? u - f / speed : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::fabs(next - u) < 0.05) {
