@@ -12,5 +12,6 @@ using Runner = std::function<int()>;
 Runner addInfoCommand(CLI::App& app);
 Runner addQcCommand(CLI::App& app);
 Runner addKinematicsCommand(CLI::App& app);
+Runner addModelCommand(CLI::App& app);
 
 }  // namespace sharksim::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   const Runner info = addInfoCommand(app);
   const Runner qc = addQcCommand(app);
   const Runner kinematics = addKinematicsCommand(app);
+  const Runner model = addModelCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("info")) return info();
     if (app.got_subcommand("qc")) return qc();
     if (app.got_subcommand("kinematics")) return kinematics();
+    if (app.got_subcommand("model")) return model();
     return kExitBadInput;
   } catch (const sharksim::ReadError& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";
