@@ -7,6 +7,7 @@
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "core/path/PathAnalysis.h"
+#include "core/shark/LocomotionColumns.h"
 #include "core/util/AtomicFile.h"
 
 namespace sharksim::cli {
@@ -19,6 +20,7 @@ struct KinematicsArguments {
   bool at_fixes = false;
   std::string spline = "centripetal";
   std::string timing = "distance";
+  std::string harmonics = "B";
   SpaceCurveOptions spline_options;
   std::string out;
 };
@@ -33,8 +35,10 @@ void appendFixed(std::string& line, double value, int decimals) {
 }
 
 void writeRows(std::ostream& out, const Path& path, const std::vector<double>& times,
-               const PathAnalysisOptions& options) {
-  out << "t_s,marker,x_m,y_m,z_m,speed_m_s,speed_bl_s,heading_deg,turn_deg,vertical,illegal\n";
+               const PathAnalysisOptions& options, const Locomotion& locomotion,
+               const PhaseTable& phases) {
+  out << "t_s,marker,x_m,y_m,z_m,speed_m_s,speed_bl_s,heading_deg,turn_deg,vertical,illegal,"
+      << locomotionColumnsHeader() << "\n";
   TimeCurve::Cursor cursor;
   std::string line;
   for (double t : times) {
@@ -57,7 +61,11 @@ void writeRows(std::ostream& out, const Path& path, const std::vector<double>& t
     appendFixed(line, s.turn_deg, 4);
     line += ',';
     line += verticalStateName(s.vertical);
-    line += s.illegal ? ",1\n" : ",0\n";
+    line += s.illegal ? ",1" : ",0";
+    const SharkPose pose = locomotion.poseAt(s, phases.phase_rad(t),
+                                             smoothedInputs(path, t, locomotion.options(), cursor));
+    appendLocomotionColumns(line, pose);
+    line += '\n';
     out << line;
   }
 }
@@ -96,6 +104,12 @@ Runner addKinematicsCommand(CLI::App& app) {
                    "Clock to distance: distance (default; steady speed between irregular fixes) "
                    "or marker (the thesis's time curve, progress mapped to segment length)")
       ->check(CLI::IsMember({"distance", "marker"}));
+  command
+      ->add_option("--harmonics", args->harmonics,
+                   "Tail-beat harmonics (the thesis's user study): A = 4 on the whole body, "
+                   "B = the thesis's method (default), C = A without amplitude reduction, "
+                   "D = fundamental only")
+      ->check(CLI::IsMember({"A", "B", "C", "D"}));
   command->add_option("--out", args->out, "Output CSV (default: stdout); written atomically");
   return [args]() {
     finishTrackArguments(args->track);
@@ -109,6 +123,11 @@ Runner addKinematicsCommand(CLI::App& app) {
     PathAnalysisOptions options;
     options.body_length_m = args->track.analysis.body_length_m;
     options.vmax_m_s = table.options.vmax_m_s;
+    LocomotionOptions locomotion_options;
+    locomotion_options.body_length_m = options.body_length_m;
+    locomotion_options.harmonics = harmonicModeFromName(args->harmonics);
+    const Locomotion locomotion(locomotion_options);
+    const PhaseTable phases(path, locomotion_options);
     const double from = args->from_s.value_or(path.startTime_s());
     const double to = args->to_s.value_or(path.endTime_s());
     if (!(to >= from)) throw UsageError("--to must not be before --from");
@@ -126,11 +145,11 @@ Runner addKinematicsCommand(CLI::App& app) {
         times.push_back(from + static_cast<double>(k) * args->dt_s);
     }
     if (args->out.empty()) {
-      writeRows(std::cout, path, times, options);
+      writeRows(std::cout, path, times, options, locomotion, phases);
       return kExitOk;
     }
     AtomicFile output(args->out, args->track.file);
-    writeRows(output.stream(), path, times, options);
+    writeRows(output.stream(), path, times, options, locomotion, phases);
     output.commit();
     return kExitOk;
   };

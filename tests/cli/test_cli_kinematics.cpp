@@ -31,9 +31,24 @@ TEST(CliKinematics, RegularStepsWithTheDocumentedColumns) {
   ASSERT_EQ(r.exit_status, 0) << r.err;
   const auto rows = csvRows(r.out);
   ASSERT_EQ(rows.size(), 22u);  // header + 21 steps
-  const std::vector<std::string> header{"t_s",      "marker",    "x_m",        "y_m",
-                                        "z_m",      "speed_m_s", "speed_bl_s", "heading_deg",
-                                        "turn_deg", "vertical",  "illegal"};
+  const std::vector<std::string> header{"t_s",
+                                        "marker",
+                                        "x_m",
+                                        "y_m",
+                                        "z_m",
+                                        "speed_m_s",
+                                        "speed_bl_s",
+                                        "heading_deg",
+                                        "turn_deg",
+                                        "vertical",
+                                        "illegal",
+                                        "tail_beat_hz",
+                                        "tail_amplitude_bl",
+                                        "tail_lateral_deg",
+                                        "pitch_deg",
+                                        "pectoral_alpha_deg",
+                                        "pectoral_centre_deg",
+                                        "pectoral_beta_deg"};
   EXPECT_EQ(rows[0], header);
   EXPECT_EQ(rows[1][0], "10.000");
   EXPECT_EQ(rows[21][0], "20.000");
@@ -47,6 +62,11 @@ TEST(CliKinematics, RegularStepsWithTheDocumentedColumns) {
     EXPECT_GT(speed, 0.1);  // the sample swims at 0.3-1 m/s
     EXPECT_LT(speed, 1.5);
     EXPECT_EQ(rows[i][9], "holding");  // no depth
+    // Table 4.1, 91-121 cm class for the default 1 m shark: 0.75-1.20 Hz.
+    const double f = std::stod(rows[i][11]);
+    EXPECT_GE(f, 0.75);
+    EXPECT_LE(f, 1.20);
+    EXPECT_LE(std::stod(rows[i][12]), 0.2);  // tail amplitude at most a fifth of the body
   }
 }
 
