@@ -6,7 +6,6 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <set>
@@ -65,18 +64,11 @@ TEST(SharkModel, VertexCountFollowsTheTarget) {
   EXPECT_THROW(Skeleton(0.0), std::invalid_argument);
 }
 
-TEST(SharkModel, BuildsFast) {
-  const auto start = std::chrono::steady_clock::now();
+// Build time is measured by bench/bench_skinning.cpp (a benchmark, not a timed test); here only
+// that building is deterministic.
+TEST(SharkModel, BuildsTheSameSharkEveryTime) {
   const SharkMesh m = buildSkinnedSharkMesh(skeleton());
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  RecordProperty("build_ms", std::to_string(ms));
-#if defined(__SANITIZE_ADDRESS__)
-  EXPECT_LT(ms, 1000.0);
-#else
-  EXPECT_LT(ms, 50.0);  // measured about 10 ms (docs/shark-model.md)
-#endif
-  EXPECT_EQ(m.x_m, shark().x_m);  // and the same shark every time
+  EXPECT_EQ(m.x_m, shark().x_m);
   EXPECT_EQ(m.rgb, shark().rgb);
 }
 

@@ -127,3 +127,45 @@ TEST(SharkRig, FinsRiseSymmetrically) {
 
 }  // namespace
 }  // namespace sharksim
+
+namespace sharksim {
+namespace {
+
+TEST(SkeletonFromBones, AcceptsTheNamedBonesInAnyOrder) {
+  const Skeleton generated(1.2);
+  // The bones reversed, as another exporter might list them, with parents re-pointed.
+  std::vector<Bone> reversed(generated.bones().rbegin(), generated.bones().rend());
+  const int n = generated.boneCount();
+  for (Bone& b : reversed) {
+    if (b.parent >= 0) b.parent = n - 1 - b.parent;
+  }
+  const Skeleton rig = Skeleton::fromBones(reversed, 1.2);
+  ASSERT_EQ(rig.boneCount(), n);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(rig.bone(i).name, generated.bone(i).name);
+    EXPECT_EQ(rig.bone(i).parent, generated.bone(i).parent);
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) {
+        EXPECT_NEAR(rig.inverseBindMatrices()[i][c][r], generated.inverseBindMatrices()[i][c][r],
+                    1e-12);
+      }
+    }
+  }
+  EXPECT_NEAR(rig.rootToNose_m(), generated.rootToNose_m(), 1e-12);
+}
+
+TEST(SkeletonFromBones, RejectsUnknownMissingAndCyclicRigs) {
+  const Skeleton generated(1.0);
+  std::vector<Bone> bones = generated.bones();
+  bones[5].name = "tentacle";
+  EXPECT_THROW(Skeleton::fromBones(bones, 1.0), std::invalid_argument);
+  bones = generated.bones();
+  bones.pop_back();
+  EXPECT_THROW(Skeleton::fromBones(bones, 1.0), std::invalid_argument);
+  bones = generated.bones();
+  bones[bones::kSpine[4]].parent = bones::kSpine[5];  // a loop: 4 -> 5 -> 4
+  EXPECT_THROW(Skeleton::fromBones(bones, 1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sharksim

@@ -89,6 +89,11 @@ Skeleton::Skeleton(double body_length_m) : body_length_m_(body_length_m) {
     bones_[i].rest_translation_m = (b.pivot[i] - parent_pivot) * body_length_m;
     bones_[i].tail_m *= body_length_m;
   }
+  finish();
+}
+
+void Skeleton::finish() {
+  order_.clear();
   // Depth-first order, as the thesis's matrix stack traverses the hierarchy.
   std::function<void(int)> visit = [&](int i) {
     order_.push_back(i);
@@ -105,6 +110,44 @@ Skeleton::Skeleton(double body_length_m) : body_length_m_(body_length_m) {
   }
   inverse_bind_.resize(bones_.size());
   for (std::size_t i = 0; i < bones_.size(); ++i) inverse_bind_[i] = glm::inverse(rest_model_[i]);
+}
+
+Skeleton Skeleton::fromBones(std::vector<Bone> bones, double body_length_m) {
+  if (!(body_length_m > 0.0)) throw std::invalid_argument("body length must be positive");
+  const Skeleton generated(body_length_m);
+  if (bones.size() != generated.bones_.size()) {
+    throw std::invalid_argument("rig has " + std::to_string(bones.size()) + " bones; expected " +
+                                std::to_string(generated.bones_.size()) +
+                                " named as in docs/shark-model.md");
+  }
+  // Put every bone at the index the generated rig gives its name, so bones:: constants,
+  // locomotion and skin joints mean the same bones whatever order the file listed them in.
+  std::vector<int> index_of(bones.size(), -1);  // file index -> our index
+  for (std::size_t f = 0; f < bones.size(); ++f) {
+    const int ours = generated.findBone(bones[f].name);
+    if (ours < 0)
+      throw std::invalid_argument("rig bone '" + bones[f].name + "' is not one SharkSim knows");
+    index_of[f] = ours;
+  }
+  Skeleton rig = generated;
+  for (std::size_t f = 0; f < bones.size(); ++f) {
+    Bone bone = bones[f];
+    if (bone.parent >= static_cast<int>(bones.size()))
+      throw std::invalid_argument("rig bone '" + bone.name + "' has no parent " +
+                                  std::to_string(bone.parent));
+    bone.parent = bone.parent < 0 ? -1 : index_of[static_cast<std::size_t>(bone.parent)];
+    rig.bones_[static_cast<std::size_t>(index_of[f])] = std::move(bone);
+  }
+  for (const Bone& bone : rig.bones_) {
+    if (bone.name.empty()) throw std::invalid_argument("rig names a bone twice");
+  }
+  if (rig.bones_[bones::kRoot].parent != -1)
+    throw std::invalid_argument("rig's root must have no parent");
+  rig.finish();
+  if (rig.order_.size() != rig.bones_.size()) {
+    throw std::invalid_argument("rig bones do not form one tree under 'root'");
+  }
+  return rig;
 }
 
 double Skeleton::rootToNose_m() const {

@@ -44,6 +44,14 @@ class Skeleton {
  public:
   explicit Skeleton(double body_length_m = 1.0);  // throws std::invalid_argument if <= 0
 
+  // A rig brought from elsewhere (a glTF model exported from Blender: loading it is the render
+  // library's): the same 25 bone names as the generated rig, in any order, parents as indices
+  // into `bones`, rest transforms in the parent's frame. Bones are re-indexed to bones:: order.
+  // Locomotion's angles are about each bone's local axes, so the rig's rest axes should follow
+  // the generated one's (x nose -> tail, y up, z left). Throws std::invalid_argument naming
+  // the first problem.
+  static Skeleton fromBones(std::vector<Bone> bones, double body_length_m);
+
   double bodyLength_m() const { return body_length_m_; }
   double rootToNose_m() const;  // distance from the snout tip to the root pivot along x
   int boneCount() const { return static_cast<int>(bones_.size()); }
@@ -63,6 +71,8 @@ class Skeleton {
   std::vector<glm::mat4> restPose() const;
 
  private:
+  void finish();  // depth-first order, rest and inverse bind matrices from bones_
+
   double body_length_m_;
   std::vector<Bone> bones_;
   std::vector<int> order_;
