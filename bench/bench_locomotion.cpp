@@ -6,40 +6,14 @@
 #include <cmath>
 #include <random>
 
+#include "BenchTracks.h"
 #include "core/shark/KeyframeQueue.h"
 
 namespace {
 
-sharksim::QcTable walk(std::size_t n) {
-  sharksim::QcTable table;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> interval(1.0, 5.0), step(0.5, 3.0);
-  std::normal_distribution<double> turn(0.0, 0.3), climb(0.0, 0.2);
-  table.fixes.resize(n);
-  double t = 0, x = 0, y = 0, z = 0, heading = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sharksim::Fix& f = table.fixes[i];
-    f.time_s = t;
-    f.x_m = x;
-    f.y_m = y;
-    f.z_m = z;
-    f.row = static_cast<std::uint32_t>(i + 2);
-    t += interval(rng);
-    heading += turn(rng);
-    const double s = step(rng);
-    x += s * std::cos(heading);
-    y += s * std::sin(heading);
-    z += climb(rng);
-  }
-  table.speed_m_s.assign(n, 0.0);
-  table.overrides.assign(n, sharksim::UseOverride::Automatic);
-  table.used.assign(n, 1);
-  table.summary.fixes = table.summary.used = n;
-  return table;
-}
-
 const sharksim::Path& millionFixPath() {
-  static const sharksim::Path path(walk(1000000), sharksim::SpaceCurveOptions{});
+  static const sharksim::Path path(sharksim::bench::randomWalkTable(1000000, 7, 0.5, 3.0, 0.2),
+                                   sharksim::SpaceCurveOptions{});
   return path;
 }
 

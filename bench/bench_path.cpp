@@ -5,38 +5,13 @@
 #include <cmath>
 #include <random>
 
+#include "BenchTracks.h"
 #include "core/path/PathAnalysis.h"
 
 namespace {
 
-sharksim::QcTable randomWalkTable(std::size_t n) {
-  sharksim::QcTable table;
-  std::mt19937_64 rng(42);
-  std::uniform_real_distribution<double> interval(1.0, 5.0), step(1.0, 2.0);
-  std::normal_distribution<double> turn(0.0, 0.3);
-  table.fixes.resize(n);
-  double t = 0, x = 0, y = 0, heading = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sharksim::Fix& f = table.fixes[i];
-    f.time_s = t;
-    f.x_m = x;
-    f.y_m = y;
-    f.row = static_cast<std::uint32_t>(i + 2);
-    t += interval(rng);
-    heading += turn(rng);
-    const double s = step(rng);
-    x += s * std::cos(heading);
-    y += s * std::sin(heading);
-  }
-  table.speed_m_s.assign(n, 0.0);
-  table.overrides.assign(n, sharksim::UseOverride::Automatic);
-  table.used.assign(n, 1);
-  table.summary.fixes = table.summary.used = n;
-  return table;
-}
-
 const sharksim::QcTable& millionFixes() {
-  static const sharksim::QcTable table = randomWalkTable(1000000);
+  static const sharksim::QcTable table = sharksim::bench::randomWalkTable(1000000, 42);
   return table;
 }
 

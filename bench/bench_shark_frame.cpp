@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "BenchTracks.h"
 #include "core/shark/KeyframeQueue.h"
 #include "core/shark/SharkMesh.h"
 #include "core/shark/SharkRig.h"
@@ -13,32 +14,8 @@
 
 namespace {
 
-sharksim::QcTable auvLikeTable(std::size_t n) {
-  sharksim::QcTable table;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> interval(1.0, 5.0), step(1.0, 2.0);
-  std::normal_distribution<double> turn(0.0, 0.3);
-  table.fixes.resize(n);
-  double t = 0, x = 0, y = 0, heading = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    table.fixes[i].time_s = t;
-    table.fixes[i].x_m = x;
-    table.fixes[i].y_m = y;
-    t += interval(rng);
-    heading += turn(rng);
-    const double s = step(rng);
-    x += s * std::cos(heading);
-    y += s * std::sin(heading);
-  }
-  table.speed_m_s.assign(n, 0.0);
-  table.overrides.assign(n, sharksim::UseOverride::Automatic);
-  table.used.assign(n, 1);
-  table.summary.fixes = table.summary.used = n;
-  return table;
-}
-
 void BM_SharkFrame(benchmark::State& state) {
-  const sharksim::QcTable table = auvLikeTable(2000);
+  const sharksim::QcTable table = sharksim::bench::randomWalkTable(2000, 7);
   const sharksim::Path path(table, sharksim::SpaceCurveOptions{});
   sharksim::LocomotionOptions options;
   const sharksim::Locomotion locomotion(options);

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 
+#include "PathFixtures.h"
 #include "core/shark/KeyframeQueue.h"
 #include "core/track/CsvReader.h"
 #include "core/track/QualityControl.h"
@@ -16,11 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Path pathFrom(const std::string& csv, PathTiming timing = PathTiming::Distance) {
-  const TrackFile file = readCsvText("keys.csv", csv, {});
-  const QcTable table = runQualityControl(file, 0, qcOptionsForPreset("none", file.coordinates));
-  return Path(table, SpaceCurveOptions{}, nullptr, timing);
-}
+using testing::pathFrom;
 
 // A fix every 2 s on a gentle arc of radius `r` (0: straight): `slow` m/s until half time,
 // then `fast`: the speed steps at the middle fix.

@@ -5,6 +5,7 @@
 #include <complex>
 #include <sstream>
 
+#include "PathFixtures.h"
 #include "core/shark/Locomotion.h"
 #include "core/shark/LocomotionColumns.h"
 #include "core/track/CsvReader.h"
@@ -15,11 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Path pathFrom(const std::string& csv, PathTiming timing = PathTiming::Distance) {
-  const TrackFile file = readCsvText("loco.csv", csv, {});
-  const QcTable table = runQualityControl(file, 0, qcOptionsForPreset("none", file.coordinates));
-  return Path(table, SpaceCurveOptions{}, nullptr, timing);
-}
+using testing::pathFrom;
 
 // Straight along x: `slow` m/s for the first half, `fast` for the second, a fix every 2 s; z
 // climbs at `climb` m/s of the speed's share (0 = level).

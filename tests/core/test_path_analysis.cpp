@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "PathFixtures.h"
 #include "core/path/PathAnalysis.h"
 #include "core/track/CsvReader.h"
 #include "core/track/QualityControl.h"
@@ -15,10 +16,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-QcTable tableFrom(const std::string& csv) {
-  const TrackFile file = readCsvText("path.csv", csv, {});
-  return runQualityControl(file, 0, qcOptionsForPreset("none", file.coordinates));
-}
+using testing::tableFrom;
 
 // Knots on a counter-clockwise circle of radius r at constant speed v, one every `step` m.
 std::string circle(double r, double v, double step, int n, double z_rate = 0.0) {
