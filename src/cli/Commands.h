@@ -13,5 +13,6 @@ Runner addInfoCommand(CLI::App& app);
 Runner addQcCommand(CLI::App& app);
 Runner addKinematicsCommand(CLI::App& app);
 Runner addModelCommand(CLI::App& app);
+Runner addRenderCommand(CLI::App& app);
 
 }  // namespace sharksim::cli

@@ -40,6 +40,43 @@ void addQcArguments(CLI::App& command, TrackArguments& args) {
       ->check(CLI::PositiveNumber);
 }
 
+void addModelArguments(CLI::App& command, ModelArguments& args) {
+  command
+      .add_option("--spline", args.spline,
+                  "Space curve: thesis, catmull-rom or centripetal (default)")
+      ->check(CLI::IsMember({"thesis", "catmull-rom", "centripetal"}));
+  command
+      .add_option(
+          "--handle-scale", args.spline_options.handle_scale,
+          "Thesis spline: tangent length = scale x s (default 3, the Bezier-handle reading)")
+      ->check(CLI::PositiveNumber);
+  command
+      .add_option("--min-fraction", args.spline_options.min_fraction,
+                  "Thesis spline: s_min as a fraction of the shorter chord (default 0.4)")
+      ->check(CLI::Range(0.0, 0.5));
+  command
+      .add_option("--timing", args.timing,
+                  "Clock to distance: distance (default; steady speed between irregular fixes) "
+                  "or marker (the thesis's time curve, progress mapped to segment length)")
+      ->check(CLI::IsMember({"distance", "marker"}));
+  command
+      .add_option("--harmonics", args.harmonics,
+                  "Tail-beat harmonics (the thesis's user study): A = 4 on the whole body, "
+                  "B = the thesis's method (default), C = A without amplitude reduction, "
+                  "D = fundamental only")
+      ->check(CLI::IsMember({"A", "B", "C", "D"}));
+}
+
+SimulationOptions simulationOptions(const ModelArguments& args, const TrackArguments& track) {
+  SimulationOptions options;
+  options.spline = args.spline_options;
+  options.spline.kind = splineKindFromName(args.spline);
+  options.timing = pathTimingFromName(args.timing);
+  options.harmonics = harmonicModeFromName(args.harmonics);
+  options.body_length_m = track.analysis.body_length_m;
+  return options;
+}
+
 void finishTrackArguments(TrackArguments& args) {
   args.analysis.read.skip_bad_rows = args.skip_bad_rows;
   args.analysis.read.up_axis =

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
 
 namespace sharksim::cli {
@@ -32,6 +33,19 @@ struct TrackArguments {
 void addTrackArguments(CLI::App& command, TrackArguments& args);
 // --preset, --vmax, --gap, --body-length.
 void addQcArguments(CLI::App& command, TrackArguments& args);
+
+// How the path and the shark are modelled: what kinematics, render and video share.
+struct ModelArguments {
+  std::string spline = "centripetal";
+  std::string timing = "distance";
+  std::string harmonics = "B";
+  SpaceCurveOptions spline_options;
+};
+
+// --spline, --handle-scale, --min-fraction, --timing, --harmonics.
+void addModelArguments(CLI::App& command, ModelArguments& args);
+// The simulation options these arguments and the track's body length stand for.
+SimulationOptions simulationOptions(const ModelArguments& args, const TrackArguments& track);
 
 // Turns the parsed strings into AnalysisOptions; throws UsageError.
 void finishTrackArguments(TrackArguments& args);

@@ -18,10 +18,7 @@ struct KinematicsArguments {
   double dt_s = 0.1;
   std::optional<double> from_s, to_s;
   bool at_fixes = false;
-  std::string spline = "centripetal";
-  std::string timing = "distance";
-  std::string harmonics = "B";
-  SpaceCurveOptions spline_options;
+  ModelArguments model;
   std::string out;
 };
 
@@ -86,30 +83,7 @@ Runner addKinematicsCommand(CLI::App& app) {
   command->add_option("--to", args->to_s, "Last time, s (default: last used fix)");
   command->add_flag("--at-fixes", args->at_fixes,
                     "One row at each used fix's time instead of every --dt");
-  command
-      ->add_option("--spline", args->spline,
-                   "Space curve: thesis, catmull-rom or centripetal (default)")
-      ->check(CLI::IsMember({"thesis", "catmull-rom", "centripetal"}));
-  command
-      ->add_option(
-          "--handle-scale", args->spline_options.handle_scale,
-          "Thesis spline: tangent length = scale x s (default 3, the Bezier-handle reading)")
-      ->check(CLI::PositiveNumber);
-  command
-      ->add_option("--min-fraction", args->spline_options.min_fraction,
-                   "Thesis spline: s_min as a fraction of the shorter chord (default 0.4)")
-      ->check(CLI::Range(0.0, 0.5));
-  command
-      ->add_option("--timing", args->timing,
-                   "Clock to distance: distance (default; steady speed between irregular fixes) "
-                   "or marker (the thesis's time curve, progress mapped to segment length)")
-      ->check(CLI::IsMember({"distance", "marker"}));
-  command
-      ->add_option("--harmonics", args->harmonics,
-                   "Tail-beat harmonics (the thesis's user study): A = 4 on the whole body, "
-                   "B = the thesis's method (default), C = A without amplitude reduction, "
-                   "D = fundamental only")
-      ->check(CLI::IsMember({"A", "B", "C", "D"}));
+  addModelArguments(*command, args->model);
   command->add_option("--out", args->out, "Output CSV (default: stdout); written atomically");
   return [args]() {
     finishTrackArguments(args->track);
@@ -117,15 +91,14 @@ Runner addKinematicsCommand(CLI::App& app) {
     reportSkippedRows(file);
     const std::size_t index = selectIndividual(file, args->track.individual);
     const QcTable table = takeAndAnalyseIndividual(file, index, args->track.analysis);
-    SpaceCurveOptions spline = args->spline_options;
-    spline.kind = splineKindFromName(args->spline);
-    const Path path(table, spline, nullptr, pathTimingFromName(args->timing));
+    const SimulationOptions model = simulationOptions(args->model, args->track);
+    const Path path(table, model.spline, nullptr, model.timing);
     PathAnalysisOptions options;
-    options.body_length_m = args->track.analysis.body_length_m;
+    options.body_length_m = model.body_length_m;
     options.vmax_m_s = table.options.vmax_m_s;
     LocomotionOptions locomotion_options;
     locomotion_options.body_length_m = options.body_length_m;
-    locomotion_options.harmonics = harmonicModeFromName(args->harmonics);
+    locomotion_options.harmonics = model.harmonics;
     const Locomotion locomotion(locomotion_options);
     const PhaseTable phases(path, locomotion_options);
     const double from = args->from_s.value_or(path.startTime_s());

@@ -14,7 +14,7 @@
 namespace sharksim::cli {
 namespace {
 
-struct ModelArguments {
+struct ModelFileArguments {
   std::string out;
   double body_length_m = 1.0;
   std::size_t vertices = 12000;
@@ -23,7 +23,7 @@ struct ModelArguments {
 }  // namespace
 
 Runner addModelCommand(CLI::App& app) {
-  auto args = std::make_shared<ModelArguments>();
+  auto args = std::make_shared<ModelFileArguments>();
   CLI::App* command = app.add_subcommand(
       "model", "Write the generated leopard shark (mesh, colours, skeleton, skin weights) as .glb");
   command->add_option("--out", args->out, "Output .glb file; written atomically")->required();

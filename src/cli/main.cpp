@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   const Runner qc = addQcCommand(app);
   const Runner kinematics = addKinematicsCommand(app);
   const Runner model = addModelCommand(app);
+  const Runner render = addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("qc")) return qc();
     if (app.got_subcommand("kinematics")) return kinematics();
     if (app.got_subcommand("model")) return model();
+    if (app.got_subcommand("render")) return render();
     return kExitBadInput;
   } catch (const sharksim::ReadError& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";

@@ -6,6 +6,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -116,7 +117,9 @@ bool hasPosition(const Fix& fix) {
 }
 
 TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
-                                 double dash_length_m) {
+                                 double dash_length_m, std::size_t plain_stride) {
+  plain_stride = std::max<std::size_t>(plain_stride, 1);
+  std::size_t plain_seen = 0;
   TrackGeometry geometry;
   const std::vector<std::size_t> rows = table.usedRows();
   geometry.path = buildPath(table, rows, seconds_per_unit);
@@ -132,6 +135,11 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
 
   PointSet raw, plain, flagged, excluded;
   plain.useTime();
+  auto plain_knot = vtkSmartPointer<vtkFloatArray>::New();
+  plain_knot->SetName(kKnotArray);
+  auto plain_speed = vtkSmartPointer<vtkFloatArray>::New();
+  plain_speed->SetName(kSpeedArray);
+  std::size_t knot = 0;
   flagged.useColour();
   excluded.useColour();
   std::vector<vtkIdType> raw_ids;
@@ -152,13 +160,19 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
       excluded.add(fix);
       const Rgb8 c = markerColour(fix.flags);
       excluded.colour->InsertNextTypedTuple(c.data());
-    } else if (fix.flags != 0) {
+      continue;
+    }
+    const std::size_t this_knot = knot++;
+    if (fix.flags != 0) {
       flagged.add(fix);
       const Rgb8 c = markerColour(fix.flags);
       flagged.colour->InsertNextTypedTuple(c.data());
-    } else {
+    } else if (plain_seen++ % plain_stride == 0) {
       plain.add(fix);
       plain.time->InsertNextValue(table.t_s(i) / seconds_per_unit);
+      plain_knot->InsertNextValue(static_cast<float>(this_knot));
+      const double v = table.speed_m_s[i];
+      plain_speed->InsertNextValue(std::isfinite(v) ? static_cast<float>(v) : 0.0f);
     }
   }
   if (raw_ids.size() >= 2) {
@@ -166,6 +180,8 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
   }
   geometry.raw = raw.finish(true);
   geometry.plain_fixes = plain.finish(false);
+  geometry.plain_fixes->GetPointData()->AddArray(plain_knot);
+  geometry.plain_fixes->GetPointData()->AddArray(plain_speed);
   geometry.flagged_used = flagged.finish(false);
   geometry.excluded = excluded.finish(false);
   geometry.has_bounds = !raw_ids.empty();

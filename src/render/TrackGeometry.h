@@ -12,6 +12,10 @@ namespace sharksim::render {
 
 // Name of the point array holding time since the first fix, in the scene's time unit.
 inline constexpr const char* kTimeArray = "time";
+// Names of the plain fixes' knot index (position among the used fixes, the path's knot) and
+// speed arrays, which the playback view colours markers by.
+inline constexpr const char* kKnotArray = "knot";
+inline constexpr const char* kSpeedArray = "speed";
 // Name of the RGB point array of marker colours (unsigned char).
 inline constexpr const char* kColourArray = "colour";
 
@@ -19,7 +23,8 @@ struct TrackGeometry {
   vtkSmartPointer<vtkPolyData> path;  // polylines through used fixes, broken at gaps; kTimeArray
   vtkSmartPointer<vtkPolyData> gaps;  // dashes along each segment into a gap_before fix
   vtkSmartPointer<vtkPolyData> raw;   // one polyline through every fix with a position
-  vtkSmartPointer<vtkPolyData> plain_fixes;  // used fixes without flags; kTimeArray
+  vtkSmartPointer<vtkPolyData>
+      plain_fixes;  // used fixes without flags; kTimeArray, kKnotArray, kSpeedArray
   vtkSmartPointer<vtkPolyData>
       flagged_used;  // used fixes with flags (gaps, time reversals); kColourArray
   vtkSmartPointer<vtkPolyData> excluded;  // fixes the path does not use; kColourArray
@@ -28,9 +33,10 @@ struct TrackGeometry {
 };
 
 // `seconds_per_unit` scales t_s into kTimeArray; `dash_length_m` is the length of one dash
-// (and of one space) of a gap.
+// (and of one space) of a gap. `plain_stride` > 1 keeps every n-th plain fix only (flagged and
+// excluded fixes are always kept): a million sub-pixel beads cost more than they show.
 TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
-                                 double dash_length_m);
+                                 double dash_length_m, std::size_t plain_stride = 1);
 
 // Whether a fix has a position to draw (invalid fixes have NaN or out-of-range coordinates).
 bool hasPosition(const Fix& fix);

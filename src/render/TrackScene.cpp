@@ -9,6 +9,7 @@
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>
+#include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -66,10 +67,15 @@ vtkSmartPointer<vtkActor> makeLineActor(vtkPolyData* lines, double width_px,
 }
 
 std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry& geometry,
-                                       const std::vector<std::size_t>& family_counts) {
+                                       const std::vector<std::size_t>& family_counts,
+                                       const std::vector<LegendEntry>& path_legend) {
   std::vector<LegendEntry> entries;
-  entries.push_back({LegendGlyph::TimeLine, {0, 0, 0}, "path through used fixes", {}, false});
-  entries.push_back({LegendGlyph::TimeDisc, {0, 0, 0}, "used fix", {}, false});
+  if (path_legend.empty()) {
+    entries.push_back({LegendGlyph::TimeLine, {0, 0, 0}, "path through used fixes", {}, false});
+    entries.push_back({LegendGlyph::TimeDisc, {0, 0, 0}, "used fix", {}, false});
+  } else {
+    entries = path_legend;
+  }
   if (geometry.gaps->GetNumberOfCells() > 0) {
     entries.push_back({LegendGlyph::DashedLine,
                        {90, 90, 90},
@@ -118,6 +124,8 @@ struct TrackScene::Parts {
   std::vector<std::array<double, 3>> positions;  // per fix; NaN without a position
   SceneMetrics metrics;
   SceneLegend legend;
+  vtkSmartPointer<vtkActor> plain_markers;
+  std::vector<std::pair<vtkActor*, double>> markers;  // every marker actor, its built radius
   vtkSmartPointer<vtkPoints> halo_points;
   vtkSmartPointer<vtkPolyData> halo_data;
   vtkSmartPointer<vtkActor> halo;
@@ -138,6 +146,18 @@ bool TrackScene::empty() const {
 }
 const SceneMetrics& TrackScene::metrics() const {
   return parts_->metrics;
+}
+vtkActor* TrackScene::plainMarkers() const {
+  return parts_->plain_markers;
+}
+
+void TrackScene::setMarkerScale(double factor) {
+  if (!(factor > 0.0)) return;
+  for (const auto& [actor, radius_m] : parts_->markers) {
+    auto* mapper = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper());
+    if (mapper && mapper->GetScaleFactor() != radius_m * factor)
+      mapper->SetScaleFactor(radius_m * factor);
+  }
 }
 
 void TrackScene::clear() {
@@ -201,8 +221,12 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   }
   m.diagonal_m = std::hypot(extent[1] - extent[0], extent[3] - extent[2], extent[5] - extent[4]);
   if (!(m.diagonal_m > 0.0)) m.diagonal_m = 1.0;
+  const std::size_t plain_stride =
+      options.max_plain_markers > 0 && table.summary.used > options.max_plain_markers
+          ? (table.summary.used + options.max_plain_markers - 1) / options.max_plain_markers
+          : 1;
   const TrackGeometry geometry =
-      buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0);
+      buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0, plain_stride);
   std::copy(std::begin(extent), std::end(extent), std::begin(m.bounds));
   m.marker_radius_m = chooseMarkerRadius_m(table.summary.median_step_m, m.diagonal_m);
 
@@ -214,14 +238,18 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
     m.grid_spacing_m = grid.spacing_m;
     p.add(makeGridActor(grid));
   }
-  p.add(makeLineActor(geometry.raw, 1.0, {0.6, 0.6, 0.62}));
+  if (options.show_path) p.add(makeLineActor(geometry.raw, 1.0, {0.6, 0.6, 0.62}));
   p.add(makeLineActor(geometry.gaps, 2.0, {0.35, 0.35, 0.35}));
-  p.add(makeLineActor(geometry.path, 2.5, {0, 0, 0}, colours));
+  if (options.show_path) p.add(makeLineActor(geometry.path, 2.5, {0, 0, 0}, colours));
   const double r = m.marker_radius_m;
   const double flagged_r = chooseFlaggedMarkerRadius_m(r, m.diagonal_m);
-  p.add(makeMarkerActor(geometry.plain_fixes, MarkerShape::Bead, r, colours));
+  p.plain_markers = makeMarkerActor(geometry.plain_fixes, MarkerShape::Bead, r, colours);
+  p.add(p.plain_markers);
   p.add(makeMarkerActor(geometry.flagged_used, MarkerShape::Disc, flagged_r));
   p.add(makeMarkerActor(geometry.excluded, MarkerShape::Ring, flagged_r));
+  p.markers = {{p.plain_markers, r}};
+  p.markers.push_back({vtkActor::SafeDownCast(p.props[p.props.size() - 2]), flagged_r});
+  p.markers.push_back({vtkActor::SafeDownCast(p.props.back()), flagged_r});
 
   p.halo_points = vtkSmartPointer<vtkPoints>::New();
   p.halo_data = vtkSmartPointer<vtkPolyData>::New();
@@ -229,6 +257,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   p.halo = makeMarkerActor(p.halo_data, MarkerShape::Halo, flagged_r * 1.8);
   p.halo->VisibilityOff();
   p.add(p.halo);
+  p.markers.push_back({p.halo, flagged_r * 1.8});
 
   p.positions.resize(table.size());
   for (std::size_t i = 0; i < table.size(); ++i) {
@@ -239,7 +268,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
 
   const std::vector<std::size_t> family_counts = countFlagFamilies(table);
   if (options.show_legend) {
-    p.legend = SceneLegend(legendEntries(table, geometry, family_counts));
+    p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options.path_legend));
     for (const auto& prop : p.legend.props()) p.add(prop);
   }
   if (options.show_time_bar) {

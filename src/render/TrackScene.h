@@ -13,8 +13,10 @@
 
 #include "core/track/QcTable.h"
 #include "render/FlagStyle.h"
+#include "render/SceneLegend.h"
 #include "render/TimeColours.h"
 
+class vtkActor;
 class vtkRenderer;
 
 namespace sharksim::render {
@@ -40,6 +42,14 @@ struct SceneOptions {
   bool show_title = true;
   bool show_legend = true;
   bool show_time_bar = true;
+  // The time-coloured path through the fixes (and the thin line through all fixes). The
+  // playback scene turns it off: it draws the swum spline itself, coloured per frame.
+  bool show_path = true;
+  // Plain (unflagged, used) fix markers beyond this count are thinned to about this many;
+  // 0 keeps all. Flagged and excluded fixes are never thinned.
+  std::size_t max_plain_markers = 0;
+  // Legend rows that explain the path, in place of the time-coloured path's row.
+  std::vector<LegendEntry> path_legend;
 };
 
 // Flagged fixes stand out: larger than the plain ones, and at least 1/170 of the diagonal.
@@ -68,6 +78,12 @@ class TrackScene {
   void highlightFix(std::optional<std::size_t> fix_index);
 
   const SceneMetrics& metrics() const;
+  // The plain fixes' markers (kTimeArray scalars; kKnotArray and kSpeedArray alongside), for a
+  // view that colours them another way. Null before build.
+  vtkActor* plainMarkers() const;
+  // Every marker's radius as built, times `factor`: a close-up view shrinks markers sized for
+  // the whole track so they do not hide the animal.
+  void setMarkerScale(double factor);
   // The legend row under a point in viewport pixels (origin bottom-left), for tool tips.
   std::optional<FlagFamily> legendFamilyAt(int x_px, int y_px) const;
 

@@ -1,0 +1,71 @@
+#include "SceneArguments.h"
+
+#include <charconv>
+
+#include "render/Screenshot.h"
+
+namespace sharksim::cli {
+
+void addSceneArguments(CLI::App& command, SceneArguments& args) {
+  addTrackArguments(command, args.track);
+  addQcArguments(command, args.track);
+  addModelArguments(command, args.model);
+  command.add_option("--size", args.size, "Image size in pixels, WxH (default 1280x720)");
+  command
+      .add_option("--view", args.view,
+                  "Camera: follow (behind and above the shark, default), orbit (around it), "
+                  "top (map view centred on it) or overview (the whole track)")
+      ->check(CLI::IsMember({"follow", "orbit", "top", "overview"}));
+  command
+      .add_option("--colour,--color", args.colour,
+                  "Path colouring: knots (the thesis's: passed red, ahead white to green, far "
+                  "future black; default), time, speed or qc")
+      ->check(CLI::IsMember({"knots", "time", "speed", "qc"}));
+  command.add_option("--title", args.title, "Title at the top left (default: file and animal)");
+  command.add_flag("--no-legend", args.no_legend, "Leave the legend out");
+}
+
+void parseSize(const std::string& text, const std::string& option, int& width, int& height) {
+  const auto x = text.find_first_of("xX");
+  auto number = [&](std::string_view part, int& value) {
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), value);
+    return r.ec == std::errc() && r.ptr == part.data() + part.size() && value > 0;
+  };
+  const std::string_view all(text);
+  if (x == std::string::npos || !number(all.substr(0, x), width) ||
+      !number(all.substr(x + 1), height)) {
+    throw UsageError(option + ": expected WIDTHxHEIGHT in pixels (e.g. 1920x1080), found '" + text +
+                     "'");
+  }
+  if (width > 16384 || height > 16384) {
+    throw UsageError(option + ": " + text + " is over the 16384-pixel limit");
+  }
+}
+
+void finishSceneArguments(SceneArguments& args) {
+  finishTrackArguments(args.track);
+  parseSize(args.size, "--size", args.width, args.height);
+}
+
+std::unique_ptr<OffscreenPlayback> buildOffscreenPlayback(SceneArguments& args) {
+  auto playback = std::make_unique<OffscreenPlayback>();
+  TrackFile file = loadTrackFile(args.track.file, args.track.analysis);
+  reportSkippedRows(file);
+  const std::size_t index = selectIndividual(file, args.track.individual);
+  playback->table = takeAndAnalyseIndividual(file, index, args.track.analysis);
+  playback->sim =
+      std::make_unique<Simulation>(playback->table, simulationOptions(args.model, args.track));
+  playback->view = std::make_unique<render::OffscreenView>(args.width, args.height);
+  render::PlaybackOptions options;
+  options.title = args.title;
+  if (options.title.empty()) {
+    const auto slash = args.track.file.find_last_of('/');
+    options.title = args.track.file.substr(slash == std::string::npos ? 0 : slash + 1);
+    if (file.individuals.size() > 1) options.title += " - " + playback->table.individual;
+  }
+  options.show_legend = !args.no_legend;
+  playback->scene.build(*playback->sim, playback->table, playback->view->renderer(), options);
+  return playback;
+}
+
+}  // namespace sharksim::cli

@@ -1,0 +1,91 @@
+#include "render/OffscreenView.h"
+
+#include <cstring>
+#include <stdexcept>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include "core/util/AtomicFile.h"
+#include "render/Screenshot.h"
+
+namespace sharksim::render {
+
+OffscreenView::OffscreenView(int width, int height) : width_(width), height_(height) {
+  if (width <= 0 || height <= 0) {
+    throw std::invalid_argument("image size must be positive, got " + std::to_string(width) + "x" +
+                                std::to_string(height));
+  }
+  if (width > 16384 || height > 16384) {
+    throw std::invalid_argument("image size " + std::to_string(width) + "x" +
+                                std::to_string(height) + " is over the 16384 px limit");
+  }
+  requireRenderDisplay();
+  window_ = vtkSmartPointer<vtkRenderWindow>::New();
+  window_->SetOffScreenRendering(1);
+  window_->SetMultiSamples(0);
+  window_->SetSize(width, height);
+  renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  window_->AddRenderer(renderer_);
+}
+
+OffscreenView::~OffscreenView() = default;
+
+vtkRenderer* OffscreenView::renderer() const {
+  return renderer_;
+}
+vtkRenderWindow* OffscreenView::window() const {
+  return window_;
+}
+
+void OffscreenView::render() {
+  window_->Render();
+  if (auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window_)) gl->WaitForCompletion();
+}
+
+void OffscreenView::readRgb(std::vector<std::uint8_t>& rgb) const {
+  rgb.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
+  vtkNew<vtkUnsignedCharArray> pixels;
+  // Back buffer: what the last Render drew, whether or not it was swapped.
+  window_->GetPixelData(0, 0, width_ - 1, height_ - 1, 0, pixels, 0);
+  if (pixels->GetNumberOfValues() != static_cast<vtkIdType>(rgb.size())) {
+    throw std::runtime_error(
+        "the render window gave " + std::to_string(pixels->GetNumberOfValues() / 3) +
+        " pixels instead of " + std::to_string(width_) + "x" + std::to_string(height_));
+  }
+  std::memcpy(rgb.data(), pixels->GetPointer(0), rgb.size());
+}
+
+void OffscreenView::writePng(const std::string& png_path) const {
+  std::vector<std::uint8_t> rgb;
+  readRgb(rgb);
+  writeRgbPng(rgb, width_, height_, png_path);
+}
+
+void writeRgbPng(const std::vector<std::uint8_t>& rgb, int width, int height,
+                 const std::string& png_path) {
+  AtomicFile output(png_path);
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(width, height, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::memcpy(image->GetScalarPointer(), rgb.data(), rgb.size());
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->WriteToMemoryOn();
+  writer->Write();
+  vtkUnsignedCharArray* bytes = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfTuples() == 0) {
+    throw std::runtime_error(png_path + ": PNG encoding failed");
+  }
+  output.stream().write(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                        static_cast<std::streamsize>(bytes->GetNumberOfTuples()));
+  output.commit();
+}
+
+}  // namespace sharksim::render

@@ -1,0 +1,57 @@
+// The playback view (SPEC 4, 10): the QC scene's markers, gaps, grid and legend, the swum path
+// coloured per frame, the skinned shark, and its read-outs, all stepped by one clock time. The
+// desktop window, screenshots, videos and the frame benchmark draw this same scene.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/sim/Simulation.h"
+#include "core/track/QcTable.h"
+
+class vtkRenderer;
+
+namespace sharksim::render {
+
+class TrackScene;
+class SharkActor;
+
+struct PlaybackOptions {
+  std::string title;  // top-left; empty for none
+  bool show_legend = true;
+  bool show_hud = true;  // time stamp, speed, scale bar, north arrow
+  // Plain fix markers are thinned to about this many (flagged fixes never are).
+  std::size_t max_plain_markers = 20000;
+};
+
+class PlaybackScene {
+ public:
+  PlaybackScene();
+  ~PlaybackScene();
+  PlaybackScene(const PlaybackScene&) = delete;
+  PlaybackScene& operator=(const PlaybackScene&) = delete;
+
+  // Fills `renderer`. `sim` and `table` must outlive the scene (or the next build/clear).
+  void build(Simulation& sim, const QcTable& table, vtkRenderer* renderer,
+             const PlaybackOptions& options = {});
+  void clear();
+  bool empty() const;
+
+  // Poses the shark and updates everything that depends on the clock. `wall_dt_s` is the
+  // real time since the last call, for camera smoothing (0: jump to the target).
+  void setTime(double t_s, double wall_dt_s = 0.0);
+  const SimFrame& frame() const;
+
+  TrackScene& track();
+  const SharkActor* shark() const;
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+};
+
+// A copy of `table` with each fix raised by the simulation's display lift (data without depth,
+// SPEC 10): used fixes by their knot's lift, excluded ones by the lift of the knot before them.
+QcTable liftedForDisplay(const QcTable& table, const Simulation& sim);
+
+}  // namespace sharksim::render
