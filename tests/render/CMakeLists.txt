@@ -6,6 +6,7 @@ add_executable(sharksim_render_tests ${SHARKSIM_RENDER_TEST_SOURCES})
 target_link_libraries(sharksim_render_tests PRIVATE sharksim_render GTest::gtest_main)
 target_compile_definitions(sharksim_render_tests PRIVATE
   SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SHARKSIM_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"
   SHARKSIM_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/renders")
 gtest_discover_tests(sharksim_render_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS render TIMEOUT 300 ENVIRONMENT "${SHARKSIM_GL_TEST_ENV}")
