@@ -1,0 +1,292 @@
+#include "render/Hud.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <vtkActor2D.h>
+#include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include "core/sim/Simulation.h"
+#include "core/track/QcTable.h"
+#include "core/track/TimeParse.h"
+#include "render/GridPlane.h"
+
+namespace sharksim::render {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTextLeftPx = 12.0;
+constexpr double kBarHeightPx = 6.0;
+// Below sin(10 deg) north is within 10 degrees of the view direction: the arrow would spin with
+// every small camera move, so it is greyed out instead.
+constexpr double kNorthReliable = 0.17;
+
+const Rgba8 kInk{35, 38, 45, 255};
+const Rgba8 kHalo{245, 246, 248, 255};
+const Rgba8 kArrowShade{125, 130, 140, 255};
+const Rgba8 kGreyedInk{185, 188, 195, 255};
+const Rgba8 kRing{150, 155, 165, 255};
+const Rgba8 kWarningRed{200, 30, 30, 255};
+
+// The actor keeps its place in the renderer's drawing order; only its geometry changes.
+void setShapes(vtkActor2D* actor, const OverlayShapes& shapes, Corner corner) {
+  actor->SetMapper(shapes.makeActor(corner)->GetMapper());
+}
+
+double length(const double v[3]) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+}  // namespace
+
+double metresPerPixel(vtkCamera* camera, int viewport_height_px) {
+  if (viewport_height_px <= 0) return 0.0;
+  if (camera->GetParallelProjection()) {
+    return 2.0 * camera->GetParallelScale() / viewport_height_px;
+  }
+  const double half_angle_rad = 0.5 * camera->GetViewAngle() * kPi / 180.0;
+  return 2.0 * camera->GetDistance() * std::tan(half_angle_rad) / viewport_height_px;
+}
+
+double chooseScaleBar_m(double metres_per_px, double max_px) {
+  if (!std::isfinite(metres_per_px) || metres_per_px <= 0.0 || !(max_px > 0.0)) return 0.0;
+  const double fit_m = metres_per_px * max_px;
+  const double above = niceStep(fit_m, 1);  // the shortest nice length >= fit_m
+  if (above <= fit_m * (1.0 + 1e-9)) return above;
+  const double decade = std::pow(10.0, std::floor(std::log10(above) + 1e-9));
+  const double mantissa = std::round(above / decade);
+  return mantissa == 5.0 ? 2.0 * decade : 0.5 * above;  // 5 -> 2, 2 -> 1, 1 -> 0.5
+}
+
+NorthOnScreen northOnScreen(vtkCamera* camera) {
+  // The focal point lies on the view axis, so the projection's derivative there along a world
+  // direction n is (n.right, n.up) / distance for perspective and parallel cameras alike.
+  double forward[3], up[3];
+  camera->GetDirectionOfProjection(forward);
+  camera->GetViewUp(up);
+  const double up_along = up[0] * forward[0] + up[1] * forward[1] + up[2] * forward[2];
+  for (int c = 0; c < 3; ++c) up[c] -= up_along * forward[c];
+  const double up_len = length(up);
+  NorthOnScreen north;
+  if (up_len < 1e-12) {
+    north.visible = 0.0;
+    return north;
+  }
+  for (double& c : up) c /= up_len;
+  const double right[3] = {forward[1] * up[2] - forward[2] * up[1],
+                           forward[2] * up[0] - forward[0] * up[2],
+                           forward[0] * up[1] - forward[1] * up[0]};
+  const double dx = right[1], dy = up[1];  // north = (0, 1, 0)
+  north.visible = std::hypot(dx, dy);
+  north.angle_deg = std::atan2(-dx, dy) * 180.0 / kPi;
+  return north;
+}
+
+std::string formatHudTime(TimeKind kind, double time_s) {
+  if (!std::isfinite(time_s)) return "";
+  char text[64];
+  if (kind == TimeKind::UtcDateTime) {
+    std::string iso = formatUtcDateTime(std::floor(time_s));  // "2013-06-14T10:32:05Z"
+    if (iso.size() > 11 && iso[10] == 'T') iso[10] = ' ';
+    if (!iso.empty() && iso.back() == 'Z') iso.pop_back();
+    return iso + " UTC";
+  }
+  std::snprintf(text, sizeof text, "t = %.1f s", time_s);
+  return text;
+}
+
+std::string formatSpeedReadout(double speed_m_s, double body_length_m, double tail_beat_hz) {
+  char text[128];
+  if (body_length_m > 0.0) {
+    std::snprintf(text, sizeof text, "%.2f m/s  (%.2f L/s)  tail beat %.1f Hz", speed_m_s,
+                  speed_m_s / body_length_m, tail_beat_hz);
+  } else {
+    std::snprintf(text, sizeof text, "%.2f m/s  tail beat %.1f Hz", speed_m_s, tail_beat_hz);
+  }
+  return text;
+}
+
+HudReadout makeHudReadout(const SimFrame& frame, const QcTable& table, double body_length_m) {
+  HudReadout r;
+  r.time_kind = table.time_kind;
+  r.start_time_s = table.summary.start_time_s;
+  r.t_s = frame.t_s;
+  r.speed_m_s = frame.state.speed_m_s;
+  r.body_length_m = body_length_m;
+  r.tail_beat_hz = frame.tail_beat_hz;
+  r.illegal = frame.state.illegal;
+  return r;
+}
+
+Hud::~Hud() {
+  clear();
+}
+
+bool Hud::northReliable() const {
+  return north_.visible >= kNorthReliable;
+}
+
+void Hud::add(vtkActor2D* prop) {
+  props_.emplace_back(prop);
+  renderer_->AddViewProp(prop);
+}
+
+void Hud::clear() {
+  if (renderer_) {
+    for (auto& prop : props_) renderer_->RemoveViewProp(prop);
+  }
+  props_.clear();
+  renderer_ = nullptr;
+  bar_ = arrow_ = warning_box_ = nullptr;
+  bar_label_ = arrow_label_ = time_text_ = speed_text_ = warning_text_ = nullptr;
+  bar_m_ = bar_px_ = 0.0;
+  north_ = NorthOnScreen{};
+  arrow_drawn_deg_ = 1e300;
+  arrow_drawn_reliable_ = true;
+}
+
+void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
+  clear();
+  renderer_ = renderer;
+  options_ = options;
+  const OverlayShapes none;
+
+  if (options.show_scale_bar) {
+    bar_ = none.makeActor(Corner::BottomLeft);
+    add(bar_);
+    OverlayFont font;
+    font.size_px = 13;
+    bar_label_ = makeOverlayText("", font, Corner::BottomLeft, 0, 0, TextAnchor::CentreBottom);
+    add(bar_label_);
+  }
+  if (options.show_north_arrow) {
+    arrow_ = none.makeActor(options.north_corner);
+    add(arrow_);
+    OverlayFont font;
+    font.size_px = 13;
+    font.bold = true;
+    arrow_label_ = makeOverlayText("N", font, options.north_corner, options.north_x_px,
+                                   options.north_y_px, TextAnchor::CentreBottom);
+    arrow_label_->GetTextProperty()->SetVerticalJustificationToCentered();
+    add(arrow_label_);
+    updateNorthArrow();
+  }
+
+  double y = options.text_top_px;
+  if (!options.title.empty()) {
+    OverlayFont font;
+    font.size_px = 18;
+    font.bold = true;
+    add(makeOverlayText(options.title, font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop));
+    y -= 28.0;
+  }
+  if (options.show_readout) {
+    OverlayFont time_font;
+    time_font.size_px = 15;
+    time_font.bold = true;
+    time_text_ =
+        makeOverlayText("", time_font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+    add(time_text_);
+    y -= 22.0;
+    OverlayFont speed_font;
+    speed_text_ =
+        makeOverlayText("", speed_font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+    add(speed_text_);
+    y -= 22.0;
+    // A red tag with white text: visible over the dark path as over the pale background.
+    const std::string warning = "implausible speed";
+    OverlayFont warning_font;
+    warning_font.bold = true;
+    warning_font.rgb = {1.0, 1.0, 1.0};
+    const double w = textWidthPx(warning, warning_font) + 14.0;
+    OverlayShapes tag;
+    tag.rect(kTextLeftPx, y - 20.0, kTextLeftPx + w, y, kWarningRed);
+    warning_box_ = tag.makeActor(Corner::TopLeft);
+    warning_box_->SetVisibility(false);
+    add(warning_box_);
+    warning_text_ =
+        makeOverlayText(warning, warning_font, Corner::TopLeft, kTextLeftPx + 7.0, y - 10.0);
+    warning_text_->SetVisibility(false);
+    add(warning_text_);
+  }
+}
+
+void Hud::update(vtkRenderer* renderer, const HudReadout& readout) {
+  if (!renderer_ || !renderer) return;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const int height_px = renderer->GetSize()[1];
+  if (bar_ && height_px > 0) updateScaleBar(metresPerPixel(camera, height_px));
+  north_ = northOnScreen(camera);
+  if (arrow_) updateNorthArrow();
+  if (time_text_) {
+    const std::string time = formatHudTime(readout.time_kind, readout.start_time_s + readout.t_s);
+    const std::string speed =
+        formatSpeedReadout(readout.speed_m_s, readout.body_length_m, readout.tail_beat_hz);
+    // Setting the same text again would re-rasterise it every frame.
+    const auto set_if_changed = [](vtkTextActor* actor, const std::string& text) {
+      const char* shown = actor->GetInput();
+      if (shown == nullptr || text != shown) actor->SetInput(text.c_str());
+    };
+    set_if_changed(time_text_, time);
+    set_if_changed(speed_text_, speed);
+    warning_box_->SetVisibility(readout.illegal);
+    warning_text_->SetVisibility(readout.illegal);
+  }
+}
+
+void Hud::updateScaleBar(double metres_per_px) {
+  const double bar_m = chooseScaleBar_m(metres_per_px, options_.scale_bar_max_px);
+  if (!(bar_m > 0.0)) return;
+  const double bar_px = bar_m / metres_per_px;
+  if (bar_m == bar_m_ && std::abs(bar_px - bar_px_) < 0.25) return;
+  bar_m_ = bar_m;
+  bar_px_ = bar_px;
+  const double x0 = options_.scale_bar_x_px, y0 = options_.scale_bar_y_px;
+  const double x1 = x0 + bar_px, tick_px = 5.0;
+  OverlayShapes shapes;
+  // A pale outline keeps the bar readable where it crosses the dark path.
+  shapes.rect(x0 - 2, y0 - 2, x1 + 2, y0 + kBarHeightPx + 2, kHalo);
+  shapes.rect(x0 - 2, y0 + kBarHeightPx, x0 + 2, y0 + kBarHeightPx + tick_px + 2, kHalo);
+  shapes.rect(x1 - 2, y0 + kBarHeightPx, x1 + 2, y0 + kBarHeightPx + tick_px + 2, kHalo);
+  shapes.rect(x0, y0, x1, y0 + kBarHeightPx, kInk);
+  shapes.rect(x0, y0, x0 + 1, y0 + kBarHeightPx + tick_px, kInk);
+  shapes.rect(x1 - 1, y0, x1, y0 + kBarHeightPx + tick_px, kInk);
+  setShapes(bar_, shapes, Corner::BottomLeft);
+  bar_label_->SetInput(formatDistance(bar_m).c_str());
+  bar_label_->GetPositionCoordinate()->SetValue(0.5 * (x0 + x1), y0 + kBarHeightPx + 4.0);
+}
+
+void Hud::updateNorthArrow() {
+  const bool reliable = northReliable();
+  if (std::abs(north_.angle_deg - arrow_drawn_deg_) < 0.1 && reliable == arrow_drawn_reliable_) {
+    return;
+  }
+  arrow_drawn_deg_ = north_.angle_deg;
+  arrow_drawn_reliable_ = reliable;
+  const double cx = options_.north_x_px, cy = options_.north_y_px;
+  const double a = north_.angle_deg * kPi / 180.0;
+  // Screen direction of north, and of its left-hand perpendicular.
+  const double nx = -std::sin(a), ny = std::cos(a);
+  const auto at = [&](double along_px, double left_px) -> std::array<double, 2> {
+    return {cx + along_px * nx - left_px * ny, cy + along_px * ny + left_px * nx};
+  };
+  OverlayShapes shapes;
+  shapes.disc(cx, cy, 20.0, kHalo);
+  shapes.ring(cx, cy, 20.0, 19.0, kRing);
+  // Two triangles rather than one notched polygon: the 2D mapper only fills convex cells.
+  const auto tip = at(15.0, 0.0), notch = at(-5.0, 0.0);
+  const auto left = at(-12.0, 8.0), right = at(-12.0, -8.0);
+  shapes.polygon({tip, left, notch}, reliable ? kInk : kGreyedInk);
+  shapes.polygon({tip, notch, right}, reliable ? kArrowShade : kGreyedInk);
+  setShapes(arrow_, shapes, options_.north_corner);
+  const auto label = at(28.0, 0.0);
+  arrow_label_->GetPositionCoordinate()->SetValue(label[0], label[1]);
+  const Rgba8& ink = reliable ? kInk : kGreyedInk;
+  arrow_label_->GetTextProperty()->SetColor(ink[0] / 255.0, ink[1] / 255.0, ink[2] / 255.0);
+}
+
+}  // namespace sharksim::render
