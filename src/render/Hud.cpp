@@ -37,6 +37,13 @@ void setShapes(vtkActor2D* actor, const OverlayShapes& shapes, Corner corner) {
   actor->SetMapper(shapes.makeActor(corner)->GetMapper());
 }
 
+// A pale plate behind changing text keeps it legible where it crosses the track's markers.
+void addPlate(vtkTextActor* text) {
+  vtkTextProperty* p = text->GetTextProperty();
+  p->SetBackgroundColor(kHalo[0] / 255.0, kHalo[1] / 255.0, kHalo[2] / 255.0);
+  p->SetBackgroundOpacity(0.75);
+}
+
 double length(const double v[3]) {
   return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 }
@@ -161,6 +168,7 @@ void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
     OverlayFont font;
     font.size_px = 13;
     bar_label_ = makeOverlayText("", font, Corner::BottomLeft, 0, 0, TextAnchor::CentreBottom);
+    addPlate(bar_label_);
     add(bar_label_);
   }
   if (options.show_north_arrow) {
@@ -181,7 +189,10 @@ void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
     OverlayFont font;
     font.size_px = 18;
     font.bold = true;
-    add(makeOverlayText(options.title, font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop));
+    auto title =
+        makeOverlayText(options.title, font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+    addPlate(title);
+    add(title);
     y -= 28.0;
   }
   if (options.show_readout) {
@@ -190,11 +201,13 @@ void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
     time_font.bold = true;
     time_text_ =
         makeOverlayText("", time_font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+    addPlate(time_text_);
     add(time_text_);
     y -= 22.0;
     OverlayFont speed_font;
     speed_text_ =
         makeOverlayText("", speed_font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+    addPlate(speed_text_);
     add(speed_text_);
     y -= 22.0;
     // A red tag with white text: visible over the dark path as over the pale background.

@@ -11,7 +11,9 @@
 #include <vtkWindowToImageFilter.h>
 
 #include "RenderTestSupport.h"
+#include "render/CameraRig.h"
 #include "render/Hud.h"
+#include "render/TrackScene.h"
 
 namespace sharksim::render {
 namespace {
@@ -199,6 +201,61 @@ TEST(HudRender, BarArrowAndWarningAreDrawnWhereExpected) {
 
   hud.clear();
   EXPECT_EQ(renderer->GetViewProps()->GetNumberOfItems(), 0);
+}
+
+TEST(HudRender, OverTheSampleTrackWithTheRigsViews) {
+  if (!test::haveDisplay()) return;
+  const QcTable table = test::loadDataTable("sample_leopard_shark_auv.csv");
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(800, 500);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  TrackScene scene;
+  scene.build(table, renderer, "", {false, true, true});
+  Hud hud;
+  HudOptions options;
+  options.title = "sample_leopard_shark_auv.csv";
+  options.scale_bar_y_px = 80.0;  // above the time bar
+  options.north_y_px = -240.0;    // below the legend
+  hud.build(renderer, options);
+
+  const Fix& fix = table.fixes[300];
+  CameraTarget target;
+  target.root = {fix.x_m, fix.y_m, fix.z_m};
+  target.heading_deg = 30.0;
+  target.body_length_m = 1.5;
+  TrackBounds bounds;
+  std::copy(scene.metrics().bounds, scene.metrics().bounds + 6, bounds.begin());
+  HudReadout readout;
+  readout.time_kind = table.time_kind;
+  readout.start_time_s = table.summary.start_time_s;
+  readout.t_s = table.t_s(300);
+  readout.speed_m_s = 0.62;
+  readout.body_length_m = 1.5;
+  readout.tail_beat_hz = 0.9;
+
+  CameraRig rig;
+  for (CameraMode mode : {CameraMode::Overview, CameraMode::Top, CameraMode::Follow}) {
+    rig.setMode(mode, renderer->GetActiveCamera());
+    for (int frame = 0; frame < 40; ++frame) rig.update(renderer, target, bounds, 1.0 / 60.0);
+    hud.update(renderer, readout);
+    const std::string name = mode == CameraMode::Overview ? "overview"
+                             : mode == CameraMode::Top    ? "top"
+                                                          : "follow";
+    const test::RgbImage image = capture(window, "hud_sample_" + name + ".png");
+    EXPECT_GT(image.distinctColours(), 200u) << name;
+    EXPECT_GT(hud.scaleBarLength_px(), 64.0) << name;
+    EXPECT_LE(hud.scaleBarLength_px(), 160.0) << name;
+  }
+  // Top view: 30 body lengths over the view's 500 px height.
+  rig.setMode(CameraMode::Top, renderer->GetActiveCamera());
+  for (int frame = 0; frame < 40; ++frame) rig.update(renderer, target, bounds, 1.0 / 60.0);
+  hud.update(renderer, readout);
+  EXPECT_NEAR(metresPerPixel(renderer->GetActiveCamera(), 500), 45.0 / 500.0, 1e-9);
+  EXPECT_DOUBLE_EQ(hud.scaleBarLength_m(), 10.0);  // 160 px = 14.4 m
+  EXPECT_NEAR(hud.northAngle_deg(), 0.0, 1e-9);
 }
 
 }  // namespace
