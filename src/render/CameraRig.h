@@ -102,6 +102,8 @@ class CameraRig {
   void resetSmoothing() { has_heading_ = false; }
   double smoothedHeading_deg() const { return heading_deg_; }
   bool transitioning() const { return transitioning_; }
+  // Ends a mode blend at once: the next pose is the mode's own (a screenshot, a seek).
+  void finishTransition() { transitioning_ = false; }
 
   // Advances heading smoothing and the mode blend by `wall_dt_s` (wall-clock seconds, not
   // playback time: a paused or fast-forwarded clock must not change how the camera moves) and

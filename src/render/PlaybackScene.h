@@ -8,6 +8,7 @@
 
 #include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
+#include "render/CameraRig.h"
 
 class vtkRenderer;
 
@@ -22,6 +23,7 @@ struct PlaybackOptions {
   bool show_hud = true;  // time stamp, speed, scale bar, north arrow
   // Plain fix markers are thinned to about this many (flagged fixes never are).
   std::size_t max_plain_markers = 20000;
+  CameraMode camera = CameraMode::Follow;
 };
 
 class PlaybackScene {
@@ -44,6 +46,9 @@ class PlaybackScene {
 
   TrackScene& track();
   const SharkActor* shark() const;
+  // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
+  CameraRig& cameraRig();
+  void setCameraMode(CameraMode mode);
 
  private:
   struct Parts;

@@ -151,6 +151,10 @@ vtkActor* TrackScene::plainMarkers() const {
   return parts_->plain_markers;
 }
 
+int TrackScene::legendHeightPx() const {
+  return parts_->legend.heightPx();
+}
+
 void TrackScene::setMarkerScale(double factor) {
   if (!(factor > 0.0)) return;
   for (const auto& [actor, radius_m] : parts_->markers) {
