@@ -14,5 +14,6 @@ Runner addQcCommand(CLI::App& app);
 Runner addKinematicsCommand(CLI::App& app);
 Runner addModelCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
+Runner addVideoCommand(CLI::App& app);
 
 }  // namespace sharksim::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   const Runner kinematics = addKinematicsCommand(app);
   const Runner model = addModelCommand(app);
   const Runner render = addRenderCommand(app);
+  const Runner video = addVideoCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("kinematics")) return kinematics();
     if (app.got_subcommand("model")) return model();
     if (app.got_subcommand("render")) return render();
+    if (app.got_subcommand("video")) return video();
     return kExitBadInput;
   } catch (const sharksim::ReadError& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";

@@ -134,6 +134,11 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   p.shark->update(p.frame);
   const CameraTarget target{p.frame.state.root + glm::dvec3(0.0, 0.0, p.frame.display_lift_m),
                             p.frame.state.heading_deg, p.sim->options().body_length_m};
+  if (!(wall_dt_s > 0.0)) {
+    // A seek (or a still image): the camera takes its place at once instead of swinging there.
+    p.rig.resetSmoothing();
+    p.rig.finishTransition();
+  }
   p.rig.update(p.renderer, target, p.bounds, wall_dt_s);
   vtkCamera* camera = p.renderer->GetActiveCamera();
   p.renderer->ResetCameraClippingRange();

@@ -40,7 +40,8 @@ class PlaybackScene {
   bool empty() const;
 
   // Poses the shark and updates everything that depends on the clock. `wall_dt_s` is the
-  // real time since the last call, for camera smoothing (0: jump to the target).
+  // real time since the last call, for camera smoothing; 0 is a seek: the camera jumps to its
+  // target without smoothing or blending.
   void setTime(double t_s, double wall_dt_s = 0.0);
   const SimFrame& frame() const;
 
