@@ -1,6 +1,7 @@
 #include "core/sim/Simulation.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/path/DisplayOffset.h"
 #include "core/shark/SharkRig.h"
@@ -42,13 +43,20 @@ bool tableIsFlat(const QcTable& table) {
 }
 
 Simulation::Simulation(const QcTable& table, const SimulationOptions& options)
+    : Simulation(table, options, Skeleton(options.body_length_m), SharkMesh{}) {}
+
+Simulation::Simulation(const QcTable& table, const SimulationOptions& options, Skeleton skeleton,
+                       SharkMesh mesh)
     : options_(options),
       path_(table, options.spline, nullptr, options.timing),
       analysis_(analysisFor(table, options)),
       locomotion_(locomotionFor(options)),
       phases_(path_, locomotion_.options()),
-      skeleton_(options.body_length_m),
-      mesh_(buildSkinnedSharkMesh(skeleton_, options.mesh_vertices)) {
+      skeleton_(std::move(skeleton)),
+      mesh_(std::move(mesh)) {
+  if (mesh_.vertexCount() == 0) mesh_ = buildSkinnedSharkMesh(skeleton_, options.mesh_vertices);
+  if (mesh_.skin.inverse_bind_matrices.size() != static_cast<std::size_t>(skeleton_.boneCount()))
+    throw std::invalid_argument("the shark model's skin does not match its skeleton");
   queue_ = std::make_unique<KeyframeQueue>(locomotion_, path_, phases_, analysis_,
                                            options.key_interval_s);
   lift_ =

@@ -50,6 +50,11 @@ class Simulation {
   // Keeps a copy of nothing but what it builds; `table` may be discarded afterwards except
   // that knot rows index into it. Throws std::invalid_argument when no fix is used.
   Simulation(const QcTable& table, const SimulationOptions& options = {});
+  // The same with a model brought from a file (a rigged glTF shark): its skeleton must have
+  // the generated rig's 25 bones and the mesh a skin bound to it; options.mesh_vertices and
+  // the body length of the generated model are then unused.
+  Simulation(const QcTable& table, const SimulationOptions& options, Skeleton skeleton,
+             SharkMesh mesh);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
