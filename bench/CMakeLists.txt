@@ -2,3 +2,10 @@ find_package(benchmark REQUIRED)
 add_executable(sharksim_bench bench_track_pipeline.cpp)
 target_sources(sharksim_bench PRIVATE bench_time_curve.cpp bench_path.cpp bench_skinning.cpp bench_locomotion.cpp bench_shark_frame.cpp)
 target_link_libraries(sharksim_bench PRIVATE sharksim_core benchmark::benchmark)
+
+# Frames of the playback scene (render library, needs an X display: run under xvfb-run).
+if(TARGET sharksim_render)
+  add_executable(sharksim_render_bench bench_render_frame.cpp)
+  target_link_libraries(sharksim_render_bench PRIVATE sharksim_render benchmark::benchmark_main)
+  target_compile_definitions(sharksim_render_bench PRIVATE SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()

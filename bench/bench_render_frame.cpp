@@ -1,0 +1,97 @@
+// One frame of playback under Xvfb + Mesa llvmpipe at 1280x720 (issue: the 1,000,000-fix track
+// with the shark at most 1.3 x the five-point track's median frame, and the thesis's 18,900
+// fixes faster than its 56 frames/s): the clock step, shark skinning, path colouring, levels
+// of detail, HUD and the render itself, waited for with glFinish. Needs DISPLAY.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "BenchTracks.h"
+#include "core/sim/TrackLoader.h"
+#include "core/track/QcFlags.h"
+#include "render/OffscreenView.h"
+#include "render/PlaybackScene.h"
+
+namespace {
+
+using namespace sharksim;
+
+// A random walk with one fix in 500 flagged as too fast (and excluded), as QC leaves a track.
+QcTable benchTable(std::size_t n) {
+  if (n <= 5) {
+    const AnalysisOptions options;
+    TrackFile file =
+        loadTrackFile(std::string(SHARKSIM_DATA_DIR) + "/thesis_appendix_a.csv", options);
+    return takeAndAnalyseIndividual(file, 0, options);
+  }
+  QcTable table = bench::randomWalkTable(n, 11, 1.0, 2.0, 0.05);
+  for (std::size_t i = 250; i < n; i += 500) {
+    table.fixes[i].flags |= kSpeed;
+    table.used[i] = 0;
+    --table.summary.used;
+  }
+  table.summary.start_time_s = table.fixes[0].time_s;
+  table.summary.end_time_s = table.fixes[n - 1].time_s;
+  table.summary.duration_s = table.summary.end_time_s - table.summary.start_time_s;
+  table.summary.median_step_m = 1.5;
+  table.summary.median_interval_s = 3.0;
+  table.summary.gap_threshold_s = 30.0;
+  table.options.vmax_m_s = 2.0;
+  return table;
+}
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
+}
+
+void BM_PlaybackFrame(benchmark::State& state, render::CameraMode mode) {
+  if (!std::getenv("DISPLAY")) {
+    state.SkipWithError("no DISPLAY: run under xvfb-run");
+    return;
+  }
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const QcTable table = benchTable(n);
+  Simulation sim(table);
+  render::OffscreenView view(1280, 720);
+  render::PlaybackScene scene;
+  render::PlaybackOptions options;
+  options.camera = mode;
+  options.title = "benchmark";
+  scene.build(sim, table, view.renderer(), options);
+  view.render();
+  const double dt = 1.0 / 30.0;
+  double t = sim.startTime_s() + 0.37 * (sim.endTime_s() - sim.startTime_s());
+  std::vector<double> frame_ms;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    scene.setTime(t, dt);
+    view.render();
+    frame_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    t += dt;
+  }
+  state.counters["median_ms"] = percentile(frame_ms, 0.5);
+  state.counters["p95_ms"] = percentile(frame_ms, 0.95);
+  state.counters["fixes"] = static_cast<double>(table.size());
+}
+
+BENCHMARK_CAPTURE(BM_PlaybackFrame, follow, render::CameraMode::Follow)
+    ->Arg(5)
+    ->Arg(18900)
+    ->Arg(1000000)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlaybackFrame, overview, render::CameraMode::Overview)
+    ->Arg(5)
+    ->Arg(18900)
+    ->Arg(1000000)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
