@@ -1,13 +1,10 @@
 // sharksim-cli kinematics: the path's state at regular times or at the fixes, as CSV.
-#include <charconv>
-#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "Commands.h"
 #include "CommonOptions.h"
-#include "core/path/PathAnalysis.h"
-#include "core/shark/LocomotionColumns.h"
+#include "core/sim/KinematicsCsv.h"
 #include "core/util/AtomicFile.h"
 
 namespace sharksim::cli {
@@ -21,51 +18,6 @@ struct KinematicsArguments {
   ModelArguments model;
   std::string out;
 };
-
-void appendFixed(std::string& line, double value, int decimals) {
-  value += 0.0;  // no "-0.0000" in the output
-  if (std::fabs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0.0;
-  char buffer[64];
-  const auto r =
-      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
-  line.append(buffer, r.ptr);
-}
-
-void writeRows(std::ostream& out, const Path& path, const std::vector<double>& times,
-               const PathAnalysisOptions& options, const Locomotion& locomotion,
-               const PhaseTable& phases) {
-  out << "t_s,marker,x_m,y_m,z_m,speed_m_s,speed_bl_s,heading_deg,turn_deg,vertical,illegal,"
-      << locomotionColumnsHeader() << "\n";
-  TimeCurve::Cursor cursor;
-  std::string line;
-  for (double t : times) {
-    const PathState s = analysePath(path, t, options, &cursor);
-    line.clear();
-    appendFixed(line, t, 3);
-    line += ',';
-    appendFixed(line, s.marker, 6);
-    for (double v : {s.root.x, s.root.y, s.root.z}) {
-      line += ',';
-      appendFixed(line, v, 4);
-    }
-    line += ',';
-    appendFixed(line, s.speed_m_s, 4);
-    line += ',';
-    appendFixed(line, s.speed_m_s / options.body_length_m, 4);
-    line += ',';
-    appendFixed(line, s.heading_deg, 3);
-    line += ',';
-    appendFixed(line, s.turn_deg, 4);
-    line += ',';
-    line += verticalStateName(s.vertical);
-    line += s.illegal ? ",1" : ",0";
-    const SharkPose pose = locomotion.poseAt(s, phases.phase_rad(t),
-                                             smoothedInputs(path, t, locomotion.options(), cursor));
-    appendLocomotionColumns(line, pose);
-    line += '\n';
-    out << line;
-  }
-}
 
 }  // namespace
 
@@ -91,38 +43,25 @@ Runner addKinematicsCommand(CLI::App& app) {
     reportSkippedRows(file);
     const std::size_t index = selectIndividual(file, args->track.individual);
     const QcTable table = takeAndAnalyseIndividual(file, index, args->track.analysis);
-    const SimulationOptions model = simulationOptions(args->model, args->track);
-    const Path path(table, model.spline, nullptr, model.timing);
-    PathAnalysisOptions options;
-    options.body_length_m = model.body_length_m;
-    options.vmax_m_s = table.options.vmax_m_s;
-    LocomotionOptions locomotion_options;
-    locomotion_options.body_length_m = options.body_length_m;
-    locomotion_options.harmonics = model.harmonics;
-    const Locomotion locomotion(locomotion_options);
-    const PhaseTable phases(path, locomotion_options);
+    SimulationOptions model = simulationOptions(args->model, args->track);
+    model.mesh_vertices = kMinSharkVertices;  // the table needs the rig, not a fine mesh
+    const Simulation sim(table, model);
+    const Path& path = sim.path();
     const double from = args->from_s.value_or(path.startTime_s());
     const double to = args->to_s.value_or(path.endTime_s());
     if (!(to >= from)) throw UsageError("--to must not be before --from");
     std::vector<double> times;
-    if (args->at_fixes) {
-      for (std::uint32_t row : path.knotRows()) {
-        const double t = table.t_s(row);
-        if (t >= from && t <= to) times.push_back(t);
-      }
-    } else {
-      const auto steps = static_cast<std::size_t>(std::floor((to - from) / args->dt_s + 1e-9));
-      if (steps > 50'000'000)
-        throw UsageError("--dt is too small for this time range (over 5e7 rows)");
-      for (std::size_t k = 0; k <= steps; ++k)
-        times.push_back(from + static_cast<double>(k) * args->dt_s);
+    try {
+      times = args->at_fixes ? knotTimes(sim, table, from, to) : regularTimes(from, to, args->dt_s);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
     }
     if (args->out.empty()) {
-      writeRows(std::cout, path, times, options, locomotion, phases);
+      writeKinematicsCsv(std::cout, sim, times);
       return kExitOk;
     }
     AtomicFile output(args->out, args->track.file);
-    writeRows(output.stream(), path, times, options, locomotion, phases);
+    writeKinematicsCsv(output.stream(), sim, times);
     output.commit();
     return kExitOk;
   };

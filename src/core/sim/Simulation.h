@@ -72,6 +72,7 @@ class Simulation {
   const Skeleton& skeleton() const { return skeleton_; }
   const SharkMesh& mesh() const { return mesh_; }
   const PhaseTable& phases() const { return phases_; }
+  const Locomotion& locomotion() const { return locomotion_; }
   const PathAnalysisOptions& analysisOptions() const { return analysis_; }
   const SimulationOptions& options() const { return options_; }
   bool liftsDisplay() const { return lift_; }
