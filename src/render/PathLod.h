@@ -1,0 +1,81 @@
+// The playback view's path (SPEC 10): the spline the shark swims, sampled between knots, cut at
+// gaps, colour-mapped, and cheap enough to redraw every frame for a million fixes under llvmpipe.
+//
+// The path is split into chunks of contiguous knots, one actor each, so VTK's frustum culler
+// skips what is off screen; each chunk has prebuilt levels of detail (every 1st, 4th, 16th,
+// 64th, 256th sample, always keeping run ends and flagged knots) and `update` gives each chunk
+// the coarsest level that still has `points_per_px` points per pixel of its projected extent.
+// Colours change every frame only in the Knots mode, and then only for the chunks within the
+// horizon: the rest are drawn in a flat colour without any scalar mapping.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+
+#include <vtkSmartPointer.h>
+
+#include "core/track/QcTable.h"
+#include "render/TrackColouring.h"
+
+class vtkRenderer;
+class vtkScalarBarActor;
+
+namespace sharksim {
+class Simulation;
+}
+
+namespace sharksim::render {
+
+struct PathLodOptions {
+  std::size_t chunk_knots = 8192;
+  // Samples per segment: clamp(sample_budget / knots, 1, max_samples_per_segment), so a small
+  // track shows its curves and a big one is drawn as chords.
+  std::size_t sample_budget = 250000;
+  std::size_t max_samples_per_segment = 8;
+  double points_per_px = 2.0;
+  double line_width_px = 2.0;
+  KnotsHorizon horizon;
+};
+
+class PathLod {
+ public:
+  PathLod();
+  ~PathLod();
+  PathLod(const PathLod&) = delete;
+  PathLod& operator=(const PathLod&) = delete;
+
+  // Replaces what an earlier build added with the path of `sim` (built from `table`).
+  void build(const Simulation& sim, const QcTable& table, vtkRenderer* renderer,
+             const PathLodOptions& options = {});
+  void clear();  // removes the actors from the renderer
+
+  void setColouring(PathColouring colouring);
+  PathColouring colouring() const;
+  // Knots mode: where the shark is (knot index + progress, Path::marker).
+  void setCurrentMarker(double marker);
+  // Levels of detail for the renderer's camera and size; call before each Render.
+  void update(vtkRenderer* renderer);
+
+  std::size_t chunkCount() const;
+  std::size_t samplesPerSegment() const;
+  std::size_t fullPointCount() const;   // every chunk at full detail
+  std::size_t drawnPointCount() const;  // after update: chunks in the view, at their level
+  // Chunks whose colours go through a lookup table (in Knots mode: those within the horizon).
+  std::size_t colourMappedChunkCount() const;
+  // Levels kept per chunk, finest first, and the level `update` chose for a chunk.
+  static constexpr int kLevelCount = 5;
+  int chunkLevel(std::size_t chunk) const;
+  std::size_t chunkPointCount(std::size_t chunk, int level) const;
+  // Whether knot `knot` is a point of chunk `chunk` at `level` (for tests of what survives).
+  bool chunkLevelHasKnot(std::size_t chunk, int level, std::size_t knot) const;
+  void bounds(double out[6]) const;
+
+  double speedMax_m_s() const;  // top of the Speed ramp
+  vtkSmartPointer<vtkScalarBarActor> makeSpeedBar() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sharksim::render

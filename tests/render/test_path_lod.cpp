@@ -1,0 +1,249 @@
+// PathLod: the playback path's geometry, chunks, levels of detail and colourings, the last read
+// back from offscreen renders.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <vtkCamera.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkScalarsToColors.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "RenderTestSupport.h"
+#include "core/sim/Simulation.h"
+#include "core/track/QcFlags.h"
+#include "render/PathLod.h"
+
+namespace sharksim::render {
+namespace {
+
+using test::haveDisplay;
+using test::loadDataTable;
+using test::readPng;
+using test::renderOutputPath;
+
+// A correlated random walk, every fix used, 1-5 s and 1-2 m apart, level (so the display
+// lifts it); speeds are the chords' as QC computes them.
+QcTable randomWalk(std::size_t n, unsigned seed) {
+  QcTable table;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> interval(1.0, 5.0), step(1.0, 2.0);
+  std::normal_distribution<double> turn(0.0, 0.3);
+  table.fixes.resize(n);
+  table.speed_m_s.assign(n, std::nan(""));
+  double t = 0, x = 0, y = 0, heading = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Fix& f = table.fixes[i];
+    f.time_s = t;
+    f.x_m = x;
+    f.y_m = y;
+    f.row = static_cast<std::uint32_t>(i + 2);
+    const double dt = interval(rng), s = step(rng);
+    heading += turn(rng);
+    x += s * std::cos(heading);
+    y += s * std::sin(heading);
+    t += dt;
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    const Fix &a = table.fixes[i - 1], &b = table.fixes[i];
+    table.speed_m_s[i] = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / (b.time_s - a.time_s);
+  }
+  table.overrides.assign(n, UseOverride::Automatic);
+  table.used.assign(n, 1);
+  table.summary.fixes = table.summary.used = n;
+  table.summary.end_time_s = table.summary.duration_s = table.fixes[n - 1].time_s;
+  return table;
+}
+
+// An offscreen window as the app's playback view has it, minus the Qt around it.
+struct View {
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  View(int width, int height) {
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+    window->SetSize(width, height);
+    window->AddRenderer(renderer);
+    renderer->SetBackground(0.5, 0.5, 0.5);  // red, white, yellow, green and black all differ
+  }
+  void lookDownAt(const double bounds[6]) {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(0, 0, 1);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 1, 0);
+    renderer->ResetCamera(const_cast<double*>(bounds));
+  }
+  test::RgbImage render(PathLod& lod, const std::string& png_name) {
+    renderer->ResetCameraClippingRange();
+    lod.update(renderer);
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> capture;
+    capture->SetInput(window);
+    capture->SetInputBufferTypeToRGB();
+    capture->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> writer;
+    const std::string path = renderOutputPath(png_name);
+    writer->SetFileName(path.c_str());
+    writer->SetInputConnection(capture->GetOutputPort());
+    writer->Write();
+    return readPng(path);
+  }
+};
+
+void boundsAround(const glm::dvec3& centre, double half_m, double out[6]) {
+  const double b[6] = {centre.x - half_m, centre.x + half_m, centre.y - half_m,
+                       centre.y + half_m, centre.z - 1.0,    centre.z + 1.0};
+  std::copy_n(b, 6, out);
+}
+
+TEST(PathLod, SampleIsSampledEightTimesPerSegmentAndCutAtItsTwoGaps) {
+  const QcTable table = loadDataTable("sample_leopard_shark_auv.csv");
+  const Simulation sim(table);
+  ASSERT_EQ(sim.path().knotCount(), 669u);
+  vtkNew<vtkRenderer> renderer;
+  PathLod lod;
+  lod.build(sim, table, renderer);
+  EXPECT_EQ(lod.samplesPerSegment(), 8u);  // 250000 / 669 knots, capped at 8
+  EXPECT_EQ(lod.chunkCount(), 1u);
+  // Three runs of knots: 8 points per segment plus each run's last knot; without the gap cuts
+  // it would be 668 * 8 + 1 = 5345.
+  EXPECT_EQ(lod.fullPointCount(), (669u - 3u) * 8u + 3u);
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 1);
+  // The coarsest level still has both ends of every run and the two knots after the gaps.
+  EXPECT_LT(lod.chunkPointCount(0, PathLod::kLevelCount - 1), 60u);
+  lod.clear();
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 0);
+}
+
+TEST(PathLod, BigTrackIsChunkedAndCoarseInOverviewButFullWhenZoomedIn) {
+  QcTable table = randomWalk(200000, 7);
+  for (std::size_t k = 500; k < table.size(); k += 997) table.fixes[k].flags |= kTimeReversal;
+  table.fixes[100000].flags |= kGapBefore;
+  const Simulation sim(table);
+  View view(1280, 720);
+  PathLod lod;
+  lod.build(sim, table, view.renderer);
+  EXPECT_EQ(lod.samplesPerSegment(), 1u);
+  EXPECT_EQ(lod.chunkCount(), 25u);  // 199999 segments in chunks of 8192 knots
+  // Every knot once, plus the 24 knots two chunks share.
+  EXPECT_EQ(lod.fullPointCount(), 200000u + 24u);
+
+  double bounds[6];
+  lod.bounds(bounds);
+  view.lookDownAt(bounds);
+  view.renderer->ResetCameraClippingRange();
+  lod.update(view.renderer);
+  EXPECT_LT(lod.drawnPointCount(), 50000u);
+  EXPECT_GT(lod.drawnPointCount(), 25u * 32u);  // coarser than the coarsest level is impossible
+
+  // Zoomed onto the middle of one chunk: that chunk at full detail, most others culled.
+  const std::size_t chunk = 5;
+  const glm::dvec3 middle = sim.path().spaceCurve().knot(chunk * 8192 + 4096);
+  double near[6];
+  boundsAround(middle, 40.0, near);
+  view.lookDownAt(near);
+  view.renderer->ResetCameraClippingRange();
+  lod.update(view.renderer);
+  EXPECT_EQ(lod.chunkLevel(chunk), 0);
+  EXPECT_LT(lod.drawnPointCount(), lod.fullPointCount() / 4);
+}
+
+TEST(PathLod, FlaggedKnotsSurviveEveryLevel) {
+  QcTable table = randomWalk(30000, 11);
+  std::vector<std::size_t> flagged;
+  for (std::size_t k = 123; k < table.size(); k += 611) {
+    table.fixes[k].flags |= kTimeReversal;
+    flagged.push_back(k);
+  }
+  const Simulation sim(table);
+  vtkNew<vtkRenderer> renderer;
+  PathLod lod;
+  PathLodOptions options;
+  options.chunk_knots = 4096;
+  lod.build(sim, table, renderer, options);
+  ASSERT_EQ(lod.chunkCount(), 8u);
+  for (std::size_t k : flagged) {
+    const std::size_t chunk = k / options.chunk_knots;
+    for (int level = 0; level < PathLod::kLevelCount; ++level) {
+      EXPECT_TRUE(lod.chunkLevelHasKnot(chunk, level, k)) << "knot " << k << " level " << level;
+      EXPECT_TRUE(lod.chunkLevelHasKnot(chunk, level, k - 1)) << "knot " << k - 1;
+    }
+  }
+  // An unflagged knot off the coarsest stride is dropped there: the test above can fail.
+  EXPECT_FALSE(lod.chunkLevelHasKnot(0, PathLod::kLevelCount - 1, 1000));
+}
+
+TEST(PathLod, KnotsColouringIsRedBehindTheSharkAndWhiteYellowGreenAhead) {
+  if (!haveDisplay()) return;
+  const QcTable table = loadDataTable("sample_leopard_shark_auv.csv");
+  const Simulation sim(table);
+  View view(640, 480);
+  PathLod lod;
+  PathLodOptions options;
+  options.chunk_knots = 64;  // several chunks, so flat past/future chunks are drawn too
+  options.line_width_px = 3.0;
+  lod.build(sim, table, view.renderer, options);
+  ASSERT_GT(lod.chunkCount(), 8u);
+  double near[6];
+  boundsAround(sim.path().spaceCurve().knot(300), 45.0, near);
+  view.lookDownAt(near);
+
+  lod.setCurrentMarker(300.0);
+  EXPECT_LE(lod.colourMappedChunkCount(), 2u);
+  const test::RgbImage at300 = view.render(lod, "path_lod_knots_300.png");
+  EXPECT_GT(at300.countNear(kPassedColour, 10), 200u);
+  EXPECT_GT(at300.countNear(kSharkColour, 40), 10u);
+  EXPECT_GT(at300.countNear(kNearColour, 30), 20u);
+  EXPECT_GT(at300.countNear(kMidColour, 30), 20u);
+  EXPECT_GT(at300.countNear(kFarColour, 10), 200u);
+
+  lod.setCurrentMarker(0.0);
+  const test::RgbImage at0 = view.render(lod, "path_lod_knots_0.png");
+  EXPECT_EQ(at0.countNear(kPassedColour, 10), 0u);
+  EXPECT_GT(at0.countNear(kFarColour, 10), 200u);
+}
+
+TEST(PathLod, QcColouringShowsTheFlagFamilyColour) {
+  if (!haveDisplay()) return;
+  QcTable table = randomWalk(200, 3);
+  table.fixes[100].flags |= kTimeReversal;
+  const Simulation sim(table);
+  View view(640, 480);
+  PathLod lod;
+  PathLodOptions options;
+  options.line_width_px = 3.0;
+  lod.build(sim, table, view.renderer, options);
+  lod.setColouring(PathColouring::Qc);
+  double near[6];
+  boundsAround(sim.path().spaceCurve().knot(100), 12.0, near);
+  view.lookDownAt(near);
+  const test::RgbImage image = view.render(lod, "path_lod_qc.png");
+  const Rgb8 reversal = flagFamilyStyle(FlagFamily::TimeReversal).colour;
+  EXPECT_GT(image.countNear(reversal, 30), 20u);
+  EXPECT_GT(image.countNear(kQcPathColour, 10), 200u);
+  EXPECT_EQ(image.countNear(flagFamilyStyle(FlagFamily::Speed).colour, 30), 0u);
+  EXPECT_EQ(image.countNear(kPassedColour, 30), 0u);  // no Knots colours left
+}
+
+TEST(PathLod, SpeedRangeIsThe99thPercentileCappedAtVmaxAndHasABar) {
+  const QcTable table = randomWalk(2000, 5);
+  const Simulation sim(table);
+  vtkNew<vtkRenderer> renderer;
+  PathLod lod;
+  lod.build(sim, table, renderer);
+  // Chords of 1-2 m over 1-5 s: at most 2 m/s, and the 99th percentile well above 1 m/s.
+  EXPECT_GT(lod.speedMax_m_s(), 1.0);
+  EXPECT_LE(lod.speedMax_m_s(), 2.0);
+  const auto bar = lod.makeSpeedBar();
+  EXPECT_STREQ(bar->GetTitle(), "speed (m/s)");
+  ASSERT_NE(bar->GetLookupTable(), nullptr);
+  EXPECT_DOUBLE_EQ(bar->GetLookupTable()->GetRange()[1], lod.speedMax_m_s());
+}
+
+}  // namespace
+}  // namespace sharksim::render
