@@ -9,12 +9,11 @@
 #include <vector>
 
 #include <vtkActor.h>
+#include <vtkBoundingBox.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
-#include <vtkColorTransferFunction.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
-#include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -26,31 +25,35 @@
 
 #include "core/sim/Simulation.h"
 #include "core/track/QcFlags.h"
-#include "render/TimeColours.h"
 
 namespace sharksim::render {
 namespace {
 
 constexpr std::array<std::size_t, PathLod::kLevelCount> kStrides{1, 4, 16, 64, 256};
-constexpr const char* kMarkerArray = "marker";
-constexpr const char* kTimeArray = "time_s";
-constexpr const char* kSpeedArray = "speed_m_s";
-constexpr const char* kQcArray = "qc";
 
-// How a chunk is coloured this frame. Only Mapped goes through a lookup table; the Knots mode
-// paints chunks wholly behind or wholly beyond the horizon flat, so moving the horizon re-maps
-// only the one or two chunks it lies in.
-enum class Paint { Unset, Mapped, Passed, Far };
+enum Attribute { kMarker, kTime, kSpeed, kQc, kAttributeCount };
+constexpr std::array<const char*, kAttributeCount> kAttributeNames{kMarkerArray, kTimeArray,
+                                                                   kSpeedArray, kQcArray};
 
-// One chunk's samples at full detail, before they become levels. Reused between chunks.
+// Samples at full detail, before they become levels: of one chunk, or of a group of chunks.
 struct Samples {
-  std::vector<float> xyz, marker, time_s, speed_m_s, qc;
+  std::vector<float> xyz;
+  std::array<std::vector<float>, kAttributeCount> attributes;
   std::vector<std::uint8_t> keep;    // in every level: run ends, flagged knots and their previous
   std::vector<std::size_t> run_end;  // one past the last sample of each polyline
+  std::size_t size() const { return keep.size(); }
   void clear() {
-    for (auto* v : {&xyz, &marker, &time_s, &speed_m_s, &qc}) v->clear();
+    xyz.clear();
+    for (auto& a : attributes) a.clear();
     keep.clear();
     run_end.clear();
+  }
+  void append(const Samples& o) {
+    for (std::size_t end : o.run_end) run_end.push_back(size() + end);
+    xyz.insert(xyz.end(), o.xyz.begin(), o.xyz.end());
+    for (int a = 0; a < kAttributeCount; ++a)
+      attributes[a].insert(attributes[a].end(), o.attributes[a].begin(), o.attributes[a].end());
+    keep.insert(keep.end(), o.keep.begin(), o.keep.end());
   }
 };
 
@@ -59,26 +62,22 @@ struct Level {
   std::size_t points = 0;
 };
 
-struct Chunk {
+// A chunk, or a group of chunks: one actor and its levels.
+struct Piece {
   std::array<Level, PathLod::kLevelCount> levels;
   vtkSmartPointer<vtkPolyDataMapper> mapper;
   vtkSmartPointer<vtkActor> actor;
   double bounds[6] = {0, 0, 0, 0, 0, 0};
   float marker_min = 0.0f, marker_max = 0.0f;
   int level = 0;
-  bool in_view = true;
-  Paint paint = Paint::Unset;
+  double wanted = 0.0;  // points wanted this frame; negative when out of view
+  PathPaint paint = PathPaint::Unset;
 };
 
-vtkSmartPointer<vtkFloatArray> floatArray(const char* name, const std::vector<float>& from,
-                                          const std::vector<std::size_t>& picked) {
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(picked.size()));
-  float* out = array->GetPointer(0);
-  for (std::size_t i = 0; i < picked.size(); ++i) out[i] = from[picked[i]];
-  return array;
-}
+struct Group {
+  std::size_t first_chunk = 0, end_chunk = 0;
+  std::unique_ptr<Piece> piece;  // none for a group of one chunk
+};
 
 // The samples of one level: every `stride`th of each run, its ends and the kept knots.
 Level makeLevel(const Samples& s, std::size_t stride, std::vector<std::size_t>& picked) {
@@ -109,13 +108,70 @@ Level makeLevel(const Samples& s, std::size_t stride, std::vector<std::size_t>& 
   level.data = vtkSmartPointer<vtkPolyData>::New();
   level.data->SetPoints(points);
   level.data->SetLines(lines);
-  vtkPointData* pd = level.data->GetPointData();
-  pd->AddArray(floatArray(kMarkerArray, s.marker, picked));
-  pd->AddArray(floatArray(kTimeArray, s.time_s, picked));
-  pd->AddArray(floatArray(kSpeedArray, s.speed_m_s, picked));
-  pd->AddArray(floatArray(kQcArray, s.qc, picked));
+  for (int a = 0; a < kAttributeCount; ++a) {
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName(kAttributeNames[a]);
+    array->SetNumberOfTuples(static_cast<vtkIdType>(picked.size()));
+    float* out = array->GetPointer(0);
+    for (std::size_t i = 0; i < picked.size(); ++i) out[i] = s.attributes[a][picked[i]];
+    level.data->GetPointData()->AddArray(array);
+  }
   level.points = picked.size();
   return level;
+}
+
+std::unique_ptr<Piece> makePiece(const Samples& s, double line_width_px,
+                                 std::vector<std::size_t>& picked) {
+  auto piece = std::make_unique<Piece>();
+  for (int l = 0; l < PathLod::kLevelCount; ++l)
+    piece->levels[l] = makeLevel(s, kStrides[l], picked);
+  piece->levels[0].data->GetBounds(piece->bounds);
+  piece->marker_min = s.attributes[kMarker].front();
+  piece->marker_max = s.attributes[kMarker].back();
+  piece->mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  piece->mapper->SetInputData(piece->levels[0].data);
+  piece->actor = vtkSmartPointer<vtkActor>::New();
+  piece->actor->SetMapper(piece->mapper);
+  piece->actor->GetProperty()->SetLineWidth(static_cast<float>(line_width_px));
+  piece->actor->GetProperty()->LightingOff();
+  return piece;
+}
+
+// Points a piece wants for its projected extent; negative when it is out of view. The box's
+// corners in clip coordinates: out of view when all 8 lie beyond one side plane.
+double wantedPoints(const Piece& piece, vtkMatrix4x4* clip, double width_px, double height_px,
+                    double points_per_px) {
+  int outside[5] = {0, 0, 0, 0, 0};  // left, right, bottom, top, behind the eye
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};  // normalised device x, y
+  for (int c = 0; c < 8; ++c) {
+    const double p[4] = {piece.bounds[c & 1], piece.bounds[2 + ((c >> 1) & 1)],
+                         piece.bounds[4 + ((c >> 2) & 1)], 1.0};
+    double q[4];
+    clip->MultiplyPoint(p, q);
+    outside[4] += q[3] <= 1e-9;
+    for (int a = 0; a < 2; ++a) {
+      outside[2 * a] += q[a] < -q[3];
+      outside[2 * a + 1] += q[a] > q[3];
+      if (q[3] > 1e-9) lo[a] = std::min(lo[a], q[a] / q[3]), hi[a] = std::max(hi[a], q[a] / q[3]);
+    }
+  }
+  if (std::any_of(outside, outside + 5, [](int n) { return n == 8; })) return -1.0;
+  // A corner behind the eye: the camera is in or at the piece, which wants every point.
+  if (outside[4] > 0) return std::numeric_limits<double>::infinity();
+  return points_per_px *
+         std::max((hi[0] - lo[0]) * 0.5 * width_px, (hi[1] - lo[1]) * 0.5 * height_px);
+}
+
+// The coarsest level with at least `wanted` points; swapping the mapper's input only when the
+// level changes keeps a still camera free of buffer uploads.
+std::size_t showLevel(Piece& piece, double wanted) {
+  int level = PathLod::kLevelCount - 1;
+  while (level > 0 && static_cast<double>(piece.levels[level].points) < wanted) --level;
+  if (level != piece.level) {
+    piece.level = level;
+    piece.mapper->SetInputData(piece.levels[level].data);
+  }
+  return piece.levels[level].points;
 }
 
 }  // namespace
@@ -124,29 +180,34 @@ struct PathLod::Impl {
   vtkSmartPointer<vtkRenderer> renderer;
   PathLodOptions options;
   PathColouring colouring = PathColouring::Knots;
-  double marker_now = 0.0;
-  std::size_t samples_per_segment = 1;
-  double speed_max_m_s = 1.0;
-  std::size_t drawn_points = 0;
-  std::vector<Chunk> chunks;
-  vtkSmartPointer<vtkLookupTable> knots_lut = makeKnotsLookupTable(KnotsHorizon{});
-  vtkSmartPointer<vtkLookupTable> qc_lut = makeQcLookupTable();
-  vtkSmartPointer<vtkColorTransferFunction> time_colours;
-  vtkSmartPointer<vtkColorTransferFunction> speed_colours;
+  PathColourMaps colours;
+  std::vector<std::unique_ptr<Piece>> chunks;
+  std::vector<Group> groups;
 
-  void buildChunk(const Simulation& sim, const QcTable& table, std::size_t first, std::size_t last,
-                  Samples& s, std::vector<std::size_t>& picked);
-  void paint(Chunk& chunk, Paint paint);
-  void repaint();
+  void sampleChunk(const Simulation& sim, const QcTable& table, std::size_t n, std::size_t first,
+                   std::size_t last, Samples& s) const;
+  template <class F>
+  void forEachPiece(F f) {
+    for (auto& chunk : chunks) f(*chunk);
+    for (Group& group : groups)
+      if (group.piece) f(*group.piece);
+  }
+  void repaint() {
+    forEachPiece([&](Piece& p) {
+      const PathPaint paint = colours.paintFor(colouring, p.marker_min, p.marker_max);
+      if (paint == p.paint) return;
+      p.paint = paint;
+      colours.apply(colouring, paint, p.mapper, p.actor->GetProperty());
+    });
+  }
 };
 
-void PathLod::Impl::buildChunk(const Simulation& sim, const QcTable& table, std::size_t first,
-                               std::size_t last, Samples& s, std::vector<std::size_t>& picked) {
+void PathLod::Impl::sampleChunk(const Simulation& sim, const QcTable& table, std::size_t n,
+                                std::size_t first, std::size_t last, Samples& s) const {
   const Path& path = sim.path();
   const SpaceCurve& space = path.spaceCurve();
   const ArcLengthTable& arc = path.arcLength();
   const auto& rows = path.knotRows();
-  const std::size_t n = samples_per_segment;
   auto flags = [&](std::size_t k) { return table.fixes[rows[k]].flags; };
   auto speed = [&](std::size_t k) {
     const double v = rows[k] < table.speed_m_s.size() ? table.speed_m_s[rows[k]] : NAN;
@@ -156,28 +217,28 @@ void PathLod::Impl::buildChunk(const Simulation& sim, const QcTable& table, std:
     s.xyz.push_back(static_cast<float>(p.x));
     s.xyz.push_back(static_cast<float>(p.y));
     s.xyz.push_back(static_cast<float>(p.z + sim.displayLiftAt_m(marker)));
-    s.marker.push_back(static_cast<float>(marker));
-    s.time_s.push_back(static_cast<float>(t_s));
-    s.speed_m_s.push_back(v);
-    s.qc.push_back(qc);
+    const float values[kAttributeCount] = {static_cast<float>(marker), static_cast<float>(t_s), v,
+                                           qc};
+    for (int a = 0; a < kAttributeCount; ++a) s.attributes[a].push_back(values[a]);
     s.keep.push_back(keep);
   };
+  auto endRun = [&](std::size_t k) {
+    push(space.knot(k), static_cast<double>(k), table.t_s(rows[k]), speed(k), qcCategory(flags(k)),
+         true);
+    s.run_end.push_back(s.size());
+  };
   s.clear();
-  std::size_t run_start = s.marker.size();
+  std::size_t run_start = 0;
   for (std::size_t k = first; k < last; ++k) {
     // The static scene draws the gap as dashes; the swum path stops and starts again.
     if (flags(k + 1) & kGapBefore) {
-      if (s.marker.size() > run_start) {
-        const double t_s = table.t_s(rows[k]);
-        push(space.knot(k), static_cast<double>(k), t_s, speed(k), qcCategory(flags(k)), true);
-        s.run_end.push_back(s.marker.size());
-      }
-      run_start = s.marker.size();
+      if (s.size() > run_start) endRun(k);
+      run_start = s.size();
       continue;
     }
     const double t0_s = table.t_s(rows[k]), t1_s = table.t_s(rows[k + 1]);
     const float segment_speed = speed(k + 1);
-    const bool run_begins = s.marker.size() == run_start;
+    const bool run_begins = s.size() == run_start;
     const float into_next = qcCategory(flags(k + 1));
     // The knot before a flagged knot is kept too, so the segment into it keeps its own shape
     // and colour at every level.
@@ -193,74 +254,7 @@ void PathLod::Impl::buildChunk(const Simulation& sim, const QcTable& table, std:
            into_next, false);
     }
   }
-  if (s.marker.size() > run_start) {
-    push(space.knot(last), static_cast<double>(last), table.t_s(rows[last]), speed(last),
-         qcCategory(flags(last)), true);
-    s.run_end.push_back(s.marker.size());
-  }
-  if (s.run_end.empty()) return;
-
-  Chunk chunk;
-  for (int l = 0; l < kLevelCount; ++l) chunk.levels[l] = makeLevel(s, kStrides[l], picked);
-  chunk.levels[0].data->GetBounds(chunk.bounds);
-  chunk.marker_min = s.marker.front();
-  chunk.marker_max = s.marker.back();
-  chunk.mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  chunk.mapper->SetInputData(chunk.levels[0].data);
-  chunk.mapper->SetScalarModeToUsePointFieldData();
-  chunk.mapper->SetColorModeToMapScalars();
-  chunk.mapper->UseLookupTableScalarRangeOn();
-  // Flat chunks hold a table that never changes: the mapper's time includes its table's, and a
-  // moving Knots table would otherwise rebuild every chunk's buffers every frame.
-  chunk.mapper->SetLookupTable(qc_lut);
-  chunk.actor = vtkSmartPointer<vtkActor>::New();
-  chunk.actor->SetMapper(chunk.mapper);
-  chunk.actor->GetProperty()->SetLineWidth(static_cast<float>(options.line_width_px));
-  chunk.actor->GetProperty()->LightingOff();
-  chunks.push_back(std::move(chunk));
-}
-
-void PathLod::Impl::paint(Chunk& chunk, Paint paint) {
-  if (chunk.paint == paint) return;
-  chunk.paint = paint;
-  if (paint == Paint::Mapped) {
-    switch (colouring) {
-      case PathColouring::Knots:
-        chunk.mapper->SetLookupTable(knots_lut);
-        chunk.mapper->SelectColorArray(kMarkerArray);
-        break;
-      case PathColouring::Time:
-        chunk.mapper->SetLookupTable(time_colours);
-        chunk.mapper->SelectColorArray(kTimeArray);
-        break;
-      case PathColouring::Speed:
-        chunk.mapper->SetLookupTable(speed_colours);
-        chunk.mapper->SelectColorArray(kSpeedArray);
-        break;
-      case PathColouring::Qc:
-        chunk.mapper->SetLookupTable(qc_lut);
-        chunk.mapper->SelectColorArray(kQcArray);
-        break;
-    }
-    chunk.mapper->ScalarVisibilityOn();
-    return;
-  }
-  chunk.mapper->ScalarVisibilityOff();
-  chunk.mapper->SetLookupTable(qc_lut);
-  const auto rgb = toUnitRgb(paint == Paint::Passed ? kPassedColour : kFarColour);
-  chunk.actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
-}
-
-void PathLod::Impl::repaint() {
-  const double horizon_end = marker_now + options.horizon.black_knots;
-  for (Chunk& chunk : chunks) {
-    Paint p = Paint::Mapped;
-    if (colouring == PathColouring::Knots) {
-      if (chunk.marker_max < marker_now) p = Paint::Passed;
-      if (chunk.marker_min > horizon_end) p = Paint::Far;
-    }
-    paint(chunk, p);
-  }
+  if (s.size() > run_start) endRun(last);
 }
 
 PathLod::PathLod() : impl_(std::make_unique<Impl>()) {}
@@ -275,160 +269,128 @@ void PathLod::build(const Simulation& sim, const QcTable& table, vtkRenderer* re
   d.renderer = renderer;
   d.options = options;
   d.options.chunk_knots = std::max<std::size_t>(options.chunk_knots, 1);
-  d.knots_lut = makeKnotsLookupTable(options.horizon);
-  setKnotsWindow(d.knots_lut, d.marker_now, options.horizon);
-  d.time_colours = makeTimeColourFunction(0.0, sim.endTime_s() - sim.startTime_s());
-  d.speed_max_m_s = speedColourMax_m_s(table);
-  d.speed_colours = makeSpeedColourFunction(d.speed_max_m_s);
+  d.options.group_chunks = std::max<std::size_t>(options.group_chunks, 1);
+  counts_.speed_max_m_s = speedColourMax_m_s(table);
+  d.colours.build(sim.endTime_s() - sim.startTime_s(), counts_.speed_max_m_s, options.horizon);
 
   const std::size_t knots = sim.path().knotCount();
-  d.samples_per_segment =
+  counts_.samples_per_segment =
       std::clamp<std::size_t>(options.sample_budget / std::max<std::size_t>(knots, 1), 1,
                               std::max<std::size_t>(options.max_samples_per_segment, 1));
-  Samples samples;
+  Samples chunk, group;
   std::vector<std::size_t> picked;
+  auto closeGroup = [&] {
+    Group& g = d.groups.back();
+    g.end_chunk = d.chunks.size();
+    if (g.end_chunk - g.first_chunk > 1)
+      g.piece = makePiece(group, d.options.line_width_px, picked);
+    group.clear();
+  };
   // Neighbouring chunks share their boundary knot, so no segment falls between two chunks.
   for (std::size_t first = 0; first + 1 < knots; first += d.options.chunk_knots) {
     const std::size_t last = std::min(first + d.options.chunk_knots, knots - 1);
-    d.buildChunk(sim, table, first, last, samples, picked);
+    d.sampleChunk(sim, table, counts_.samples_per_segment, first, last, chunk);
+    if (chunk.run_end.empty()) continue;  // only gaps
+    if (d.groups.empty() ||
+        d.chunks.size() - d.groups.back().first_chunk == d.options.group_chunks) {
+      if (!d.groups.empty()) closeGroup();
+      d.groups.push_back({d.chunks.size(), d.chunks.size(), nullptr});
+    }
+    d.chunks.push_back(makePiece(chunk, d.options.line_width_px, picked));
+    group.append(chunk);
   }
+  if (!d.groups.empty()) closeGroup();
+  counts_.chunks = d.chunks.size();
+  for (const auto& c : d.chunks) counts_.full_points += c->levels[0].points;
   d.repaint();
-  for (Chunk& chunk : d.chunks) renderer->AddActor(chunk.actor);
+  d.forEachPiece([&](Piece& p) { renderer->AddActor(p.actor); });
 }
 
 void PathLod::clear() {
   Impl& d = *impl_;
-  if (d.renderer) {
-    for (Chunk& chunk : d.chunks) d.renderer->RemoveActor(chunk.actor);
-  }
+  if (d.renderer) d.forEachPiece([&](Piece& p) { d.renderer->RemoveActor(p.actor); });
   d.chunks.clear();
+  d.groups.clear();
   d.renderer = nullptr;
-  d.drawn_points = 0;
+  counts_ = Counts{};
 }
 
 void PathLod::setColouring(PathColouring colouring) {
   impl_->colouring = colouring;
-  for (Chunk& chunk : impl_->chunks) chunk.paint = Paint::Unset;
+  impl_->forEachPiece([](Piece& p) { p.paint = PathPaint::Unset; });
   impl_->repaint();
 }
 
-PathColouring PathLod::colouring() const {
-  return impl_->colouring;
-}
-
 void PathLod::setCurrentMarker(double marker) {
-  Impl& d = *impl_;
-  d.marker_now = marker;
-  if (d.colouring != PathColouring::Knots) return;
-  setKnotsWindow(d.knots_lut, marker, d.options.horizon);
-  d.repaint();
+  impl_->colours.setMarker(marker);
+  if (impl_->colouring == PathColouring::Knots) impl_->repaint();
 }
 
 void PathLod::update(vtkRenderer* renderer) {
   Impl& d = *impl_;
   const int* size = renderer->GetSize();
   const double width_px = size[0] > 0 ? size[0] : 300.0, height_px = size[1] > 0 ? size[1] : 300.0;
-  vtkMatrix4x4* m = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+  vtkMatrix4x4* clip = renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
       renderer->GetTiledAspectRatio(), -1.0, 1.0);
-  d.drawn_points = 0;
-  for (Chunk& chunk : d.chunks) {
-    // Clip coordinates of the 8 box corners: outside when all lie beyond one side plane.
-    int outside[5] = {0, 0, 0, 0, 0};  // left, right, bottom, top, behind the eye
-    double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
-    for (int c = 0; c < 8; ++c) {
-      const double p[4] = {chunk.bounds[c & 1], chunk.bounds[2 + ((c >> 1) & 1)],
-                           chunk.bounds[4 + ((c >> 2) & 1)], 1.0};
-      double q[4];
-      m->MultiplyPoint(p, q);
-      outside[0] += q[0] < -q[3];
-      outside[1] += q[0] > q[3];
-      outside[2] += q[1] < -q[3];
-      outside[3] += q[1] > q[3];
-      outside[4] += q[3] <= 1e-9;
-      if (q[3] > 1e-9) {
-        x_min = std::min(x_min, q[0] / q[3]);
-        x_max = std::max(x_max, q[0] / q[3]);
-        y_min = std::min(y_min, q[1] / q[3]);
-        y_max = std::max(y_max, q[1] / q[3]);
-      }
+  const double ppp = d.options.points_per_px;
+  counts_.drawn_points = counts_.drawn_actors = 0;
+  for (Group& g : d.groups) {
+    bool all_in_view = true;
+    double wanted = 0.0;
+    for (std::size_t c = g.first_chunk; c < g.end_chunk; ++c) {
+      Piece& chunk = *d.chunks[c];
+      chunk.wanted = wantedPoints(chunk, clip, width_px, height_px, ppp);
+      all_in_view = all_in_view && chunk.wanted >= 0.0;
+      wanted += std::max(chunk.wanted, 0.0);
     }
-    chunk.in_view = std::none_of(outside, outside + 5, [](int n) { return n == 8; });
-    if (!chunk.in_view) continue;  // culled by VTK too: keep its level, so no rebuild
-    // A corner behind the eye: the camera is in or at the chunk, which wants every point.
-    const double extent_px = outside[4] > 0 ? std::numeric_limits<double>::infinity()
-                                            : std::max((x_max - x_min) * 0.5 * width_px,
-                                                       (y_max - y_min) * 0.5 * height_px);
-    const double wanted = d.options.points_per_px * extent_px;
-    int level = 0;
-    for (int l = kLevelCount - 1; l > 0; --l) {
-      if (static_cast<double>(chunk.levels[l].points) >= wanted) {
-        level = l;
-        break;
-      }
+    // Nothing to cull and no close-up: one actor draws what its chunks would have drawn.
+    const bool as_group = g.piece && all_in_view && std::isfinite(wanted);
+    if (g.piece) g.piece->actor->SetVisibility(as_group);
+    for (std::size_t c = g.first_chunk; c < g.end_chunk; ++c) {
+      Piece& chunk = *d.chunks[c];
+      chunk.actor->SetVisibility(!as_group);
+      if (as_group || chunk.wanted < 0.0) continue;  // culled by VTK too: keep its level
+      counts_.drawn_points += showLevel(chunk, chunk.wanted);
+      ++counts_.drawn_actors;
     }
-    if (level != chunk.level) {
-      chunk.level = level;
-      chunk.mapper->SetInputData(chunk.levels[level].data);
+    if (as_group) {
+      counts_.drawn_points += showLevel(*g.piece, wanted);
+      ++counts_.drawn_actors;
     }
-    d.drawn_points += chunk.levels[level].points;
   }
 }
 
-std::size_t PathLod::chunkCount() const {
-  return impl_->chunks.size();
-}
-std::size_t PathLod::samplesPerSegment() const {
-  return impl_->samples_per_segment;
-}
-
-std::size_t PathLod::fullPointCount() const {
+std::size_t PathLod::colourMappedPieceCount() const {
   std::size_t n = 0;
-  for (const Chunk& chunk : impl_->chunks) n += chunk.levels[0].points;
+  impl_->forEachPiece([&](Piece& p) { n += p.paint == PathPaint::Mapped; });
   return n;
 }
 
-std::size_t PathLod::drawnPointCount() const {
-  return impl_->drawn_points;
-}
-
-std::size_t PathLod::colourMappedChunkCount() const {
-  return static_cast<std::size_t>(
-      std::count_if(impl_->chunks.begin(), impl_->chunks.end(),
-                    [](const Chunk& c) { return c.paint == Paint::Mapped; }));
-}
 int PathLod::chunkLevel(std::size_t chunk) const {
-  return impl_->chunks.at(chunk).level;
+  return impl_->chunks.at(chunk)->level;
 }
 
 std::size_t PathLod::chunkPointCount(std::size_t chunk, int level) const {
-  return impl_->chunks.at(chunk).levels.at(level).points;
+  return impl_->chunks.at(chunk)->levels.at(level).points;
 }
 
 bool PathLod::chunkLevelHasKnot(std::size_t chunk, int level, std::size_t knot) const {
   auto* markers = vtkFloatArray::SafeDownCast(
-      impl_->chunks.at(chunk).levels.at(level).data->GetPointData()->GetArray(kMarkerArray));
+      impl_->chunks.at(chunk)->levels.at(level).data->GetPointData()->GetArray(kMarkerArray));
   const float* m = markers->GetPointer(0);
-  return std::find(m, m + markers->GetNumberOfTuples(), static_cast<float>(knot)) !=
-         m + markers->GetNumberOfTuples();
+  const float* end = m + markers->GetNumberOfTuples();
+  return std::find(m, end, static_cast<float>(knot)) != end;
 }
 
 void PathLod::bounds(double out[6]) const {
-  const double empty[6] = {0, 0, 0, 0, 0, 0};
-  std::copy_n(impl_->chunks.empty() ? empty : impl_->chunks.front().bounds, 6, out);
-  for (const Chunk& chunk : impl_->chunks) {
-    for (int a = 0; a < 3; ++a) {
-      out[2 * a] = std::min(out[2 * a], chunk.bounds[2 * a]);
-      out[2 * a + 1] = std::max(out[2 * a + 1], chunk.bounds[2 * a + 1]);
-    }
-  }
-}
-
-double PathLod::speedMax_m_s() const {
-  return impl_->speed_max_m_s;
+  vtkBoundingBox box;
+  for (const auto& chunk : impl_->chunks) box.AddBounds(chunk->bounds);
+  if (box.IsValid()) box.GetBounds(out);
+  if (!box.IsValid()) std::fill_n(out, 6, 0.0);
 }
 
 vtkSmartPointer<vtkScalarBarActor> PathLod::makeSpeedBar() const {
-  return makeSpeedScalarBar(impl_->speed_colours);
+  return makeSpeedScalarBar(impl_->colours.speedColours());
 }
 
 }  // namespace sharksim::render

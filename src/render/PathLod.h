@@ -5,7 +5,9 @@
 // skips what is off screen; each chunk has prebuilt levels of detail (every 1st, 4th, 16th,
 // 64th, 256th sample, always keeping run ends and flagged knots) and `update` gives each chunk
 // the coarsest level that still has `points_per_px` points per pixel of its projected extent.
-// Colours change every frame only in the Knots mode, and then only for the chunks within the
+// Under llvmpipe every actor costs about 0.05 ms a frame, so a group of chunks wholly in view is
+// drawn instead by one actor of its own, at the level that covers its chunks' wishes together.
+// Colours change every frame only in the Knots mode, and then only for the pieces within the
 // horizon: the rest are drawn in a flat colour without any scalar mapping.
 #pragma once
 
@@ -28,6 +30,7 @@ namespace sharksim::render {
 
 struct PathLodOptions {
   std::size_t chunk_knots = 8192;
+  std::size_t group_chunks = 16;  // chunks drawn as one actor when all are in view
   // Samples per segment: clamp(sample_budget / knots, 1, max_samples_per_segment), so a small
   // track shows its curves and a big one is drawn as chords.
   std::size_t sample_budget = 250000;
@@ -50,18 +53,20 @@ class PathLod {
   void clear();  // removes the actors from the renderer
 
   void setColouring(PathColouring colouring);
-  PathColouring colouring() const;
   // Knots mode: where the shark is (knot index + progress, Path::marker).
   void setCurrentMarker(double marker);
   // Levels of detail for the renderer's camera and size; call before each Render.
   void update(vtkRenderer* renderer);
 
-  std::size_t chunkCount() const;
-  std::size_t samplesPerSegment() const;
-  std::size_t fullPointCount() const;   // every chunk at full detail
-  std::size_t drawnPointCount() const;  // after update: chunks in the view, at their level
-  // Chunks whose colours go through a lookup table (in Knots mode: those within the horizon).
-  std::size_t colourMappedChunkCount() const;
+  std::size_t chunkCount() const { return counts_.chunks; }
+  std::size_t samplesPerSegment() const { return counts_.samples_per_segment; }
+  std::size_t fullPointCount() const { return counts_.full_points; }  // all chunks, full detail
+  // After update: points and actors (chunks and groups) drawn in the view.
+  std::size_t drawnPointCount() const { return counts_.drawn_points; }
+  std::size_t drawnActorCount() const { return counts_.drawn_actors; }
+  // Pieces (chunks and groups) whose colours go through a lookup table: in Knots mode only
+  // those within the horizon, which re-map every frame.
+  std::size_t colourMappedPieceCount() const;
   // Levels kept per chunk, finest first, and the level `update` chose for a chunk.
   static constexpr int kLevelCount = 5;
   int chunkLevel(std::size_t chunk) const;
@@ -70,12 +75,18 @@ class PathLod {
   bool chunkLevelHasKnot(std::size_t chunk, int level, std::size_t knot) const;
   void bounds(double out[6]) const;
 
-  double speedMax_m_s() const;  // top of the Speed ramp
+  double speedMax_m_s() const { return counts_.speed_max_m_s; }  // top of the Speed ramp
   vtkSmartPointer<vtkScalarBarActor> makeSpeedBar() const;
 
  private:
+  struct Counts {
+    std::size_t chunks = 0, samples_per_segment = 1, full_points = 0;
+    std::size_t drawn_points = 0, drawn_actors = 0;
+    double speed_max_m_s = 1.0;
+  };
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  Counts counts_;
 };
 
 }  // namespace sharksim::render

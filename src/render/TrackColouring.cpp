@@ -7,8 +7,12 @@
 
 #include <vtkColorTransferFunction.h>
 #include <vtkLookupTable.h>
+#include <vtkMapper.h>
+#include <vtkProperty.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
+
+#include "render/TimeColours.h"
 
 namespace sharksim::render {
 namespace {
@@ -143,6 +147,63 @@ vtkSmartPointer<vtkLookupTable> makeQcLookupTable() {
   table->SetTableValue(0, plain.data());
   for (int k = 1; k < n; ++k) table->SetTableValue(k, unitRgba(styles[k - 1].colour).data());
   return table;
+}
+
+PathColourMaps::PathColourMaps() {
+  build(1.0, 1.0, KnotsHorizon{});
+}
+
+void PathColourMaps::build(double duration_s, double speed_max_m_s, const KnotsHorizon& horizon) {
+  horizon_ = horizon;
+  knots_ = makeKnotsLookupTable(horizon);
+  setKnotsWindow(knots_, marker_now_, horizon_);
+  qc_ = makeQcLookupTable();
+  time_ = makeTimeColourFunction(0.0, duration_s);
+  speed_ = makeSpeedColourFunction(speed_max_m_s);
+}
+
+void PathColourMaps::setMarker(double marker_now) {
+  marker_now_ = marker_now;
+  setKnotsWindow(knots_, marker_now, horizon_);
+}
+
+PathPaint PathColourMaps::paintFor(PathColouring colouring, float marker_min,
+                                   float marker_max) const {
+  if (colouring != PathColouring::Knots) return PathPaint::Mapped;
+  if (marker_max < marker_now_) return PathPaint::Passed;
+  if (marker_min > marker_now_ + horizon_.black_knots) return PathPaint::Far;
+  return PathPaint::Mapped;
+}
+
+void PathColourMaps::apply(PathColouring colouring, PathPaint paint, vtkMapper* mapper,
+                           vtkProperty* property) const {
+  if (paint != PathPaint::Mapped) {
+    mapper->ScalarVisibilityOff();
+    // A flat piece holds a table that never changes: a mapper's time includes its table's, so
+    // holding the moving Knots table would rebuild every piece's buffers every frame.
+    mapper->SetLookupTable(qc_);
+    const auto rgb = toUnitRgb(paint == PathPaint::Passed ? kPassedColour : kFarColour);
+    property->SetColor(rgb[0], rgb[1], rgb[2]);
+    return;
+  }
+  struct Choice {
+    vtkScalarsToColors* colours;
+    const char* array;
+  };
+  const Choice choice = colouring == PathColouring::Knots   ? Choice{knots_, kMarkerArray}
+                        : colouring == PathColouring::Time  ? Choice{time_, kTimeArray}
+                        : colouring == PathColouring::Speed ? Choice{speed_, kSpeedArray}
+                                                            : Choice{qc_, kQcArray};
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SetColorModeToMapScalars();
+  mapper->UseLookupTableScalarRangeOn();
+  mapper->SetLookupTable(choice.colours);
+  mapper->SelectColorArray(choice.array);
+  mapper->ScalarVisibilityOn();
+}
+
+vtkScalarsToColors* PathColourMaps::speedColours() const {
+  return speed_;
 }
 
 }  // namespace sharksim::render

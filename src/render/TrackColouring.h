@@ -12,6 +12,8 @@
 
 class vtkColorTransferFunction;
 class vtkLookupTable;
+class vtkMapper;
+class vtkProperty;
 class vtkScalarBarActor;
 class vtkScalarsToColors;
 
@@ -60,5 +62,35 @@ vtkSmartPointer<vtkScalarBarActor> makeSpeedScalarBar(vtkScalarsToColors* colour
 // Qc mode's categories: 0 for a plain knot, 1 + index into flagFamilyStyles() for a flagged one.
 float qcCategory(std::uint32_t flags);
 vtkSmartPointer<vtkLookupTable> makeQcLookupTable();
+
+// Point arrays of the path's polydata that the colourings map.
+constexpr const char* kMarkerArray = "marker";  // knot index + progress
+constexpr const char* kTimeArray = "time_s";    // since the first fix
+constexpr const char* kSpeedArray = "speed_m_s";
+constexpr const char* kQcArray = "qc";  // qcCategory of the knot a segment leads into
+
+// How one piece of path is painted this frame. Only Mapped goes through a lookup table; the
+// Knots mode paints pieces wholly behind or wholly beyond the horizon flat, so moving the
+// horizon re-maps only the piece or two it lies in.
+enum class PathPaint { Unset, Mapped, Passed, Far };
+
+// The colour maps of one track, shared by all pieces of its path.
+class PathColourMaps {
+ public:
+  PathColourMaps();
+  void build(double duration_s, double speed_max_m_s, const KnotsHorizon& horizon);
+  void setMarker(double marker_now);
+  PathPaint paintFor(PathColouring colouring, float marker_min, float marker_max) const;
+  // Points `mapper` at the table and array of `colouring`, or paints `property` flat.
+  void apply(PathColouring colouring, PathPaint paint, vtkMapper* mapper,
+             vtkProperty* property) const;
+  vtkScalarsToColors* speedColours() const;
+
+ private:
+  KnotsHorizon horizon_;
+  double marker_now_ = 0.0;
+  vtkSmartPointer<vtkLookupTable> knots_, qc_;
+  vtkSmartPointer<vtkColorTransferFunction> time_, speed_;
+};
 
 }  // namespace sharksim::render

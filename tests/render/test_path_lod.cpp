@@ -140,6 +140,11 @@ TEST(PathLod, BigTrackIsChunkedAndCoarseInOverviewButFullWhenZoomedIn) {
   lod.update(view.renderer);
   EXPECT_LT(lod.drawnPointCount(), 50000u);
   EXPECT_GT(lod.drawnPointCount(), 25u * 32u);  // coarser than the coarsest level is impossible
+  EXPECT_EQ(lod.drawnActorCount(), 2u);         // all in view: two groups, of 16 and 9 chunks
+  if (haveDisplay()) {
+    const test::RgbImage image = view.render(lod, "path_lod_200k_overview.png");
+    EXPECT_GT(image.countNear(kFarColour, 10), 5000u);  // marker 0: nearly all far future
+  }
 
   // Zoomed onto the middle of one chunk: that chunk at full detail, most others culled.
   const std::size_t chunk = 5;
@@ -151,6 +156,12 @@ TEST(PathLod, BigTrackIsChunkedAndCoarseInOverviewButFullWhenZoomedIn) {
   lod.update(view.renderer);
   EXPECT_EQ(lod.chunkLevel(chunk), 0);
   EXPECT_LT(lod.drawnPointCount(), lod.fullPointCount() / 4);
+  EXPECT_GE(lod.drawnActorCount(), 1u);
+  EXPECT_LE(lod.drawnActorCount(), 4u);  // the group is not wholly in view: its chunks are drawn
+  if (haveDisplay()) {
+    const test::RgbImage image = view.render(lod, "path_lod_200k_zoomed.png");
+    EXPECT_GT(image.countNear(kFarColour, 10), 2000u);
+  }
 }
 
 TEST(PathLod, FlaggedKnotsSurviveEveryLevel) {
@@ -194,7 +205,8 @@ TEST(PathLod, KnotsColouringIsRedBehindTheSharkAndWhiteYellowGreenAhead) {
   view.lookDownAt(near);
 
   lod.setCurrentMarker(300.0);
-  EXPECT_LE(lod.colourMappedChunkCount(), 2u);
+  // The chunk or two the horizon lies in, and the group holding all chunks; the rest are flat.
+  EXPECT_LE(lod.colourMappedPieceCount(), 3u);
   const test::RgbImage at300 = view.render(lod, "path_lod_knots_300.png");
   EXPECT_GT(at300.countNear(kPassedColour, 10), 200u);
   EXPECT_GT(at300.countNear(kSharkColour, 40), 10u);
