@@ -13,7 +13,6 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
-#include <vtkIdTypeArray.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -22,6 +21,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkTypeInt32Array.h>
 
 #include "core/sim/Simulation.h"
 #include "core/track/QcFlags.h"
@@ -82,25 +82,26 @@ struct Group {
 // The samples of one level: every `stride`th of each run, its ends and the kept knots.
 Level makeLevel(const Samples& s, std::size_t stride, std::vector<std::size_t>& picked) {
   picked.clear();
-  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  // 32-bit cell indices: no piece holds 2^31 points, and a million fixes save 8 MB a copy.
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
   offsets->InsertNextValue(0);
   std::size_t begin = 0;
   for (std::size_t end : s.run_end) {
     for (std::size_t i = begin; i < end; ++i) {
       if ((i - begin) % stride == 0 || s.keep[i] || i + 1 == end) picked.push_back(i);
     }
-    offsets->InsertNextValue(static_cast<vtkIdType>(picked.size()));
+    offsets->InsertNextValue(static_cast<std::int32_t>(picked.size()));
     begin = end;
   }
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(static_cast<vtkIdType>(picked.size()));
   auto* xyz = static_cast<float*>(points->GetVoidPointer(0));
-  auto connectivity = vtkSmartPointer<vtkIdTypeArray>::New();
+  auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
   connectivity->SetNumberOfTuples(static_cast<vtkIdType>(picked.size()));
   for (std::size_t i = 0; i < picked.size(); ++i) {
     std::copy_n(&s.xyz[3 * picked[i]], 3, xyz + 3 * i);
-    connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(i));
+    connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<std::int32_t>(i));
   }
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   lines->SetData(offsets, connectivity);
@@ -120,16 +121,19 @@ Level makeLevel(const Samples& s, std::size_t stride, std::vector<std::size_t>& 
   return level;
 }
 
+// Levels from `first_level` on: a group has no full-detail level of its own, since its chunks
+// draw that as well and a second copy of every sample would cost 40 bytes a fix.
 std::unique_ptr<Piece> makePiece(const Samples& s, double line_width_px,
-                                 std::vector<std::size_t>& picked) {
+                                 std::vector<std::size_t>& picked, int first_level) {
   auto piece = std::make_unique<Piece>();
-  for (int l = 0; l < PathLod::kLevelCount; ++l)
+  for (int l = first_level; l < PathLod::kLevelCount; ++l)
     piece->levels[l] = makeLevel(s, kStrides[l], picked);
-  piece->levels[0].data->GetBounds(piece->bounds);
+  piece->level = first_level;
+  piece->levels[first_level].data->GetBounds(piece->bounds);
   piece->marker_min = s.attributes[kMarker].front();
   piece->marker_max = s.attributes[kMarker].back();
   piece->mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  piece->mapper->SetInputData(piece->levels[0].data);
+  piece->mapper->SetInputData(piece->levels[first_level].data);
   piece->actor = vtkSmartPointer<vtkActor>::New();
   piece->actor->SetMapper(piece->mapper);
   piece->actor->GetProperty()->SetLineWidth(static_cast<float>(line_width_px));
@@ -283,7 +287,7 @@ void PathLod::build(const Simulation& sim, const QcTable& table, vtkRenderer* re
     Group& g = d.groups.back();
     g.end_chunk = d.chunks.size();
     if (g.end_chunk - g.first_chunk > 1)
-      g.piece = makePiece(group, d.options.line_width_px, picked);
+      g.piece = makePiece(group, d.options.line_width_px, picked, 1);
     group.clear();
   };
   // Neighbouring chunks share their boundary knot, so no segment falls between two chunks.
@@ -296,7 +300,7 @@ void PathLod::build(const Simulation& sim, const QcTable& table, vtkRenderer* re
       if (!d.groups.empty()) closeGroup();
       d.groups.push_back({d.chunks.size(), d.chunks.size(), nullptr});
     }
-    d.chunks.push_back(makePiece(chunk, d.options.line_width_px, picked));
+    d.chunks.push_back(makePiece(chunk, d.options.line_width_px, picked, 0));
     group.append(chunk);
   }
   if (!d.groups.empty()) closeGroup();
@@ -343,8 +347,8 @@ void PathLod::update(vtkRenderer* renderer) {
       all_in_view = all_in_view && chunk.wanted >= 0.0;
       wanted += std::max(chunk.wanted, 0.0);
     }
-    // Nothing to cull and no close-up: one actor draws what its chunks would have drawn.
-    const bool as_group = g.piece && all_in_view && std::isfinite(wanted);
+    // Nothing to cull and no full detail wanted: one actor draws what its chunks would have.
+    const bool as_group = g.piece && all_in_view && wanted <= g.piece->levels[1].points;
     if (g.piece) g.piece->actor->SetVisibility(as_group);
     for (std::size_t c = g.first_chunk; c < g.end_chunk; ++c) {
       Piece& chunk = *d.chunks[c];
@@ -377,16 +381,15 @@ std::size_t PathLod::chunkPointCount(std::size_t chunk, int level) const {
 bool PathLod::chunkLevelHasKnot(std::size_t chunk, int level, std::size_t knot) const {
   auto* markers = vtkFloatArray::SafeDownCast(
       impl_->chunks.at(chunk)->levels.at(level).data->GetPointData()->GetArray(kMarkerArray));
-  const float* m = markers->GetPointer(0);
-  const float* end = m + markers->GetNumberOfTuples();
+  const float *m = markers->GetPointer(0), *end = m + markers->GetNumberOfTuples();
   return std::find(m, end, static_cast<float>(knot)) != end;
 }
 
 void PathLod::bounds(double out[6]) const {
   vtkBoundingBox box;
   for (const auto& chunk : impl_->chunks) box.AddBounds(chunk->bounds);
+  std::fill_n(out, 6, 0.0);
   if (box.IsValid()) box.GetBounds(out);
-  if (!box.IsValid()) std::fill_n(out, 6, 0.0);
 }
 
 vtkSmartPointer<vtkScalarBarActor> PathLod::makeSpeedBar() const {
