@@ -242,6 +242,39 @@ TEST(PathLod, QcColouringShowsTheFlagFamilyColour) {
   EXPECT_EQ(image.countNear(kPassedColour, 30), 0u);  // no Knots colours left
 }
 
+TEST(PathLod, SpeedColouringDrawsTheRampAndItsBar) {
+  if (!haveDisplay()) return;
+  const QcTable table = loadDataTable("sample_leopard_shark_auv.csv");
+  const Simulation sim(table);
+  View view(640, 480);
+  PathLod lod;
+  PathLodOptions options;
+  options.line_width_px = 3.0;
+  lod.build(sim, table, view.renderer, options);
+  lod.setColouring(PathColouring::Speed);
+  const auto bar = lod.makeSpeedBar();
+  auto rampColoursPresent = [&](const test::RgbImage& image) {
+    int present = 0;
+    for (int k = 0; k <= 8; ++k) {
+      double rgb[3];
+      bar->GetLookupTable()->GetColor(lod.speedMax_m_s() * k / 8.0, rgb);
+      const Rgb8 c{static_cast<std::uint8_t>(std::lround(rgb[0] * 255)),
+                   static_cast<std::uint8_t>(std::lround(rgb[1] * 255)),
+                   static_cast<std::uint8_t>(std::lround(rgb[2] * 255))};
+      present += image.countNear(c, 12) >= 20;
+    }
+    return present;
+  };
+  double bounds[6];
+  lod.bounds(bounds);
+  view.lookDownAt(bounds);
+  const test::RgbImage path_only = view.render(lod, "path_lod_speed_path.png");
+  EXPECT_GE(rampColoursPresent(path_only), 5);  // the sample swims from 0.2 to over 1 m/s
+  EXPECT_EQ(path_only.countNear(kPassedColour, 10), 0u);
+  view.renderer->AddActor2D(bar);
+  EXPECT_GE(rampColoursPresent(view.render(lod, "path_lod_speed.png")), 9);  // the whole bar
+}
+
 TEST(PathLod, SpeedRangeIsThe99thPercentileCappedAtVmaxAndHasABar) {
   const QcTable table = randomWalk(2000, 5);
   const Simulation sim(table);
