@@ -32,8 +32,8 @@ namespace {
 constexpr std::array<std::size_t, PathLod::kLevelCount> kStrides{1, 4, 16, 64, 256};
 
 enum Attribute { kMarker, kTime, kSpeed, kQc, kAttributeCount };
-constexpr std::array<const char*, kAttributeCount> kAttributeNames{kMarkerArray, kTimeArray,
-                                                                   kSpeedArray, kQcArray};
+constexpr std::array<const char*, kAttributeCount> kAttributeNames{kMarkerArray, kPathTimeArray,
+                                                                   kPathSpeedArray, kQcArray};
 
 // Samples at full detail, before they become levels: of one chunk, or of a group of chunks.
 struct Samples {

@@ -7,16 +7,20 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkLightKit.h>
+#include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 
 #include "render/FixMarkers.h"
 #include "render/Hud.h"
+#include "render/PathLod.h"
 #include "render/SharkActor.h"
+#include "render/TrackGeometry.h"
 #include "render/TrackScene.h"
 
 namespace sharksim::render {
@@ -40,6 +44,8 @@ struct PlaybackScene::Parts {
   PlaybackOptions options;
   QcTable display_table;  // lifted copy when the data have no depth
   TrackScene track;
+  PathLod path;
+  vtkSmartPointer<vtkScalarBarActor> speed_bar;
   Hud hud;
   CameraRig rig;
   TrackBounds bounds{};
@@ -63,6 +69,9 @@ bool PlaybackScene::empty() const {
 void PlaybackScene::clear() {
   Parts& p = *parts_;
   p.track.clear();
+  p.path.clear();
+  if (p.renderer && p.speed_bar) p.renderer->RemoveViewProp(p.speed_bar);
+  p.speed_bar = nullptr;
   p.hud.clear();
   if (p.renderer && p.shark) p.renderer->RemoveActor(p.shark->actor());
   if (p.renderer && p.locator) p.renderer->RemoveActor(p.locator);
@@ -73,6 +82,80 @@ void PlaybackScene::clear() {
   p.sim = nullptr;
   p.table = nullptr;
   p.display_table = QcTable{};
+}
+
+namespace {
+
+std::vector<LegendEntry> pathLegend(PathColouring colouring) {
+  switch (colouring) {
+    case PathColouring::Knots:
+      return {{LegendGlyph::ThinLine, kPassedColour, "path swum", {}, false},
+              {LegendGlyph::ThinLine, kNearColour, "next fixes (white, yellow, green)", {}, false},
+              {LegendGlyph::ThinLine, kFarColour, "further ahead", {}, false},
+              {LegendGlyph::Disc, {90, 90, 90}, "used fix", {}, false}};
+    case PathColouring::Time:
+      return {{LegendGlyph::TimeLine, {0, 0, 0}, "path swum, by time", {}, false},
+              {LegendGlyph::TimeDisc, {0, 0, 0}, "used fix", {}, false}};
+    case PathColouring::Speed:
+      return {{LegendGlyph::ThinLine, {240, 130, 40}, "path, by speed (bar)", {}, false},
+              {LegendGlyph::Disc, {90, 90, 90}, "used fix", {}, false}};
+    case PathColouring::Qc:
+      return {{LegendGlyph::ThinLine, kQcPathColour, "path swum", {}, false},
+              {LegendGlyph::Disc, {90, 90, 90}, "used fix", {}, false}};
+  }
+  return {};
+}
+
+}  // namespace
+
+void PlaybackScene::buildTrack() {
+  Parts& p = *parts_;
+  SceneOptions scene;
+  scene.show_title = !p.options.title.empty();
+  scene.show_legend = p.options.show_legend;
+  scene.show_time_bar = p.options.colouring == PathColouring::Time;
+  scene.show_path = false;  // PathLod draws the swum spline
+  scene.max_plain_markers = p.options.max_plain_markers;
+  scene.path_legend = pathLegend(p.options.colouring);
+  p.track.build(p.sim->liftsDisplay() ? p.display_table : *p.table, p.renderer, p.options.title,
+                scene);
+}
+
+void PlaybackScene::applyColouring() {
+  Parts& p = *parts_;
+  p.path.setColouring(p.options.colouring);
+  if (p.speed_bar) p.renderer->RemoveViewProp(p.speed_bar);
+  p.speed_bar = nullptr;
+  if (p.options.colouring == PathColouring::Speed) {
+    p.speed_bar = p.path.makeSpeedBar();
+    p.renderer->AddViewProp(p.speed_bar);
+  }
+  // Plain markers: by time in the time colouring (as the path), else a neutral grey so the
+  // path's colours read on their own.
+  if (vtkActor* markers = p.track.plainMarkers()) {
+    markers->GetMapper()->SetScalarVisibility(p.options.colouring == PathColouring::Time);
+    markers->GetProperty()->SetColor(0.35, 0.35, 0.38);
+  }
+}
+
+void PlaybackScene::setColouring(PathColouring colouring) {
+  Parts& p = *parts_;
+  if (!p.sim || colouring == p.options.colouring) return;
+  p.options.colouring = colouring;
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(p.renderer->GetActiveCamera());
+  buildTrack();  // the legend explains the new colours
+  p.renderer->GetActiveCamera()->DeepCopy(camera);
+  applyColouring();
+  setTime(p.frame.t_s, 0.0);
+}
+
+PathColouring PlaybackScene::colouring() const {
+  return parts_->options.colouring;
+}
+
+const PathLod& PlaybackScene::pathLod() const {
+  return parts_->path;
 }
 
 void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* renderer,
@@ -88,13 +171,9 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
     p.display_table = liftedForDisplay(table, sim);
     shown = &p.display_table;
   }
-  SceneOptions scene;
-  scene.show_title = !options.title.empty();
-  scene.show_legend = options.show_legend;
-  scene.show_time_bar = false;
-  scene.max_plain_markers = options.max_plain_markers;
-  p.track.build(*shown, renderer, options.title, scene);
-
+  buildTrack();
+  p.path.build(sim, table, renderer);
+  applyColouring();
   p.shark = std::make_unique<SharkActor>(sim.mesh());
   renderer->AddActor(p.shark->actor());
   p.locator_points = vtkSmartPointer<vtkPoints>::New();
@@ -117,6 +196,7 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
   if (options.show_hud) {
     HudOptions hud;
     hud.text_top_px = options.title.empty() ? -10.0 : -58.0;
+    if (options.colouring == PathColouring::Time) hud.scale_bar_y_px = 70.0;  // over the time bar
     const int legend_h = options.show_legend ? p.track.legendHeightPx() : 0;
     hud.north_y_px = legend_h > 0 ? -(legend_h + 16.0 + 40.0) : -44.0;
     p.hud.build(renderer, hud);
@@ -143,12 +223,14 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   vtkCamera* camera = p.renderer->GetActiveCamera();
   p.renderer->ResetCameraClippingRange();
   // Markers about 4 px across at the shark, never larger than the overview's.
-  const int* size = p.renderer->GetSize();
-  const double m_per_px = 2.0 * camera->GetDistance() *
-                          std::tan(0.5 * camera->GetViewAngle() * 3.14159265358979 / 180.0) /
-                          std::max(1, size[1]);
+  const double m_per_px = metresPerPixel(camera, p.renderer->GetSize()[1]);
   const double base = p.track.metrics().marker_radius_m;
   p.track.setMarkerScale(std::min(1.0, 2.5 * m_per_px / std::max(base, 1e-9)));
+  // Plain fixes are beads of at most 2.5 px, a third of their spacing on screen; where they
+  // would crowd into a solid line (under 1 px) they are hidden and the path shows instead.
+  const double spacing_px = p.table->summary.median_step_m / std::max(m_per_px, 1e-12);
+  const double bead_px = std::min(2.5, spacing_px / 3.0);
+  p.track.setPlainMarkerScale(bead_px >= 1.0 ? bead_px * m_per_px / std::max(base, 1e-9) : 0.0);
   // The locator: 14 px across, shown while the shark is shorter than 40 px on screen.
   const double body_px = p.sim->options().body_length_m / std::max(m_per_px, 1e-12);
   p.locator->SetVisibility(body_px < 40.0);
@@ -156,6 +238,8 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   p.locator_points->Modified();
   auto* locator_mapper = vtkPointGaussianMapper::SafeDownCast(p.locator->GetMapper());
   locator_mapper->SetScaleFactor(7.0 * m_per_px);
+  p.path.setCurrentMarker(p.frame.state.marker);
+  p.path.update(p.renderer);
   if (p.options.show_hud)
     p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
 }

@@ -9,6 +9,7 @@
 #include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
 #include "render/CameraRig.h"
+#include "render/TrackColouring.h"
 
 class vtkRenderer;
 
@@ -16,6 +17,7 @@ namespace sharksim::render {
 
 class TrackScene;
 class SharkActor;
+class PathLod;
 
 struct PlaybackOptions {
   std::string title;  // top-left; empty for none
@@ -24,6 +26,7 @@ struct PlaybackOptions {
   // Plain fix markers are thinned to about this many (flagged fixes never are).
   std::size_t max_plain_markers = 20000;
   CameraMode camera = CameraMode::Follow;
+  PathColouring colouring = PathColouring::Knots;
 };
 
 class PlaybackScene {
@@ -50,8 +53,15 @@ class PlaybackScene {
   // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
   CameraRig& cameraRig();
   void setCameraMode(CameraMode mode);
+  // Path (and plain marker) colours; rebuilds the legend.
+  void setColouring(PathColouring colouring);
+  PathColouring colouring() const;
+  const PathLod& pathLod() const;
 
  private:
+  void buildTrack();
+  void applyColouring();
+
   struct Parts;
   std::unique_ptr<Parts> parts_;
 };

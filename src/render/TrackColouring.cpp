@@ -191,8 +191,8 @@ void PathColourMaps::apply(PathColouring colouring, PathPaint paint, vtkMapper* 
     const char* array;
   };
   const Choice choice = colouring == PathColouring::Knots   ? Choice{knots_, kMarkerArray}
-                        : colouring == PathColouring::Time  ? Choice{time_, kTimeArray}
-                        : colouring == PathColouring::Speed ? Choice{speed_, kSpeedArray}
+                        : colouring == PathColouring::Time  ? Choice{time_, kPathTimeArray}
+                        : colouring == PathColouring::Speed ? Choice{speed_, kPathSpeedArray}
                                                             : Choice{qc_, kQcArray};
   mapper->SetScalarModeToUsePointFieldData();
   mapper->SetColorModeToMapScalars();

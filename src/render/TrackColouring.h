@@ -64,9 +64,9 @@ float qcCategory(std::uint32_t flags);
 vtkSmartPointer<vtkLookupTable> makeQcLookupTable();
 
 // Point arrays of the path's polydata that the colourings map.
-constexpr const char* kMarkerArray = "marker";  // knot index + progress
-constexpr const char* kTimeArray = "time_s";    // since the first fix
-constexpr const char* kSpeedArray = "speed_m_s";
+constexpr const char* kMarkerArray = "marker";    // knot index + progress
+constexpr const char* kPathTimeArray = "time_s";  // since the first fix
+constexpr const char* kPathSpeedArray = "speed_m_s";
 constexpr const char* kQcArray = "qc";  // qcCategory of the knot a segment leads into
 
 // How one piece of path is painted this frame. Only Mapped goes through a lookup table; the

@@ -84,7 +84,7 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
                        false});
   }
   const bool any_excluded = geometry.excluded->GetNumberOfPoints() > 0;
-  if (any_excluded) {
+  if (any_excluded && path_legend.empty()) {  // the thin line is the static view's only
     entries.push_back(
         {LegendGlyph::ThinLine, {150, 150, 150}, "all fixes in time order", {}, false});
   }
@@ -149,6 +149,15 @@ const SceneMetrics& TrackScene::metrics() const {
 }
 vtkActor* TrackScene::plainMarkers() const {
   return parts_->plain_markers;
+}
+
+void TrackScene::setPlainMarkerScale(double factor) {
+  Parts& p = *parts_;
+  if (!p.plain_markers) return;
+  p.plain_markers->SetVisibility(factor > 0.0);
+  auto* mapper = vtkPointGaussianMapper::SafeDownCast(p.plain_markers->GetMapper());
+  const double radius_m = p.metrics.marker_radius_m * factor;
+  if (factor > 0.0 && mapper->GetScaleFactor() != radius_m) mapper->SetScaleFactor(radius_m);
 }
 
 int TrackScene::legendHeightPx() const {

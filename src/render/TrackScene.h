@@ -84,6 +84,8 @@ class TrackScene {
   // Every marker's radius as built, times `factor`: a close-up view shrinks markers sized for
   // the whole track so they do not hide the animal.
   void setMarkerScale(double factor);
+  // The plain fixes' marker radius as built times `factor`, separately (0 hides them).
+  void setPlainMarkerScale(double factor);
   // Size of the legend box in pixels (0 without a legend), for overlays placed beside it.
   int legendHeightPx() const;
   // The legend row under a point in viewport pixels (origin bottom-left), for tool tips.
