@@ -49,6 +49,8 @@ struct PlaybackScene::Parts {
   Hud hud;
   CameraRig rig;
   TrackBounds bounds{};
+  std::optional<CameraPose> overview;
+  int overview_size[2] = {0, 0};
   // A ring around the shark when it is drawn too small to see (overview, map views).
   vtkSmartPointer<vtkPoints> locator_points;
   vtkSmartPointer<vtkActor> locator;
@@ -81,6 +83,7 @@ void PlaybackScene::clear() {
   p.lights = nullptr;
   p.sim = nullptr;
   p.table = nullptr;
+  p.overview.reset();
   p.display_table = QcTable{};
 }
 
@@ -145,6 +148,7 @@ void PlaybackScene::setColouring(PathColouring colouring) {
   vtkNew<vtkCamera> camera;
   camera->DeepCopy(p.renderer->GetActiveCamera());
   buildTrack();  // the legend explains the new colours
+  p.overview.reset();
   p.renderer->GetActiveCamera()->DeepCopy(camera);
   applyColouring();
   setTime(p.frame.t_s, 0.0);
@@ -219,8 +223,25 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
     p.rig.resetSmoothing();
     p.rig.finishTransition();
   }
-  p.rig.update(p.renderer, target, p.bounds, wall_dt_s);
   vtkCamera* camera = p.renderer->GetActiveCamera();
+  const int* size = p.renderer->GetSize();
+  const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+  std::optional<CameraPose> overview;
+  if (p.rig.mode() == CameraMode::Overview) {
+    // The static scene's fit, which keeps the track clear of the legend; refitted only when
+    // the view changes size.
+    if (!p.overview || p.overview_size[0] != size[0] || p.overview_size[1] != size[1]) {
+      const CameraPose now = poseOf(camera);
+      p.track.resetCamera();
+      p.overview = poseOf(camera);
+      apply(now, camera);
+      p.overview_size[0] = size[0];
+      p.overview_size[1] = size[1];
+    }
+    overview = p.overview;
+  }
+  if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
+    apply(*pose, camera);
   p.renderer->ResetCameraClippingRange();
   // Markers about 4 px across at the shark, never larger than the overview's.
   const double m_per_px = metresPerPixel(camera, p.renderer->GetSize()[1]);
