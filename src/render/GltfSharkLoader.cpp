@@ -1,0 +1,523 @@
+// VTK 9.1's vtkGLTFDocumentLoader reads glTF 2.0 but trusts the file: it copies accessors out of
+// buffers without bounds checks. So the GLB container, every buffer's real size and every
+// accessor's byte range are checked here first, and VTK's error messages are caught (not
+// printed) to go into the exception.
+#include "render/GltfSharkLoader.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkGLTFDocumentLoader.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace sharksim::render {
+namespace {
+
+using Model = vtkGLTFDocumentLoader::Model;
+namespace fs = std::filesystem;
+
+constexpr std::uint8_t kNeutralRgb[3] = {124, 117, 102};  // the generated shark's back
+constexpr int kModeTriangles = 4;
+constexpr std::uint32_t kChunkJson = 0x4E4F534A, kChunkBin = 0x004E4942;
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "GLB headers are read as they lie");
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error(path + ": " + what);
+}
+
+std::uint32_t u32(const char* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+struct Container {
+  bool binary = false;
+  std::uint64_t bin_bytes = 0;  // the BIN chunk's length: buffer 0 of a .glb
+};
+
+// The GLB header and chunk table (glTF 2.0, 4.4): a truncated file is caught here, before VTK
+// reads chunk lengths that run past the end.
+Container checkContainer(const std::string& path) {
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(path, ec);
+  if (ec) fail(path, "cannot read the file (" + ec.message() + ")");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open the file");
+  char head[20] = {};
+  in.read(head, sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  Container c;
+  if (got >= 4 && std::memcmp(head, "glTF", 4) == 0) {
+    c.binary = true;
+    if (got < 20) fail(path, "truncated binary glTF: " + std::to_string(size) + " bytes");
+    if (u32(head + 4) != 2) fail(path, "binary glTF version " + std::to_string(u32(head + 4)));
+    if (u32(head + 8) != size) {
+      fail(path, "truncated or damaged binary glTF: the header says " +
+                     std::to_string(u32(head + 8)) + " bytes, the file has " +
+                     std::to_string(size));
+    }
+    const std::uint64_t bin_at = 20 + std::uint64_t{u32(head + 12)};
+    if (u32(head + 16) != kChunkJson || bin_at > size)
+      fail(path, "damaged binary glTF: no JSON chunk where the header puts it");
+    char bin[8];
+    if (bin_at + 8 <= size && in.seekg(static_cast<std::streamoff>(bin_at)) && in.read(bin, 8) &&
+        u32(bin + 4) == kChunkBin) {
+      if (bin_at + 8 + u32(bin) > size) fail(path, "truncated binary glTF: the BIN chunk is cut");
+      c.bin_bytes = u32(bin);
+    }
+    return c;
+  }
+  // VTK 9.1 treats *.glb as binary and anything else as JSON text.
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return std::tolower(ch); });
+  if (ext == ".glb") fail(path, "not a binary glTF file (it does not start with 'glTF')");
+  for (std::size_t i = 0; i < got; ++i) {
+    if (std::isspace(static_cast<unsigned char>(head[i]))) continue;
+    if (head[i] != '{') fail(path, "not a glTF file (neither binary glTF nor JSON)");
+    break;
+  }
+  return c;
+}
+
+// Declared length of every buffer, after checking the data behind it is at least that long.
+std::vector<std::uint64_t> bufferBytes(const std::string& path, const Model& model,
+                                       const Container& c) {
+  nlohmann::json buffers;
+  try {
+    buffers = nlohmann::json::parse(model.BufferMetaData.empty() ? "[]" : model.BufferMetaData);
+  } catch (const std::exception&) {
+    fail(path, "unreadable buffer list");
+  }
+  std::vector<std::uint64_t> out;
+  for (std::size_t b = 0; b < buffers.size(); ++b) {
+    const nlohmann::json& buffer = buffers[b];
+    const auto length = buffer.find("byteLength");
+    if (length == buffer.end() || !length->is_number_unsigned())
+      fail(path, "buffer " + std::to_string(b) + " has no byteLength");
+    const std::uint64_t declared = length->get<std::uint64_t>();
+    std::uint64_t actual = b == 0 && c.binary ? c.bin_bytes : 0;
+    const auto uri_it = buffer.find("uri");
+    if (uri_it != buffer.end() && uri_it->is_string()) {
+      const std::string uri = uri_it->get<std::string>();
+      if (uri.rfind("data:", 0) == 0) {
+        const std::size_t comma = uri.find(',');  // base64: 3 bytes per 4 characters
+        actual = comma == std::string::npos ? 0 : (uri.size() - comma - 1) / 4 * 3;
+      } else {
+        std::error_code ec;
+        actual = fs::file_size(fs::path(path).parent_path() / uri, ec);
+        if (ec) fail(path, "cannot read buffer file '" + uri + "' (" + ec.message() + ")");
+      }
+    }
+    if (actual < declared) {
+      fail(path, "truncated: buffer " + std::to_string(b) + " should hold " +
+                     std::to_string(declared) + " bytes but has " + std::to_string(actual));
+    }
+    out.push_back(declared);
+  }
+  return out;
+}
+
+std::int64_t componentBytes(vtkGLTFDocumentLoader::ComponentType t) {
+  using T = vtkGLTFDocumentLoader::ComponentType;
+  return t == T::BYTE || t == T::UNSIGNED_BYTE ? 1
+                                               : (t == T::SHORT || t == T::UNSIGNED_SHORT ? 2 : 4);
+}
+
+// Every index the loader follows and every byte range it copies, checked against the model.
+void checkRanges(const std::string& path, const Model& m, const std::vector<std::uint64_t>& bytes) {
+  const auto bad = [&](const std::string& what) { fail(path, "damaged glTF: " + what); };
+  const auto n_accessors = static_cast<int>(m.Accessors.size());
+  const auto accessorOk = [&](int a) { return a >= 0 && a < n_accessors; };
+  for (std::size_t v = 0; v < m.BufferViews.size(); ++v) {
+    const auto& view = m.BufferViews[v];
+    if (view.Buffer < 0 || static_cast<std::size_t>(view.Buffer) >= bytes.size() ||
+        view.ByteOffset < 0 || view.ByteLength < 0 || view.ByteStride < 0 ||
+        std::uint64_t(view.ByteOffset) + std::uint64_t(view.ByteLength) > bytes[view.Buffer])
+      bad("buffer view " + std::to_string(v) + " lies outside its buffer");
+  }
+  for (int a = 0; a < n_accessors; ++a) {
+    const auto& acc = m.Accessors[a];
+    if (acc.IsSparse)
+      bad("sparse accessors are not supported (accessor " + std::to_string(a) + ")");
+    if (acc.BufferView < 0) continue;  // VTK refuses it without reading anything
+    if (acc.BufferView >= static_cast<int>(m.BufferViews.size()))
+      bad("accessor " + std::to_string(a) + " has no buffer view");
+    const auto& view = m.BufferViews[acc.BufferView];
+    const std::int64_t element = componentBytes(acc.ComponentTypeValue) * acc.NumberOfComponents;
+    const std::int64_t step = view.ByteStride > 0 ? view.ByteStride : element;
+    if (acc.Count < 1 || acc.ByteOffset < 0 ||
+        acc.ByteOffset + step * (acc.Count - 1) + element > view.ByteLength)
+      bad("accessor " + std::to_string(a) + " reads past its buffer view");
+  }
+  for (const auto& mesh : m.Meshes) {
+    for (const auto& prim : mesh.Primitives) {
+      for (const auto& [name, a] : prim.AttributeIndices)
+        if (!accessorOk(a)) bad("attribute " + name + " has no accessor");
+      for (const auto& target : prim.Targets)
+        for (const auto& [name, a] : target.AttributeIndices)
+          if (!accessorOk(a)) bad("morph target " + name + " has no accessor");
+      if (prim.IndicesId >= 0 &&
+          (!accessorOk(prim.IndicesId) || m.Accessors[prim.IndicesId].BufferView < 0))
+        bad("a primitive's indices have no accessor");
+    }
+  }
+  for (const auto& skin : m.Skins) {
+    if (skin.InverseBindMatricesAccessorId >= n_accessors)
+      bad("a skin's matrices have no accessor");
+    for (int j : skin.Joints)
+      if (j < 0 || j >= static_cast<int>(m.Nodes.size())) bad("a skin joint is not a node");
+  }
+  for (const auto& animation : m.Animations)
+    for (const auto& s : animation.Samplers)
+      if (!accessorOk(int(s.Input)) || !accessorOk(int(s.Output))) bad("an animation has no data");
+  for (const auto& node : m.Nodes) {
+    for (int c : node.Children)
+      if (c < 0 || c >= static_cast<int>(m.Nodes.size())) bad("a node's child is not a node");
+    if (node.Mesh >= static_cast<int>(m.Meshes.size()) ||
+        node.Skin >= static_cast<int>(m.Skins.size()))
+      bad("a node's mesh or skin does not exist");
+  }
+}
+
+glm::dmat4 toGlm(const vtkMatrix4x4* m) {
+  glm::dmat4 g(1.0);
+  if (m)
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) g[c][r] = m->GetElement(r, c);
+  return g;
+}
+
+// Model-space (scene root) transform of every node. VTK fills Node::Transform with the local
+// transform (TRS or matrix) when it reads the metadata.
+std::vector<glm::dmat4> nodeGlobals(const std::string& path, const Model& m,
+                                    std::vector<int>& parent) {
+  const std::size_t n = m.Nodes.size();
+  parent.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c : m.Nodes[i].Children) {
+      if (parent[c] >= 0)
+        fail(path, "damaged glTF: node " + std::to_string(c) + " has two parents");
+      parent[c] = static_cast<int>(i);
+    }
+  std::vector<glm::dmat4> global(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    glm::dmat4 g = toGlm(m.Nodes[i].Transform);
+    std::size_t steps = 0;
+    for (int p = parent[i]; p >= 0; p = parent[p]) {
+      if (++steps > n) fail(path, "damaged glTF: the node tree has a cycle");
+      g = toGlm(m.Nodes[p].Transform) * g;
+    }
+    global[i] = g;
+  }
+  return global;
+}
+
+// The 25 names of docs/shark-model.md, each once.
+void checkBoneNames(const std::string& path, const std::vector<std::string>& names) {
+  const Skeleton generated;
+  std::string unknown;
+  for (const std::string& name : names)
+    if (generated.findBone(name) < 0 && unknown.empty()) unknown = name;
+  for (const Bone& b : generated.bones()) {
+    if (std::find(names.begin(), names.end(), b.name) != names.end()) continue;
+    fail(path,
+         "the skin has no bone named '" + b.name + "' (needs the 25 bones of docs/shark-model.md" +
+             (unknown.empty() ? "" : "; it has '" + unknown + "', which is not one of them") + ")");
+  }
+  if (!unknown.empty())
+    fail(path, "the skin's bone '" + unknown + "' is not one of the 25 of docs/shark-model.md");
+  for (const std::string& name : names)
+    if (std::count(names.begin(), names.end(), name) > 1)
+      fail(path, "the skin has two bones named '" + name + "'");
+}
+
+// A bone's rest transform from its local matrix: a rotation and a translation only.
+Bone boneFrom(const std::string& path, const std::string& name, int parent,
+              const glm::dmat4& local) {
+  glm::dmat3 r(local);
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(glm::length(r[c]) - 1.0) > 1e-3)
+      fail(path, "bone '" + name + "' is scaled (apply scale in Blender before exporting)");
+  if (glm::determinant(r) < 0) fail(path, "bone '" + name + "' is mirrored");
+  Bone b;
+  b.name = name;
+  b.parent = parent;
+  b.rest_translation_m = glm::dvec3(local[3]);
+  b.rest_rotation = glm::normalize(glm::quat_cast(r));
+  return b;
+}
+
+float channel(const double* tuple, int c) {
+  return static_cast<float>(tuple[c]);
+}
+
+std::uint8_t linearToSrgb(double v) {
+  v = std::clamp(v, 0.0, 1.0);
+  const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+  return static_cast<std::uint8_t>(std::lround(255.0 * s));
+}
+
+// Geometry, colours and the skin in the file's joint order, appended primitive by primitive.
+void appendPrimitive(const std::string& path, const Model& model,
+                     const vtkGLTFDocumentLoader::Primitive& prim, SharkMesh& mesh,
+                     std::vector<float>& normals, std::vector<double>& joints_file) {
+  if (prim.Mode != kModeTriangles)
+    fail(path, "a primitive is not a triangle list (mode " + std::to_string(prim.Mode) + ")");
+  const auto array = [&](const char* name, int lo, int hi) -> vtkDataArray* {
+    const auto it = prim.AttributeValues.find(name);
+    if (it == prim.AttributeValues.end() || !it->second) return nullptr;
+    const int nc = it->second->GetNumberOfComponents();
+    if (nc < lo || nc > hi)
+      fail(path, std::string(name) + " has " + std::to_string(nc) + " components");
+    return it->second;
+  };
+  vtkDataArray* position = array("POSITION", 3, 3);
+  vtkDataArray* joints = array("JOINTS_0", 4, 4);
+  vtkDataArray* weights = array("WEIGHTS_0", 4, 4);
+  vtkDataArray* normal = array("NORMAL", 3, 3);
+  vtkDataArray* colour = array("COLOR_0", 3, 4);
+  if (!position) fail(path, "a mesh primitive has no POSITION");
+  if (!joints || !weights)
+    fail(path, "the mesh has no skin weights (JOINTS_0, WEIGHTS_0): export with skinning on");
+  const vtkIdType n = position->GetNumberOfTuples();
+  for (vtkDataArray* a : {joints, weights, normal, colour})
+    if (a && a->GetNumberOfTuples() != n) fail(path, "vertex attributes differ in length");
+  std::array<double, 3> factor{1.0, 1.0, 1.0};
+  bool has_factor = false;
+  if (prim.Material >= 0 && prim.Material < static_cast<int>(model.Materials.size())) {
+    const auto& pbr = model.Materials[prim.Material].PbrMetallicRoughness;
+    if (pbr.BaseColorFactor.size() >= 3 && pbr.BaseColorTexture.Index < 0) {
+      factor = {pbr.BaseColorFactor[0], pbr.BaseColorFactor[1], pbr.BaseColorFactor[2]};
+      has_factor = true;  // a textured material's colour is in its texture, which we do not draw
+    }
+  }
+  const auto base = static_cast<std::uint32_t>(mesh.vertexCount());
+  double t[4];
+  for (vtkIdType i = 0; i < n; ++i) {
+    position->GetTuple(i, t);
+    mesh.x_m.push_back(channel(t, 0)), mesh.y_m.push_back(channel(t, 1)),
+        mesh.z_m.push_back(channel(t, 2));
+    if (normal) normal->GetTuple(i, t);
+    for (int c = 0; c < 3; ++c) normals.push_back(normal ? channel(t, c) : 0.0f);
+    if (colour) colour->GetTuple(i, t);
+    for (int c = 0; c < 3; ++c) {
+      mesh.rgb.push_back(colour || has_factor ? linearToSrgb((colour ? t[c] : 1.0) * factor[c])
+                                              : kNeutralRgb[c]);
+    }
+    joints->GetTuple(i, t);
+    joints_file.insert(joints_file.end(), t, t + 4);
+    weights->GetTuple(i, t);
+    mesh.skin.weights.insert(mesh.skin.weights.end(), t, t + 4);
+  }
+  if (!prim.Indices) {  // a non-indexed list: every three vertices
+    for (vtkIdType i = 0; i + 2 < n; i += 3)
+      for (int k = 0; k < 3; ++k)
+        mesh.triangles.push_back(base + static_cast<std::uint32_t>(i + k));
+    return;
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (prim.Indices->InitTraversal(); prim.Indices->GetNextCell(npts, pts);) {
+    if (npts != 3) fail(path, "a triangle has " + std::to_string(npts) + " corners");
+    for (int k = 0; k < 3; ++k) {
+      if (pts[k] < 0 || pts[k] >= n) fail(path, "damaged glTF: a triangle index is out of range");
+      mesh.triangles.push_back(base + static_cast<std::uint32_t>(pts[k]));
+    }
+  }
+}
+
+void computeNormals(SharkMesh& mesh, std::vector<float>& normals) {
+  std::fill(normals.begin(), normals.end(), 0.0f);
+  const auto p = [&](std::uint32_t v) { return glm::vec3(mesh.x_m[v], mesh.y_m[v], mesh.z_m[v]); };
+  for (std::size_t i = 0; i + 2 < mesh.triangles.size(); i += 3) {
+    const std::uint32_t* v = &mesh.triangles[i];
+    const glm::vec3 area = glm::cross(p(v[1]) - p(v[0]), p(v[2]) - p(v[0]));  // area-weighted
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 3; ++c) normals[3 * v[k] + c] += area[c];
+  }
+}
+
+// Weights per vertex: joints remapped to bone order, merged, sorted largest first, summing to 1.
+void bindWeights(const std::string& path, const std::vector<double>& joints_file,
+                 const std::vector<int>& bone_of_joint, SkinBinding& skin) {
+  const std::size_t n = joints_file.size() / 4;
+  skin.joints.assign(4 * n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<std::pair<float, int>, 4> inf{};
+    double sum = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const float w = skin.weights[4 * i + k];
+      if (!(w >= 0.0f) || !std::isfinite(w))
+        fail(path, "vertex " + std::to_string(i) + " has a bad weight");
+      const double j = joints_file[4 * i + k];
+      if (w == 0.0f) continue;
+      if (j < 0 || j >= static_cast<double>(bone_of_joint.size()))
+        fail(path, "vertex " + std::to_string(i) + " uses joint " + std::to_string(int(j)) +
+                       " of a skin with " + std::to_string(bone_of_joint.size()));
+      const int bone = bone_of_joint[static_cast<std::size_t>(j)];
+      auto slot = std::find_if(inf.begin(), inf.end(),
+                               [&](auto& e) { return e.first == 0.0f || e.second == bone; });
+      slot->first += w, slot->second = bone;
+      sum += w;
+    }
+    if (!(sum > 0.0)) fail(path, "vertex " + std::to_string(i) + " has no skin weights");
+    std::stable_sort(inf.begin(), inf.end(), [](auto& a, auto& b) {
+      return a.first > b.first;
+    });  // ties keep the file's order
+    for (int k = 0; k < 4; ++k) {
+      const bool used = inf[k].first > 0.0f;
+      skin.weights[4 * i + k] = used ? static_cast<float>(inf[k].first / sum) : 0.0f;
+      skin.joints[4 * i + k] = used ? static_cast<std::uint16_t>(inf[k].second) : 0;
+    }
+  }
+}
+
+}  // namespace
+
+LoadedShark loadGltfShark(const std::string& path, double body_length_m) {
+  if (!(body_length_m > 0.0))
+    throw std::invalid_argument("loadGltfShark: body length must be positive");
+  const Container container = checkContainer(path);
+  vtkNew<vtkGLTFDocumentLoader> loader;
+  std::string vtk_error;  // the first message, without VTK's "ERROR: In file, line" prefix
+  vtkNew<vtkCallbackCommand> on_error;
+  on_error->SetClientData(&vtk_error);
+  on_error->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
+    auto& text = *static_cast<std::string*>(client);
+    std::string message = data ? static_cast<const char*>(data) : "";
+    const std::size_t at = message.find("): ");
+    if (at != std::string::npos) message = message.substr(at + 3);
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+      message.pop_back();
+    if (text.empty()) text = message;
+  });
+  loader->AddObserver(vtkCommand::ErrorEvent, on_error);
+  loader->AddObserver(vtkCommand::WarningEvent, on_error);
+  if (!loader->LoadModelMetaDataFromFile(path))
+    fail(path, "not a valid glTF 2.0 file (" + vtk_error + ")");
+  const std::shared_ptr<Model> model = loader->GetInternalModel();
+  checkRanges(path, *model, bufferBytes(path, *model, container));
+  std::vector<char> glb;
+  if (container.binary && !loader->LoadFileBuffer(path, glb))
+    fail(path, "unreadable BIN chunk (" + vtk_error + ")");
+  if (!loader->LoadModelData(glb)) fail(path, "cannot read the glTF data (" + vtk_error + ")");
+
+  const auto& nodes = model->Nodes;
+  const auto skinned =
+      std::find_if(nodes.begin(), nodes.end(), [](auto& n) { return n.Mesh >= 0 && n.Skin >= 0; });
+  if (skinned == nodes.end()) {
+    const bool any_mesh =
+        std::any_of(nodes.begin(), nodes.end(), [](auto& n) { return n.Mesh >= 0; });
+    fail(path, any_mesh ? "the mesh has no skin (export it parented to the 25-bone armature)"
+                        : "the file has no mesh");
+  }
+  LoadedShark out;
+  SharkMesh& mesh = out.mesh;
+  std::vector<float> normals;
+  std::vector<double> joints_file;
+  bool has_normals = true;
+  for (const auto& prim : model->Meshes[skinned->Mesh].Primitives) {
+    appendPrimitive(path, *model, prim, mesh, normals, joints_file);
+    has_normals = has_normals && prim.AttributeValues.count("NORMAL") > 0;
+  }
+  if (mesh.triangles.empty()) fail(path, "the mesh has no triangles");
+  const auto [lo, hi] = std::minmax_element(mesh.x_m.begin(), mesh.x_m.end());
+  const double extent = double(*hi) - double(*lo);
+  if (!(extent > 0.0)) fail(path, "the mesh has no length along x");
+
+  // The rig: joints' model-space rest transforms, from the nodes or, if those are posed, from
+  // the inverse bind matrices.
+  const auto& skin = model->Skins[skinned->Skin];
+  const std::size_t k_count = skin.Joints.size();
+  std::vector<std::string> names;
+  for (int j : skin.Joints) names.push_back(nodes[j].Name);
+  checkBoneNames(path, names);
+  std::vector<int> parent;
+  const std::vector<glm::dmat4> global = nodeGlobals(path, *model, parent);
+  std::vector<glm::dmat4> joint_global;
+  for (int j : skin.Joints) joint_global.push_back(global[j]);
+  if (skin.InverseBindMatricesAccessorId >= 0) {  // absent: identity, joints in model space
+    if (skin.InverseBindMatrices.size() != k_count)
+      fail(path, "the skin has the wrong number of inverse bind matrices");
+    bool at_bind_pose = true;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      const glm::dmat4 id = toGlm(skin.InverseBindMatrices[k]) * joint_global[k];
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r)
+          at_bind_pose =
+              at_bind_pose && std::abs(id[c][r] - (c == r)) <= 1e-4 * (c == 3 ? extent : 1.0);
+    }
+    if (!at_bind_pose)
+      for (std::size_t k = 0; k < k_count; ++k)
+        joint_global[k] = glm::inverse(toGlm(skin.InverseBindMatrices[k]));
+  }
+  const double scale =
+      std::abs(extent - body_length_m) > 1e-6 * body_length_m ? body_length_m / extent : 1.0;
+  const Skeleton generated(body_length_m);  // tails, for display only: the file has none
+  std::vector<Bone> bones;
+  for (std::size_t k = 0; k < k_count; ++k) {
+    int p = parent[skin.Joints[k]];
+    while (p >= 0 && std::find(skin.Joints.begin(), skin.Joints.end(), p) == skin.Joints.end())
+      p = parent[p];
+    const int pk =
+        p < 0 ? -1
+              : int(std::find(skin.Joints.begin(), skin.Joints.end(), p) - skin.Joints.begin());
+    Bone b = boneFrom(path, names[k], pk,
+                      pk < 0 ? joint_global[k] : glm::inverse(joint_global[pk]) * joint_global[k]);
+    b.rest_translation_m *= scale;
+    b.tail_m = generated.bone(generated.findBone(names[k])).tail_m;
+    bones.push_back(std::move(b));
+  }
+  try {
+    out.skeleton = Skeleton::fromBones(std::move(bones), body_length_m);
+  } catch (const std::invalid_argument& e) {
+    fail(path, e.what());
+  }
+  std::vector<int> bone_of_joint;
+  for (const std::string& name : names) bone_of_joint.push_back(out.skeleton.findBone(name));
+  bindWeights(path, joints_file, bone_of_joint, mesh.skin);
+  mesh.skin.inverse_bind_matrices = out.skeleton.inverseBindMatrices();
+
+  const std::size_t n = mesh.vertexCount();
+  for (std::size_t i = 0; i < n; ++i) {
+    mesh.x_m[i] = static_cast<float>(mesh.x_m[i] * scale);
+    mesh.y_m[i] = static_cast<float>(mesh.y_m[i] * scale);
+    mesh.z_m[i] = static_cast<float>(mesh.z_m[i] * scale);
+  }
+  if (!has_normals) computeNormals(mesh, normals);
+  mesh.normal_x.resize(n), mesh.normal_y.resize(n), mesh.normal_z.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    glm::vec3 v(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+    const float len = glm::length(v);
+    v = len > 0.0f ? v / len : glm::vec3(0.0f, 1.0f, 0.0f);
+    mesh.normal_x[i] = v.x, mesh.normal_y[i] = v.y, mesh.normal_z[i] = v.z;
+  }
+  mesh.body_length_m = body_length_m;
+  mesh.part.assign(n, MeshPart::Body);
+  mesh.u.resize(n);
+  for (std::size_t i = 0; i < n; ++i) mesh.u[i] = static_cast<float>(mesh.x_m[i] / body_length_m);
+  mesh.t.assign(n, 0.0f);
+  return out;
+}
+
+}  // namespace sharksim::render
