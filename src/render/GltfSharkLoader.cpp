@@ -32,6 +32,7 @@ namespace {
 
 using Model = vtkGLTFDocumentLoader::Model;
 namespace fs = std::filesystem;
+using std::to_string;
 
 constexpr std::uint8_t kNeutralRgb[3] = {124, 117, 102};  // the generated shark's back
 constexpr int kModeTriangles = 4;
@@ -67,12 +68,11 @@ Container checkContainer(const std::string& path) {
   Container c;
   if (got >= 4 && std::memcmp(head, "glTF", 4) == 0) {
     c.binary = true;
-    if (got < 20) fail(path, "truncated binary glTF: " + std::to_string(size) + " bytes");
-    if (u32(head + 4) != 2) fail(path, "binary glTF version " + std::to_string(u32(head + 4)));
+    if (got < 20) fail(path, "truncated binary glTF: " + to_string(size) + " bytes");
+    if (u32(head + 4) != 2) fail(path, "binary glTF version " + to_string(u32(head + 4)));
     if (u32(head + 8) != size) {
-      fail(path, "truncated or damaged binary glTF: the header says " +
-                     std::to_string(u32(head + 8)) + " bytes, the file has " +
-                     std::to_string(size));
+      fail(path, "truncated or damaged binary glTF: the header says " + to_string(u32(head + 8)) +
+                     " bytes, the file has " + to_string(size));
     }
     const std::uint64_t bin_at = 20 + std::uint64_t{u32(head + 12)};
     if (u32(head + 16) != kChunkJson || bin_at > size)
@@ -112,7 +112,7 @@ std::vector<std::uint64_t> bufferBytes(const std::string& path, const Model& mod
     const nlohmann::json& buffer = buffers[b];
     const auto length = buffer.find("byteLength");
     if (length == buffer.end() || !length->is_number_unsigned())
-      fail(path, "buffer " + std::to_string(b) + " has no byteLength");
+      fail(path, "buffer " + to_string(b) + " has no byteLength");
     const std::uint64_t declared = length->get<std::uint64_t>();
     std::uint64_t actual = b == 0 && c.binary ? c.bin_bytes : 0;
     const auto uri_it = buffer.find("uri");
@@ -128,8 +128,8 @@ std::vector<std::uint64_t> bufferBytes(const std::string& path, const Model& mod
       }
     }
     if (actual < declared) {
-      fail(path, "truncated: buffer " + std::to_string(b) + " should hold " +
-                     std::to_string(declared) + " bytes but has " + std::to_string(actual));
+      fail(path, "truncated: buffer " + to_string(b) + " should hold " + to_string(declared) +
+                     " bytes but has " + to_string(actual));
     }
     out.push_back(declared);
   }
@@ -152,21 +152,20 @@ void checkRanges(const std::string& path, const Model& m, const std::vector<std:
     if (view.Buffer < 0 || static_cast<std::size_t>(view.Buffer) >= bytes.size() ||
         view.ByteOffset < 0 || view.ByteLength < 0 || view.ByteStride < 0 ||
         std::uint64_t(view.ByteOffset) + std::uint64_t(view.ByteLength) > bytes[view.Buffer])
-      bad("buffer view " + std::to_string(v) + " lies outside its buffer");
+      bad("buffer view " + to_string(v) + " lies outside its buffer");
   }
   for (int a = 0; a < n_accessors; ++a) {
     const auto& acc = m.Accessors[a];
-    if (acc.IsSparse)
-      bad("sparse accessors are not supported (accessor " + std::to_string(a) + ")");
+    if (acc.IsSparse) bad("sparse accessors are not supported (accessor " + to_string(a) + ")");
     if (acc.BufferView < 0) continue;  // VTK refuses it without reading anything
     if (acc.BufferView >= static_cast<int>(m.BufferViews.size()))
-      bad("accessor " + std::to_string(a) + " has no buffer view");
+      bad("accessor " + to_string(a) + " has no buffer view");
     const auto& view = m.BufferViews[acc.BufferView];
     const std::int64_t element = componentBytes(acc.ComponentTypeValue) * acc.NumberOfComponents;
     const std::int64_t step = view.ByteStride > 0 ? view.ByteStride : element;
     if (acc.Count < 1 || acc.ByteOffset < 0 ||
         acc.ByteOffset + step * (acc.Count - 1) + element > view.ByteLength)
-      bad("accessor " + std::to_string(a) + " reads past its buffer view");
+      bad("accessor " + to_string(a) + " reads past its buffer view");
   }
   for (const auto& mesh : m.Meshes) {
     for (const auto& prim : mesh.Primitives) {
@@ -214,8 +213,7 @@ std::vector<glm::dmat4> nodeGlobals(const std::string& path, const Model& m,
   parent.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i)
     for (int c : m.Nodes[i].Children) {
-      if (parent[c] >= 0)
-        fail(path, "damaged glTF: node " + std::to_string(c) + " has two parents");
+      if (parent[c] >= 0) fail(path, "damaged glTF: node " + to_string(c) + " has two parents");
       parent[c] = static_cast<int>(i);
     }
   std::vector<glm::dmat4> global(n);
@@ -266,10 +264,6 @@ Bone boneFrom(const std::string& path, const std::string& name, int parent,
   return b;
 }
 
-float channel(const double* tuple, int c) {
-  return static_cast<float>(tuple[c]);
-}
-
 std::uint8_t linearToSrgb(double v) {
   v = std::clamp(v, 0.0, 1.0);
   const double s = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
@@ -281,13 +275,12 @@ void appendPrimitive(const std::string& path, const Model& model,
                      const vtkGLTFDocumentLoader::Primitive& prim, SharkMesh& mesh,
                      std::vector<float>& normals, std::vector<double>& joints_file) {
   if (prim.Mode != kModeTriangles)
-    fail(path, "a primitive is not a triangle list (mode " + std::to_string(prim.Mode) + ")");
+    fail(path, "a primitive is not a triangle list (mode " + to_string(prim.Mode) + ")");
   const auto array = [&](const char* name, int lo, int hi) -> vtkDataArray* {
     const auto it = prim.AttributeValues.find(name);
     if (it == prim.AttributeValues.end() || !it->second) return nullptr;
     const int nc = it->second->GetNumberOfComponents();
-    if (nc < lo || nc > hi)
-      fail(path, std::string(name) + " has " + std::to_string(nc) + " components");
+    if (nc < lo || nc > hi) fail(path, std::string(name) + " has " + to_string(nc) + " components");
     return it->second;
   };
   vtkDataArray* position = array("POSITION", 3, 3);
@@ -314,10 +307,10 @@ void appendPrimitive(const std::string& path, const Model& model,
   double t[4];
   for (vtkIdType i = 0; i < n; ++i) {
     position->GetTuple(i, t);
-    mesh.x_m.push_back(channel(t, 0)), mesh.y_m.push_back(channel(t, 1)),
-        mesh.z_m.push_back(channel(t, 2));
+    mesh.x_m.push_back(float(t[0])), mesh.y_m.push_back(float(t[1])),
+        mesh.z_m.push_back(float(t[2]));
     if (normal) normal->GetTuple(i, t);
-    for (int c = 0; c < 3; ++c) normals.push_back(normal ? channel(t, c) : 0.0f);
+    for (int c = 0; c < 3; ++c) normals.push_back(normal ? float(t[c]) : 0.0f);
     if (colour) colour->GetTuple(i, t);
     for (int c = 0; c < 3; ++c) {
       mesh.rgb.push_back(colour || has_factor ? linearToSrgb((colour ? t[c] : 1.0) * factor[c])
@@ -328,16 +321,13 @@ void appendPrimitive(const std::string& path, const Model& model,
     weights->GetTuple(i, t);
     mesh.skin.weights.insert(mesh.skin.weights.end(), t, t + 4);
   }
-  if (!prim.Indices) {  // a non-indexed list: every three vertices
-    for (vtkIdType i = 0; i + 2 < n; i += 3)
-      for (int k = 0; k < 3; ++k)
-        mesh.triangles.push_back(base + static_cast<std::uint32_t>(i + k));
-    return;
-  }
+  for (vtkIdType i = 0; !prim.Indices && i < n - n % 3; ++i)  // non-indexed: every 3 vertices
+    mesh.triangles.push_back(base + static_cast<std::uint32_t>(i));
+  if (!prim.Indices) return;
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
   for (prim.Indices->InitTraversal(); prim.Indices->GetNextCell(npts, pts);) {
-    if (npts != 3) fail(path, "a triangle has " + std::to_string(npts) + " corners");
+    if (npts != 3) fail(path, "a triangle has " + to_string(npts) + " corners");
     for (int k = 0; k < 3; ++k) {
       if (pts[k] < 0 || pts[k] >= n) fail(path, "damaged glTF: a triangle index is out of range");
       mesh.triangles.push_back(base + static_cast<std::uint32_t>(pts[k]));
@@ -366,23 +356,20 @@ void bindWeights(const std::string& path, const std::vector<double>& joints_file
     double sum = 0.0;
     for (int k = 0; k < 4; ++k) {
       const float w = skin.weights[4 * i + k];
-      if (!(w >= 0.0f) || !std::isfinite(w))
-        fail(path, "vertex " + std::to_string(i) + " has a bad weight");
       const double j = joints_file[4 * i + k];
-      if (w == 0.0f) continue;
+      if (!(w > 0.0f && std::isfinite(w))) continue;  // negative or NaN: glTF forbids, we drop
       if (j < 0 || j >= static_cast<double>(bone_of_joint.size()))
-        fail(path, "vertex " + std::to_string(i) + " uses joint " + std::to_string(int(j)) +
-                       " of a skin with " + std::to_string(bone_of_joint.size()));
+        fail(path, "vertex " + to_string(i) + " uses joint " + to_string(int(j)) +
+                       " of a skin with " + to_string(bone_of_joint.size()));
       const int bone = bone_of_joint[static_cast<std::size_t>(j)];
       auto slot = std::find_if(inf.begin(), inf.end(),
                                [&](auto& e) { return e.first == 0.0f || e.second == bone; });
       slot->first += w, slot->second = bone;
       sum += w;
     }
-    if (!(sum > 0.0)) fail(path, "vertex " + std::to_string(i) + " has no skin weights");
-    std::stable_sort(inf.begin(), inf.end(), [](auto& a, auto& b) {
-      return a.first > b.first;
-    });  // ties keep the file's order
+    if (!(sum > 0.0)) fail(path, "vertex " + to_string(i) + " has no skin weights");
+    // Stable: ties keep the file's order.
+    std::stable_sort(inf.begin(), inf.end(), [](auto& a, auto& b) { return a.first > b.first; });
     for (int k = 0; k < 4; ++k) {
       const bool used = inf[k].first > 0.0f;
       skin.weights[4 * i + k] = used ? static_cast<float>(inf[k].first / sum) : 0.0f;
@@ -403,13 +390,10 @@ LoadedShark loadGltfShark(const std::string& path, double body_length_m) {
   on_error->SetClientData(&vtk_error);
   on_error->SetCallback([](vtkObject*, unsigned long, void* client, void* data) {
     auto& text = *static_cast<std::string*>(client);
-    std::string message = data ? static_cast<const char*>(data) : "";
-    const std::size_t at = message.find("): ");
-    if (at != std::string::npos) message = message.substr(at + 3);
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
-      message.pop_back();
-    if (text.empty()) text = message;
+    std::string m = data ? static_cast<const char*>(data) : "";
+    m = m.substr(m.find("): ") == std::string::npos ? 0 : m.find("): ") + 3);
+    std::replace(m.begin(), m.end(), '\n', ' ');
+    if (text.empty()) text = m.substr(0, m.find_last_not_of(' ') + 1);
   });
   loader->AddObserver(vtkCommand::ErrorEvent, on_error);
   loader->AddObserver(vtkCommand::WarningEvent, on_error);
@@ -474,14 +458,13 @@ LoadedShark loadGltfShark(const std::string& path, double body_length_m) {
   const double scale =
       std::abs(extent - body_length_m) > 1e-6 * body_length_m ? body_length_m / extent : 1.0;
   const Skeleton generated(body_length_m);  // tails, for display only: the file has none
+  std::vector<int> joint_of(nodes.size(), -1);
+  for (std::size_t k = 0; k < k_count; ++k) joint_of[skin.Joints[k]] = int(k);
   std::vector<Bone> bones;
   for (std::size_t k = 0; k < k_count; ++k) {
-    int p = parent[skin.Joints[k]];
-    while (p >= 0 && std::find(skin.Joints.begin(), skin.Joints.end(), p) == skin.Joints.end())
-      p = parent[p];
-    const int pk =
-        p < 0 ? -1
-              : int(std::find(skin.Joints.begin(), skin.Joints.end(), p) - skin.Joints.begin());
+    int p = parent[skin.Joints[k]];  // the nearest ancestor that is a joint
+    while (p >= 0 && joint_of[p] < 0) p = parent[p];
+    const int pk = p < 0 ? -1 : joint_of[p];
     Bone b = boneFrom(path, names[k], pk,
                       pk < 0 ? joint_global[k] : glm::inverse(joint_global[pk]) * joint_global[k]);
     b.rest_translation_m *= scale;
@@ -498,24 +481,18 @@ LoadedShark loadGltfShark(const std::string& path, double body_length_m) {
   bindWeights(path, joints_file, bone_of_joint, mesh.skin);
   mesh.skin.inverse_bind_matrices = out.skeleton.inverseBindMatrices();
 
-  const std::size_t n = mesh.vertexCount();
-  for (std::size_t i = 0; i < n; ++i) {
-    mesh.x_m[i] = static_cast<float>(mesh.x_m[i] * scale);
-    mesh.y_m[i] = static_cast<float>(mesh.y_m[i] * scale);
-    mesh.z_m[i] = static_cast<float>(mesh.z_m[i] * scale);
-  }
   if (!has_normals) computeNormals(mesh, normals);
-  mesh.normal_x.resize(n), mesh.normal_y.resize(n), mesh.normal_z.resize(n);
+  const std::size_t n = mesh.vertexCount();
+  mesh.normal_x.resize(n), mesh.normal_y.resize(n), mesh.normal_z.resize(n), mesh.u.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    mesh.x_m[i] = float(mesh.x_m[i] * scale), mesh.y_m[i] = float(mesh.y_m[i] * scale);
+    mesh.z_m[i] = float(mesh.z_m[i] * scale), mesh.u[i] = float(mesh.x_m[i] / body_length_m);
     glm::vec3 v(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
-    const float len = glm::length(v);
-    v = len > 0.0f ? v / len : glm::vec3(0.0f, 1.0f, 0.0f);
+    v = glm::length(v) > 0.0f ? glm::normalize(v) : glm::vec3(0.0f, 1.0f, 0.0f);
     mesh.normal_x[i] = v.x, mesh.normal_y[i] = v.y, mesh.normal_z[i] = v.z;
   }
   mesh.body_length_m = body_length_m;
   mesh.part.assign(n, MeshPart::Body);
-  mesh.u.resize(n);
-  for (std::size_t i = 0; i < n; ++i) mesh.u[i] = static_cast<float>(mesh.x_m[i] / body_length_m);
   mesh.t.assign(n, 0.0f);
   return out;
 }

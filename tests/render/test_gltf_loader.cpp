@@ -27,9 +27,8 @@ void putU32(std::string& out, std::uint32_t v) {
 }
 
 std::uint32_t jsonLength(const std::string& glb) {
-  std::uint32_t v;
-  std::memcpy(&v, glb.data() + 12, 4);
-  return v;
+  return std::uint32_t(std::uint8_t(glb[12])) | std::uint32_t(std::uint8_t(glb[13])) << 8 |
+         std::uint32_t(std::uint8_t(glb[14])) << 16 | std::uint32_t(std::uint8_t(glb[15])) << 24;
 }
 
 json jsonChunk(const std::string& glb) {
@@ -268,8 +267,7 @@ TEST_F(GltfLoader, ScalesToTheBodyLength) {
 }
 
 TEST_F(GltfLoader, AFileSavedInAPoseLoadsItsBindPose) {
-  // The nodes moved away from where the skin was bound: the inverse bind matrices still say
-  // where the bones were, and the rest pose must reproduce the mesh.
+  // Nodes moved off the bind pose: the inverse bind matrices still say where the bones were.
   const std::string posed = edited(*glb_, [](json& doc) {
     nodeNamed(doc, "spine_5")["translation"][1] = 0.05;
     nodeNamed(doc, "dorsal_1")["rotation"] = {0.0, 0.0, 0.3826834, 0.9238795};
