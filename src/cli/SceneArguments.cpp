@@ -2,6 +2,7 @@
 
 #include <charconv>
 
+#include "render/GltfSharkLoader.h"
 #include "render/Screenshot.h"
 
 namespace sharksim::cli {
@@ -23,6 +24,9 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
       ->check(CLI::IsMember({"knots", "time", "speed", "qc"}));
   command.add_option("--title", args.title, "Title at the top left (default: file and animal)");
   command.add_flag("--no-legend", args.no_legend, "Leave the legend out");
+  command.add_option("--model", args.model_file,
+                     "A rigged, skinned glTF 2.0 shark (.glb/.gltf with the 25 bones of "
+                     "docs/shark-model.md, e.g. from Blender) instead of the generated model");
 }
 
 void parseSize(const std::string& text, const std::string& option, int& width, int& height) {
@@ -53,8 +57,19 @@ std::unique_ptr<OffscreenPlayback> buildOffscreenPlayback(SceneArguments& args) 
   reportSkippedRows(file);
   const std::size_t index = selectIndividual(file, args.track.individual);
   playback->table = takeAndAnalyseIndividual(file, index, args.track.analysis);
-  playback->sim =
-      std::make_unique<Simulation>(playback->table, simulationOptions(args.model, args.track));
+  const SimulationOptions model = simulationOptions(args.model, args.track);
+  if (args.model_file.empty()) {
+    playback->sim = std::make_unique<Simulation>(playback->table, model);
+  } else {
+    render::LoadedShark shark;
+    try {
+      shark = render::loadGltfShark(args.model_file, model.body_length_m);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--model: ") + e.what());
+    }
+    playback->sim = std::make_unique<Simulation>(playback->table, model, std::move(shark.skeleton),
+                                                 std::move(shark.mesh));
+  }
   playback->view = std::make_unique<render::OffscreenView>(args.width, args.height);
   render::PlaybackOptions options;
   options.title = args.title;

@@ -21,6 +21,7 @@ struct SceneArguments {
   std::string colour = "knots";
   std::string title;  // default: file name and individual
   bool no_legend = false;
+  std::string model_file;     // a rigged glTF shark instead of the generated one
   int width = 0, height = 0;  // parsed from size
 };
 

@@ -91,6 +91,22 @@ TEST(CliRender, BenchmarkReportsMedianAndP95FrameTimes) {
   EXPECT_GE(p95, median);
 }
 
+TEST(CliRender, SwimsARiggedGltfSharkOrSaysWhyNot) {
+  const std::string dir = makeTempDir();
+  const std::string model = dir + "/shark.glb";
+  ASSERT_EQ(runCli({"model", "--out", model}).exit_status, 0);
+  CliResult r = runCli({"render", kThesis, "--model", model, "--size", "200x120", "--out",
+                        dir + "/with model.png"});
+  ASSERT_EQ(r.exit_status, 0) << r.err;
+  EXPECT_EQ(pngSize(dir + "/with model.png"), std::make_pair(200, 120));
+  writeFile(dir + "/not a model.glb", "solid cube\n");
+  r = runCli({"render", kThesis, "--model", dir + "/not a model.glb", "--out", dir + "/x.png"});
+  EXPECT_EQ(r.exit_status, 2);
+  EXPECT_NE(r.err.find("--model"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a model.glb"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+}
+
 TEST(CliVideo, FrameCountSizeAndDurationAsAsked) {
   const std::string dir = makeTempDir();
   const std::string out = dir + "/clip one.mp4";
