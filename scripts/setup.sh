@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config clang-format
-  libvtk9-qt-dev libqt5charts5-dev qtbase5-dev libqt5opengl5-dev
+  libvtk9-qt-dev libqt5charts5-dev libqt5svg5-dev qtbase5-dev libqt5opengl5-dev
   libgeographiclib-dev libglm-dev libmatio-dev
   libgtest-dev libgmock-dev libbenchmark-dev libfast-float-dev
   libcli11-dev nlohmann-json3-dev

@@ -14,3 +14,14 @@ vtk_module_autoinit(TARGETS sharksim_app_tests MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(sharksim_app_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS app TIMEOUT 300 RUN_SERIAL TRUE
                                 ENVIRONMENT "${SHARKSIM_GL_TEST_ENV}")
+
+# The kinematics plots: pure Qt widgets, so they also run on the offscreen platform.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+add_executable(sharksim_plots_tests test_kinematics_plots.cpp)
+target_link_libraries(sharksim_plots_tests PRIVATE sharksim_app Qt5::Test GTest::gtest)
+target_compile_definitions(sharksim_plots_tests PRIVATE
+  SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SHARKSIM_APP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+vtk_module_autoinit(TARGETS sharksim_plots_tests MODULES ${VTK_LIBRARIES})
+gtest_discover_tests(sharksim_plots_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS app TIMEOUT 300 ENVIRONMENT "${SHARKSIM_GL_TEST_ENV}")

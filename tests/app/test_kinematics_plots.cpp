@@ -1,0 +1,306 @@
+// The kinematics plots on the bundled sample: decimation to the plot width, click and drag to
+// seek, wheel zoom shared by both plots, PNG and SVG export; and (disabled, run by hand) the
+// time to show a million-fix track.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QtCharts/QAreaSeries>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "KinematicsPlots.h"
+#include "core/sim/KinematicsSeries.h"
+#include "core/sim/Simulation.h"
+#include "core/sim/TrackLoader.h"
+#include "core/track/CsvReader.h"
+#include "core/track/QualityControl.h"
+
+namespace sharksim::app {
+namespace {
+
+const std::string kSample = std::string(SHARKSIM_DATA_DIR) + "/sample_leopard_shark_auv.csv";
+
+QString outputPath(const QString& name) {
+  QDir().mkpath(SHARKSIM_APP_TEST_OUTPUT_DIR);
+  return QString(SHARKSIM_APP_TEST_OUTPUT_DIR) + "/" + name;
+}
+
+SimulationOptions smallMesh() {
+  SimulationOptions options;
+  options.mesh_vertices = 3000;
+  return options;
+}
+
+class KinematicsPlotsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const AnalysisOptions options;
+    table_ = new QcTable(analyseIndividual(loadTrackFile(kSample, options), 0, options));
+    Simulation sim(*table_, smallMesh());
+    series_ = new KinematicsSeries(computeKinematicsSeries(sim, *table_));
+  }
+  static void TearDownTestSuite() {
+    delete series_;
+    delete table_;
+  }
+
+  void SetUp() override {
+    plots_ = std::make_unique<KinematicsPlots>();
+    plots_->resize(1100, 560);
+    plots_->show();
+    QApplication::processEvents();
+    plots_->setSeries(*series_, series_->vmax_m_s);
+    QApplication::processEvents();
+  }
+
+  // The y coordinate of the middle of a view's plot area, in the view's coordinates.
+  static int middleY(QtCharts::QChartView* view) {
+    return static_cast<int>(view->chart()->plotArea().center().y());
+  }
+
+  static QcTable* table_;
+  static KinematicsSeries* series_;
+  std::unique_ptr<KinematicsPlots> plots_;
+};
+
+QcTable* KinematicsPlotsTest::table_ = nullptr;
+KinematicsSeries* KinematicsPlotsTest::series_ = nullptr;
+
+TEST_F(KinematicsPlotsTest, SeriesAreDecimatedToThePlotWidth) {
+  const int width_px = plots_->plotWidth_px();
+  ASSERT_GT(width_px, 800);
+  ASSERT_GT(series_->grid_t_s.size(), 4u * static_cast<std::size_t>(width_px));  // 20,000+
+  EXPECT_LE(plots_->pathSpeedSeries()->count(), 2 * width_px + 2);
+  EXPECT_GE(plots_->pathSpeedSeries()->count(), width_px);
+  EXPECT_LE(plots_->tailBeatSeries()->count(), 2 * width_px + 2);
+  EXPECT_GT(plots_->fixSpeedSeries()->count(), 0);
+  EXPECT_DOUBLE_EQ(plots_->visibleRange().first, series_->start_s);
+  EXPECT_DOUBLE_EQ(plots_->visibleRange().second, series_->end_s);
+  EXPECT_EQ(plots_->timeAxisTitle(), "time since first fix (min)");  // the sample: 35 min
+}
+
+TEST_F(KinematicsPlotsTest, AClickSeeksToTheTimeUnderThePointer) {
+  QSignalSpy seeks(plots_.get(), &KinematicsPlots::seekRequested);
+  QtCharts::QChartView* view = plots_->speedView();
+  const int x_px = 300;
+  QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, QPoint(x_px, middleY(view)));
+  ASSERT_EQ(seeks.count(), 1);
+  const double t_s = seeks.at(0).at(0).toDouble();
+  EXPECT_NEAR(t_s, plots_->timeAtX(view->x() + x_px), 1e-9);
+  EXPECT_GT(t_s, series_->start_s);
+  EXPECT_LT(t_s, series_->end_s);
+  EXPECT_EQ(plots_->xAtTime(t_s), view->x() + x_px);
+
+  // The lower plot shares the axis: the same x is the same time.
+  QtCharts::QChartView* tail = plots_->tailBeatView();
+  QTest::mouseClick(tail->viewport(), Qt::LeftButton, {}, QPoint(x_px, middleY(tail)));
+  ASSERT_EQ(seeks.count(), 2);
+  EXPECT_NEAR(seeks.at(1).at(0).toDouble(), t_s, 1e-9);
+}
+
+TEST_F(KinematicsPlotsTest, DraggingSeeksAlongAndClampsToTheTrack) {
+  QSignalSpy seeks(plots_.get(), &KinematicsPlots::seekRequested);
+  QWidget* viewport = plots_->speedView()->viewport();
+  const int y = middleY(plots_->speedView());
+  QTest::mousePress(viewport, Qt::LeftButton, {}, QPoint(200, y));
+  for (int x : {400, 600, 2}) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(x, y), Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(viewport, &move);
+  }
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, QPoint(2, y));
+  ASSERT_EQ(seeks.count(), 4);
+  EXPECT_LT(seeks.at(0).at(0).toDouble(), seeks.at(1).at(0).toDouble());
+  EXPECT_LT(seeks.at(1).at(0).toDouble(), seeks.at(2).at(0).toDouble());
+  EXPECT_DOUBLE_EQ(seeks.at(3).at(0).toDouble(), series_->start_s);  // left of the plot area
+}
+
+TEST_F(KinematicsPlotsTest, WheelZoomNarrowsBothPlotsAroundThePointer) {
+  QSignalSpy ranges(plots_.get(), &KinematicsPlots::visibleRangeChanged);
+  QtCharts::QChartView* view = plots_->tailBeatView();
+  const QPoint at(500, middleY(view));
+  const double t_at_s = plots_->timeAtX(view->x() + at.x());
+  const double full_s = series_->end_s - series_->start_s;
+  for (int i = 0; i < 3; ++i) {
+    QWheelEvent wheel(QPointF(at), QPointF(view->viewport()->mapToGlobal(at)), QPoint(),
+                      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view->viewport(), &wheel);
+  }
+  EXPECT_EQ(ranges.count(), 3);
+  const auto [t0_s, t1_s] = plots_->visibleRange();
+  EXPECT_NEAR(t1_s - t0_s, full_s * 0.8 * 0.8 * 0.8, 1e-6 * full_s);
+  EXPECT_NEAR(plots_->timeAtX(view->x() + at.x()), t_at_s, 1e-6 * full_s);
+  // One range for both plots, in the axis unit (minutes for the sample).
+  EXPECT_DOUBLE_EQ(plots_->speedTimeAxis()->min(), plots_->tailBeatTimeAxis()->min());
+  EXPECT_DOUBLE_EQ(plots_->speedTimeAxis()->max(), plots_->tailBeatTimeAxis()->max());
+  EXPECT_NEAR(plots_->tailBeatTimeAxis()->min() * 60.0, t0_s, 1e-9);
+  EXPECT_NEAR(plots_->tailBeatTimeAxis()->max() * 60.0, t1_s, 1e-9);
+  // Re-decimated to the new range: inner points inside it, still about two per column.
+  const QVector<QPointF> points = plots_->pathSpeedSeries()->pointsVector();
+  EXPECT_LE(points.size(), 2 * plots_->plotWidth_px() + 2);
+  for (int i = 1; i + 1 < points.size(); ++i) {
+    EXPECT_GE(points[i].x() * 60.0, t0_s - 1e-9);
+    EXPECT_LE(points[i].x() * 60.0, t1_s + 1e-9);
+  }
+  QImage zoomed = plots_->grab().toImage();
+  zoomed.save(outputPath("kinematics_plots_zoomed.png"));
+
+  QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, at);
+  EXPECT_DOUBLE_EQ(plots_->visibleRange().first, series_->start_s);
+  EXPECT_DOUBLE_EQ(plots_->visibleRange().second, series_->end_s);
+}
+
+TEST_F(KinematicsPlotsTest, StretchesFasterThanVmaxAreShaded) {
+  EXPECT_EQ(plots_->illegalShading()->upperSeries()->count(), 0);  // the sample stays below 2 m/s
+  QcTable slow = *table_;
+  slow.options.vmax_m_s = 0.9;
+  Simulation sim(slow, smallMesh());
+  KinematicsSeries series = computeKinematicsSeries(sim, slow);
+  ASSERT_FALSE(series.illegal.empty());
+  const std::size_t intervals = series.illegal.size();
+  plots_->setSeries(std::move(series), 0.9);
+  const int points = plots_->illegalShading()->upperSeries()->count();
+  EXPECT_GT(points, 0);
+  EXPECT_EQ(points % 4, 0);  // a rectangle per stretch, stretches within a pixel merged
+  EXPECT_LE(points, 4 * static_cast<int>(intervals));
+  QApplication::processEvents();
+  plots_->grab().toImage().save(outputPath("kinematics_plots_vmax_0.9.png"));
+}
+
+TEST_F(KinematicsPlotsTest, TheCursorMovesWithoutTouchingTheData) {
+  const QVector<QPointF> before = plots_->pathSpeedSeries()->pointsVector();
+  const auto range = plots_->visibleRange();
+  for (double t_s = 0.0; t_s < 600.0; t_s += 1.0 / 60.0) plots_->setCursorTime(t_s);
+  EXPECT_EQ(plots_->pathSpeedSeries()->pointsVector(), before);
+  EXPECT_EQ(plots_->visibleRange(), range);
+  EXPECT_NEAR(plots_->cursorTime(), 600.0, 0.02);
+}
+
+TEST_F(KinematicsPlotsTest, ExportsAPngOfTheAskedSize) {
+  plots_->setCursorTime(900.0);
+  plots_->grab().toImage().save(outputPath("kinematics_plots_sample.png"));
+  const QString path = outputPath("kinematics_plots_export_900x480.png");
+  QFile::remove(path);
+  QString error;
+  ASSERT_TRUE(plots_->exportPng(path, QSize(900, 480), &error)) << error.toStdString();
+  EXPECT_EQ(QImage(path).size(), QSize(900, 480));
+  EXPECT_FALSE(plots_->exportPng("/no/such/dir/plots.png", QSize(900, 480), &error));
+  EXPECT_TRUE(error.contains("/no/such/dir/plots.png")) << error.toStdString();
+  // The window's plots kept their size and range.
+  EXPECT_EQ(plots_->size(), QSize(1100, 560));
+  EXPECT_DOUBLE_EQ(plots_->visibleRange().second, series_->end_s);
+}
+
+TEST_F(KinematicsPlotsTest, ExportsAnSvg) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("plots.svg");
+  QString error;
+  ASSERT_TRUE(plots_->exportSvg(path, &error)) << error.toStdString();
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QByteArray svg = file.readAll();
+  EXPECT_TRUE(svg.startsWith("<?xml")) << svg.left(80).toStdString();
+  EXPECT_TRUE(svg.contains("<svg"));
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files), QStringList{"plots.svg"});  // no leftovers
+  EXPECT_FALSE(plots_->exportSvg("/no/such/dir/plots.svg", &error));
+  EXPECT_TRUE(error.contains("/no/such/dir/plots.svg"));
+}
+
+TEST_F(KinematicsPlotsTest, NothingToExportWithoutATrack) {
+  KinematicsPlots empty;
+  QString error;
+  EXPECT_FALSE(empty.exportPng(outputPath("empty.png"), QSize(400, 300), &error));
+  EXPECT_FALSE(error.isEmpty());
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+// By hand: --gtest_also_run_disabled_tests --gtest_filter='*Million*'. Prints, asserts nothing.
+TEST(KinematicsPlotsTiming, DISABLED_MillionFixTrack) {
+  using Clock = std::chrono::steady_clock;
+  std::ostringstream csv;
+  csv << "t,x,y\n";
+  std::mt19937 random(7);
+  std::normal_distribution<double> turn(0.0, 0.3);
+  std::uniform_real_distribution<double> speed(0.2, 1.2);
+  double x = 0.0, y = 0.0, heading = 0.0;
+  for (int i = 0; i < 1000000; ++i) {
+    csv << 3.0 * i << ',' << x << ',' << y << '\n';
+    heading += turn(random);
+    const double step_m = 3.0 * (i % 5000 == 0 ? 4.0 : speed(random));  // a sprint now and then
+    x += step_m * std::cos(heading);
+    y += step_m * std::sin(heading);
+  }
+  auto start = Clock::now();
+  const TrackFile file = readCsvText("million.csv", csv.str(), {});
+  QcTable table = runQualityControl(file, 0, qcOptionsForPreset("none", file.coordinates));
+  table.options.vmax_m_s = 3.0;
+  std::printf("read + QC: %.0f ms\n", msSince(start));
+  start = Clock::now();
+  Simulation sim(table, smallMesh());
+  std::printf("simulation: %.0f ms\n", msSince(start));
+  start = Clock::now();
+  KinematicsSeries series = computeKinematicsSeries(sim, table);
+  std::printf("series: %.0f ms (%zu grid samples, step %.1f s, %zu fix speeds, %zu illegal)\n",
+              msSince(start), series.grid_t_s.size(), series.step_s, series.fix_t_s.size(),
+              series.illegal.size());
+
+  KinematicsPlots plots;
+  plots.resize(1600, 700);
+  plots.show();
+  QApplication::processEvents();
+  start = Clock::now();
+  plots.setSeries(std::move(series), 3.0);
+  std::printf("setSeries (whole track, %d px): %.1f ms\n", plots.plotWidth_px(), msSince(start));
+  start = Clock::now();
+  QApplication::processEvents();
+  plots.repaint();
+  std::printf("first paint: %.1f ms\n", msSince(start));
+  const auto [t0_s, t1_s] = plots.visibleRange();
+  start = Clock::now();
+  plots.zoomAround(0.5 * (t0_s + t1_s), 0.8);
+  std::printf("one wheel notch (re-decimation): %.1f ms\n", msSince(start));
+  start = Clock::now();
+  plots.resetZoom();
+  plots.repaint();
+  std::printf("reset + paint: %.1f ms\n", msSince(start));
+  start = Clock::now();
+  for (int i = 0; i < 600; ++i) {
+    plots.setCursorTime(t0_s + i * 100.0);
+    plots.repaint();
+  }
+  std::printf("cursor move + paint: %.2f ms per frame\n", msSince(start) / 600.0);
+  std::printf("path speed points shown: %d\n", plots.pathSpeedSeries()->count());
+  plots.grab().toImage().save(outputPath("kinematics_plots_million.png"));
+}
+
+}  // namespace
+}  // namespace sharksim::app
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  // Pure widgets: without an X display the offscreen platform does as well.
+  const char* display = std::getenv("DISPLAY");
+  if ((display == nullptr || *display == '\0') && std::getenv("QT_QPA_PLATFORM") == nullptr) {
+    setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  }
+  QApplication app(argc, argv);
+  return RUN_ALL_TESTS();
+}
