@@ -1,5 +1,5 @@
 # The desktop application: a thin Qt shell over the core (data, QC) and the render library.
-find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts Svg)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Charts Svg Concurrent)
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
 
 set(CMAKE_AUTOMOC ON)
@@ -10,14 +10,20 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 # Everything but main() in a library, so the GUI tests build the same window.
 add_library(sharksim_app STATIC
   AboutText.cpp
+  AppSettings.cpp
+  Exports.cpp
   KinematicsPlots.cpp
   MainWindow.cpp
+  MainWindowActions.cpp
+  PlaybackBar.cpp
   QcTableModel.cpp
   RecentFiles.cpp
+  SettingsDialog.cpp
   TrackSession.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/resources/resources.qrc)
 target_include_directories(sharksim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sharksim_app PUBLIC sharksim_render Qt5::Widgets Qt5::Charts Qt5::Svg
+                                           Qt5::Concurrent
                                            ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS sharksim_app MODULES ${VTK_LIBRARIES})
 

@@ -1,35 +1,37 @@
 #include "MainWindow.h"
 
 #include <QVTKOpenGLNativeWidget.h>
-#include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <QActionGroup>
+#include <QCloseEvent>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
+#include <QEventLoop>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QHeaderView>
-#include <QHelpEvent>
-#include <QInputDialog>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QTimer>
-#include <QToolTip>
+#include <QProgressDialog>
+#include <QSortFilterProxyModel>
+#include <QtConcurrent/QtConcurrent>
 #include <exception>
 
-#include "AboutText.h"
+#include "KinematicsPlots.h"
+#include "PlaybackBar.h"
 #include "QcTableModel.h"
 #include "RecentFiles.h"
 #include "TrackSession.h"
-#include "core/track/QcCsv.h"
-#include "core/util/AtomicFile.h"
-#include "render/Screenshot.h"
+#include "core/sim/KinematicsSeries.h"
+#include "render/PlaybackScene.h"
 #include "render/TrackScene.h"
 #include "ui_MainWindow.h"
 
@@ -42,17 +44,22 @@ static void initResources() {
 namespace sharksim::app {
 namespace {
 
-const char* const kFileFilter =
-    "Track files (*.csv *.txt *.tsv *.mat);;CSV files (*.csv *.txt *.tsv);;MATLAB files (*.mat);;"
-    "All files (*)";
+// What the loading thread hands back: a whole session, or the reason there is none.
+struct LoadResult {
+  std::unique_ptr<TrackSession> session;
+  std::unique_ptr<KinematicsSeries> series;
+  QString error;
+};
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       ui_(std::make_unique<Ui::MainWindow>()),
-      scene_(std::make_unique<render::TrackScene>()),
-      recent_(std::make_unique<RecentFiles>()) {
+      scene_(std::make_unique<render::PlaybackScene>()),
+      placeholder_(std::make_unique<render::TrackScene>()),
+      recent_(std::make_unique<RecentFiles>()),
+      settings_(AppSettings::load()) {
   initResources();
   ui_->setupUi(this);
   QIcon icon(":/icons/sharksim.png");
@@ -67,15 +74,33 @@ MainWindow::MainWindow(QWidget* parent)
   renderer_ = renderer;
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   ui_->trackView->interactor()->SetInteractorStyle(style);
-  ui_->trackView->installEventFilter(this);  // tool tips over the legend
+  ui_->trackView->installEventFilter(this);
+  ui_->trackView->setToolTip(
+      tr("Drag to turn the camera (orbit view: round the shark), wheel to zoom"));
+
+  playback_ = new PlaybackBar(this);
+  ui_->centralLayout->addWidget(playback_);
+  ui_->centralLayout->setStretch(0, 1);
 
   model_ = new QcTableModel(this);
-  ui_->qcTableView->setModel(model_);
+  sorted_ = new QSortFilterProxyModel(this);
+  sorted_->setSourceModel(model_);
+  sorted_->setSortRole(QcTableModel::kSortRole);
+  ui_->qcTableView->setModel(sorted_);
+  ui_->qcTableView->setSortingEnabled(true);
+  ui_->qcTableView->sortByColumn(QcTableModel::kRowColumn, Qt::AscendingOrder);
   ui_->qcTableView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   ui_->qcTableView->horizontalHeader()->setStretchLastSection(false);
   ui_->qcTableView->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
   ui_->qcDock->setMinimumWidth(360);
   resizeDocks({ui_->qcDock}, {560}, Qt::Horizontal);
+
+  plots_ = new KinematicsPlots(this);
+  auto* plots_dock = new QDockWidget(tr("Kinematics"), this);
+  plots_dock->setObjectName("plotsDock");
+  plots_dock->setWidget(plots_);
+  addDockWidget(Qt::BottomDockWidgetArea, plots_dock);
+  resizeDocks({plots_dock}, {300}, Qt::Vertical);
 
   ui_->mainToolBar->addWidget(new QLabel(tr(" Individual: "), this));
   individual_picker_ = new QComboBox(this);
@@ -85,9 +110,11 @@ MainWindow::MainWindow(QWidget* parent)
   individual_picker_->setEnabled(false);
   ui_->mainToolBar->addWidget(individual_picker_);
 
-  scene_->showMessage(renderer_,
-                      tr("Open a track file: File > Open, or drop it here.").toStdString());
+  placeholder_->showMessage(renderer_,
+                            tr("Open a track file: File > Open, or drop it here.").toStdString());
+  buildMenus();
   connectActions();
+  connectExports();
   rebuildRecentMenu();
   statusBar()->showMessage(tr("Open a track file (File > Open, or drop it on the window)."));
 }
@@ -98,71 +125,66 @@ MainWindow::~MainWindow() {
   model_->setTable(nullptr);
 }
 
-void MainWindow::connectActions() {
-  connect(ui_->actionOpen, &QAction::triggered, this, [this] {
-    const QString path =
-        QFileDialog::getOpenFileName(this, tr("Open track"), QString(), kFileFilter);
-    if (!path.isEmpty()) openFile(path);
-  });
-  connect(ui_->actionExportQc, &QAction::triggered, this, [this] {
-    const QString suggestion =
-        QFileInfo(QString::fromStdString(session_->path)).completeBaseName() + "_qc.csv";
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export QC flags"), suggestion,
-                                                      tr("CSV files (*.csv)"));
-    if (!path.isEmpty() && exportQcCsv(path)) statusBar()->showMessage(tr("Wrote %1").arg(path));
-  });
-  connect(ui_->actionSaveScreenshot, &QAction::triggered, this, [this] {
-    const QSize view = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
-    bool ok = false;
-    const QString text = QInputDialog::getText(
-        this, tr("Save screenshot"), tr("Size in pixels (width x height):"), QLineEdit::Normal,
-        QString("%1x%2").arg(view.width()).arg(view.height()), &ok);
-    if (!ok) return;
-    const QStringList parts = text.toLower().split('x');
-    const int width = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
-    const int height = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
-    if (width <= 0 || height <= 0) {
-      reportError(tr("Save screenshot"), tr("'%1' is not a size like 1920x1080.").arg(text));
-      return;
-    }
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "sharksim.png",
-                                                      tr("PNG images (*.png)"));
-    if (!path.isEmpty() && saveScreenshot(path, QSize(width, height))) {
-      statusBar()->showMessage(tr("Wrote %1").arg(path));
-    }
-  });
-  connect(ui_->actionQuit, &QAction::triggered, this, &QWidget::close);
-  connect(ui_->actionResetView, &QAction::triggered, this, [this] {
-    scene_->resetCamera();
-    camera_fitted_ = true;
-    render();
-  });
-  connect(ui_->actionAbout, &QAction::triggered, this,
-          [this] { QMessageBox::about(this, tr("About SharkSim"), aboutHtml()); });
-  connect(ui_->flaggedOnlyCheck, &QCheckBox::toggled, this, [this](bool only) {
-    model_->setFlaggedOnly(only);
-    scene_->highlightFix(std::nullopt);
-    render();
-  });
-  connect(ui_->qcTableView->selectionModel(), &QItemSelectionModel::selectionChanged, this,
-          [this] { focusSelectedFix(); });
-  connect(individual_picker_, qOverload<int>(&QComboBox::activated), this,
-          [this](int index) { selectIndividual(index); });
+void MainWindow::closeEvent(QCloseEvent* event) {
+  settings_.save();
+  QMainWindow::closeEvent(event);
 }
 
 bool MainWindow::openFile(const QString& path, const QString& individual) {
-  std::unique_ptr<TrackSession> fresh;
-  try {
-    fresh = TrackSession::open(path.toStdString(), individual.toStdString());
-  } catch (const std::exception& e) {
+  if (loading_) return false;
+  loading_ = true;
+  const AnalysisOptions analysis = settings_.analysis();
+  const SimulationOptions model = settings_.simulation();
+  const std::string file = path.toStdString(), id = individual.toStdString();
+  QFutureWatcher<std::shared_ptr<LoadResult>> watcher;
+  QEventLoop loop;
+  connect(&watcher, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, &loop,
+          &QEventLoop::quit);
+  // Only copies cross to the worker: if the user cancels, the window forgets the load and the
+  // worker finishes on its own.
+  watcher.setFuture(QtConcurrent::run([file, id, analysis, model] {
+    auto result = std::make_shared<LoadResult>();
+    try {
+      result->session = TrackSession::open(file, id, analysis, model);
+      if (result->session->sim) {
+        result->series = std::make_unique<KinematicsSeries>(
+            computeKinematicsSeries(*result->session->sim, result->session->table));
+      }
+    } catch (const std::exception& e) {
+      result->error = QString::fromStdString(e.what());
+    }
+    return result;
+  }));
+  QProgressDialog progress(tr("Reading %1 ...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 0,
+                           this);
+  progress.setWindowTitle(tr("Open track"));
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(400);
+  bool cancelled = false;
+  connect(&progress, &QProgressDialog::canceled, &loop, [&] {
+    cancelled = true;
+    loop.quit();
+  });
+  if (!watcher.isFinished()) loop.exec();
+  progress.reset();
+  loading_ = false;
+  if (cancelled) {
+    statusBar()->showMessage(tr("Opening %1 cancelled").arg(path));
+    return false;
+  }
+  std::shared_ptr<LoadResult> result = watcher.result();
+  if (!result->session) {
     // ReadError's message names the file, line and column, exactly as sharksim-cli prints it.
-    reportError(tr("Open track"), QString::fromStdString(e.what()));
+    reportError(tr("Open track"), result->error);
     return false;
   }
   // Nothing visible changed until here: the old track stays whole if anything above failed.
-  model_->setTable(&fresh->table);
-  session_ = std::move(fresh);
-  showSession();
+  model_->setTable(nullptr);
+  scene_->clear();
+  session_ = std::move(result->session);
+  if (result->series)
+    plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  showSession(result->series != nullptr);
   recent_->add(path);
   rebuildRecentMenu();
   statusBar()->showMessage(tr("Opened %1: %2 fixes, %3 individual(s)")
@@ -187,74 +209,90 @@ bool MainWindow::selectIndividual(int index) {
     return false;
   }
   model_->setTable(nullptr);  // the model must not look at the table while it is replaced
+  scene_->clear();
   session_->table = std::move(table);
   session_->individual = static_cast<std::size_t>(index);
+  session_->rebuildSimulation();
   individual_picker_->setCurrentIndex(index);
   showTable();
   return true;
 }
 
-void MainWindow::showSession() {
+bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
+  if (!session_ || fix_index >= session_->table.size()) return false;
+  const double t_s = playback_->clock().time_s();
+  scene_->clear();  // it points into the simulation about to be rebuilt
+  session_->table.setOverride(fix_index, used ? UseOverride::ForceUse : UseOverride::ForceExclude);
+  session_->rebuildSimulation();
+  showTable();
+  playback_->seek(t_s);
+  statusBar()->showMessage(tr("Line %1 %2 the path; %3 fixes used")
+                               .arg(session_->table.fixes[fix_index].row)
+                               .arg(used ? tr("put on") : tr("taken off"))
+                               .arg(session_->table.summary.used));
+  return true;
+}
+
+void MainWindow::showSession(bool series_ready) {
   individual_picker_->clear();
   for (const std::string& id : session_->individualIds()) {
     individual_picker_->addItem(id.empty() ? tr("(no id)") : QString::fromStdString(id));
   }
   individual_picker_->setCurrentIndex(static_cast<int>(session_->individual));
   individual_picker_->setEnabled(session_->file.individuals.size() > 1);
-  ui_->actionExportQc->setEnabled(true);
-  ui_->actionSaveScreenshot->setEnabled(true);
-  ui_->actionResetView->setEnabled(true);
-  showTable();
+  for (QAction* action : {ui_->actionExportQc, ui_->actionSaveScreenshot, ui_->actionResetView})
+    action->setEnabled(true);
+  showTable(series_ready);
 }
 
-void MainWindow::showTable() {
+void MainWindow::showTable(bool series_ready) {
   model_->setTable(&session_->table);
   ui_->flagCountsLabel->setText(flagCountsText(session_->table));
   ui_->flagCountsLabel->setToolTip(flagCountsToolTip(session_->table));
   setWindowTitle(QString::fromStdString(session_->title()) + " - SharkSim");
-  scene_->build(session_->table, renderer_, session_->title());
-  camera_fitted_ = true;
+  placeholder_->clear();
+  if (!session_->sim) {
+    playback_->clearTrack();
+    placeholder_->showMessage(renderer_,
+                              tr("No fix is used: tick some in the QC table.").toStdString());
+    render();
+    return;
+  }
+  render::PlaybackOptions options;
+  options.title = session_->title();
+  options.colouring = settings_.pathColouring();
+  options.camera = settings_.cameraMode();
+  scene_->build(*session_->sim, session_->table, renderer_, options);
+  playback_->setTrack(session_->sim->startTime_s(), session_->sim->endTime_s(),
+                      session_->table.time_kind, session_->table.summary.start_time_s);
+  playback_->setRate(settings_.playback_rate);
+  if (series_ready) {
+    series_ready = false;  // computed by the loading thread
+  } else {
+    plots_->setSeries(computeKinematicsSeries(*session_->sim, session_->table),
+                      session_->table.options.vmax_m_s);
+  }
+  showTime(session_->sim->startTime_s(), 0.0);
+}
+
+void MainWindow::showTime(double t_s, double wall_dt_s) {
+  if (!session_ || !session_->sim || scene_->empty()) return;
+  scene_->setTime(t_s, wall_dt_s);
+  plots_->setCursorTime(t_s);
   render();
 }
 
 void MainWindow::focusSelectedFix() {
   const QModelIndexList rows = ui_->qcTableView->selectionModel()->selectedRows();
-  if (rows.isEmpty() || !model_->table()) {
-    scene_->highlightFix(std::nullopt);
-  } else {
-    const std::size_t fix = model_->fixIndex(rows.first().row());
-    camera_fitted_ = !scene_->focusOnFix(fix) && camera_fitted_;
-    scene_->highlightFix(fix);
+  if (rows.isEmpty() || !model_->table() || scene_->empty()) {
+    if (!scene_->empty()) scene_->track().highlightFix(std::nullopt);
+    render();
+    return;
   }
-  render();
-}
-
-bool MainWindow::exportQcCsv(const QString& path) {
-  if (!session_) return false;
-  try {
-    AtomicFile output(path.toStdString(), session_->path);
-    writeQcCsvHeader(output.stream());
-    writeQcCsvRows(output.stream(), session_->table);
-    output.commit();
-  } catch (const std::exception& e) {
-    reportError(tr("Export QC flags"), QString::fromStdString(e.what()));
-    return false;
-  }
-  return true;
-}
-
-bool MainWindow::saveScreenshot(const QString& path, QSize size) {
-  if (!session_) return false;
-  if (size.isEmpty()) size = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
-  try {
-    render::renderTableToPng(session_->table, session_->title(), size.width(), size.height(),
-                             path.toStdString());
-  } catch (const std::exception& e) {
-    reportError(tr("Save screenshot"), QString::fromStdString(e.what()));
-    return false;
-  }
-  render();  // the offscreen window took the GL context; draw the view again
-  return true;
+  const std::size_t fix = model_->fixIndex(sorted_->mapToSource(rows.first()).row());
+  scene_->track().highlightFix(fix);
+  // The animation jumps to the fix's time: the camera, following the shark, goes with it.
+  playback_->seek(session_->table.t_s(fix));
 }
 
 const QcTable* MainWindow::table() const {
@@ -283,25 +321,6 @@ void MainWindow::reportError(const QString& action, const QString& message) {
   if (dialogs_enabled_) QMessageBox::critical(this, action, message);
 }
 
-void MainWindow::rebuildRecentMenu() {
-  ui_->menuRecent->clear();
-  const QStringList files = recent_->list();
-  for (const QString& file : files) {
-    QAction* action = ui_->menuRecent->addAction(QFileInfo(file).fileName());
-    action->setToolTip(file);
-    action->setStatusTip(file);
-    connect(action, &QAction::triggered, this, [this, file] { openFile(file); });
-  }
-  if (!files.isEmpty()) {
-    ui_->menuRecent->addSeparator();
-    connect(ui_->menuRecent->addAction(tr("Clear list")), &QAction::triggered, this, [this] {
-      recent_->clear();
-      rebuildRecentMenu();
-    });
-  }
-  ui_->menuRecent->setEnabled(!files.isEmpty());
-}
-
 void MainWindow::render() {
   render_window_->Render();
 }
@@ -316,45 +335,6 @@ void MainWindow::dropEvent(QDropEvent* event) {
   if (urls.isEmpty() || !urls.first().isLocalFile()) return;
   event->acceptProposedAction();
   openFile(urls.first().toLocalFile());
-}
-
-bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != ui_->trackView) return QMainWindow::eventFilter(watched, event);
-  switch (event->type()) {
-    case QEvent::MouseButtonPress:
-    case QEvent::Wheel:
-    case QEvent::KeyPress:
-      camera_fitted_ = false;  // the user moves the camera from here on: leave it alone
-      break;
-    case QEvent::Resize:
-      // Until the user moves the camera, keep the track fitted to the view (the dock settles
-      // its width after the first fit). Deferred: the render window learns its new size later.
-      if (camera_fitted_ && !scene_->empty()) {
-        QTimer::singleShot(0, this, [this] {
-          if (!camera_fitted_) return;
-          scene_->resetCamera();
-          render();
-        });
-      }
-      break;
-    default:
-      break;
-  }
-  if (event->type() == QEvent::ToolTip) {
-    auto* help = static_cast<QHelpEvent*>(event);
-    // VTK counts pixels from the bottom-left corner, in device pixels.
-    const double ratio = ui_->trackView->devicePixelRatioF();
-    const int x = static_cast<int>(help->pos().x() * ratio);
-    const int y = static_cast<int>((ui_->trackView->height() - help->pos().y()) * ratio);
-    if (const auto family = scene_->legendFamilyAt(x, y)) {
-      QToolTip::showText(help->globalPos(), flagDescriptions(render::flagFamilyStyle(*family).bits),
-                         ui_->trackView);
-    } else {
-      QToolTip::hideText();
-    }
-    return true;
-  }
-  return QMainWindow::eventFilter(watched, event);
 }
 
 }  // namespace sharksim::app

@@ -1,5 +1,6 @@
-// The main window: the 3D view of one track, its QC table in a dock, the individual picker.
-// Thin: loading and analysis are the core's, drawing is the render library's.
+// The main window: the playback view of one track with its playback bar, the kinematics plots
+// and the QC table in docks, the individual picker. Thin: loading, analysis and simulation are
+// the core's, drawing is the render library's, the widgets only show and forward.
 #pragma once
 
 #include <QMainWindow>
@@ -8,9 +9,12 @@
 #include <QStringList>
 #include <memory>
 
+#include "AppSettings.h"
 #include "core/track/QcTable.h"
 
+class QActionGroup;
 class QComboBox;
+class QSortFilterProxyModel;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
@@ -20,11 +24,14 @@ class MainWindow;
 }
 
 namespace sharksim::render {
+class PlaybackScene;
 class TrackScene;
-}
+}  // namespace sharksim::render
 
 namespace sharksim::app {
 
+class KinematicsPlots;
+class PlaybackBar;
 class QcTableModel;
 class RecentFiles;
 struct TrackSession;
@@ -36,15 +43,22 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  // What File > Open, Open Recent, drag and drop and the command line all call. On failure the
-  // window keeps the track it had, reports the error and returns false.
+  // What File > Open, Open Recent, drag and drop and the command line all call. Reads on a
+  // worker thread behind a progress dialog while the window keeps handling events; returns when
+  // done. On failure the window keeps the track it had, reports the error and returns false.
   bool openFile(const QString& path, const QString& individual = QString());
   // Re-analyses the file for another individual (index into individuals()).
   bool selectIndividual(int index);
-  // The `sharksim-cli qc` CSV of the shown individual, written atomically.
+  // Forces a fix onto or off the path (the QC table's check box); path, plots and view follow.
+  bool setFixUsed(std::size_t fix_index, bool used);
+  // Exports: the same files as sharksim-cli qc / kinematics / render.
   bool exportQcCsv(const QString& path);
-  // The 3D scene rendered offscreen to PNG; an empty size means the view's size in pixels.
+  bool exportKinematicsCsv(const QString& path, double dt_s = 0.1);
+  // The playback scene at the current time, offscreen; an empty size means the view's size.
   bool saveScreenshot(const QString& path, QSize size = QSize());
+  bool exportVideo(const QString& path, double from_s, double to_s, double fps, double speed,
+                   QSize size);
+  bool exportPlots(const QString& path);  // .png or .svg
 
   // Off in tests and batch screenshots: errors go to lastError() and errorOccurred() only.
   void setDialogsEnabled(bool enabled) { dialogs_enabled_ = enabled; }
@@ -52,10 +66,16 @@ class MainWindow : public QMainWindow {
 
   const QcTableModel* qcModel() const { return model_; }
   QcTableModel* qcModel() { return model_; }
+  QSortFilterProxyModel* qcSortModel() const { return sorted_; }
   const QcTable* table() const;  // nullptr before the first successful open
   QStringList individuals() const;
   QVTKOpenGLNativeWidget* trackView() const;
   vtkRenderer* renderer() const;
+  KinematicsPlots* plots() const { return plots_; }
+  PlaybackBar* playbackBar() const { return playback_; }
+  render::PlaybackScene* scene() const { return scene_.get(); }
+  const AppSettings& settings() const { return settings_; }
+  void applySettings(const AppSettings& settings);  // rebuilds the model if it changed
 
  signals:
   void trackLoaded(const QString& path);
@@ -65,26 +85,42 @@ class MainWindow : public QMainWindow {
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void closeEvent(QCloseEvent* event) override;
 
  private:
+  void buildMenus();
   void connectActions();
+  void connectExports();
   void reportError(const QString& action, const QString& message);
-  void showSession();  // model, scene, picker and title from session_
-  void showTable();    // model and scene only (after picking another individual)
+  // Model, scene, picker and title from session_; `series_ready`: the plots already have it.
+  void showSession(bool series_ready = false);
+  // Model, scene and plots of session_'s table (after another individual, an override).
+  void showTable(bool series_ready = false);
+  void showTime(double t_s, double wall_dt_s);
   void focusSelectedFix();
   void rebuildRecentMenu();
   void render();
+  void setCameraMode(render::CameraMode mode);
 
   std::unique_ptr<Ui::MainWindow> ui_;
   std::unique_ptr<TrackSession> session_;
-  std::unique_ptr<render::TrackScene> scene_;
+  std::unique_ptr<render::PlaybackScene> scene_;
+  std::unique_ptr<render::TrackScene> placeholder_;  // the "open a file" message
   std::unique_ptr<RecentFiles> recent_;
+  AppSettings settings_;
   QcTableModel* model_ = nullptr;
+  QSortFilterProxyModel* sorted_ = nullptr;
   QComboBox* individual_picker_ = nullptr;
+  PlaybackBar* playback_ = nullptr;
+  KinematicsPlots* plots_ = nullptr;
+  QActionGroup* colouring_group_ = nullptr;
+  QActionGroup* camera_group_ = nullptr;
   vtkGenericOpenGLRenderWindow* render_window_ = nullptr;  // owned by the view
   vtkRenderer* renderer_ = nullptr;                        // owned by the render window
   bool dialogs_enabled_ = true;
-  bool camera_fitted_ = false;  // the camera is still where resetCamera() put it
+  bool loading_ = false;
+  QPoint drag_from_;
+  bool dragging_ = false;
   QString last_error_;
 };
 

@@ -105,11 +105,37 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
           return has_position ? number(fix.y_m, 2) : QString();
         case kSpeedColumn:
           return number(table_->speed_m_s[i], 3);
+        case kSeverityColumn:
+          return qcSeverityName(qcSeverity(*table_, i));
         case kFlagsColumn:
           return QString::fromStdString(qcFlagList(fix.flags)).replace(';', ", ");
         case kUsedColumn:
           return used ? tr("yes") : tr("no");
       }
+      return {};
+    case kSortRole:
+      switch (index.column()) {
+        case kRowColumn:
+          return static_cast<qulonglong>(fix.row);
+        case kTimeColumn:
+        case kTSecondsColumn:
+          return table_->t_s(i);
+        case kXColumn:
+          return fix.x_m;
+        case kYColumn:
+          return fix.y_m;
+        case kSpeedColumn:
+          return std::isfinite(table_->speed_m_s[i]) ? table_->speed_m_s[i] : -1.0;
+        case kSeverityColumn:
+          return qcSeverity(*table_, i);
+        case kFlagsColumn:
+          return QString::fromStdString(qcFlagList(fix.flags));
+        case kUsedColumn:
+          return used ? 1 : 0;
+      }
+      return {};
+    case Qt::CheckStateRole:
+      if (index.column() == kUsedColumn) return used ? Qt::Checked : Qt::Unchecked;
       return {};
     case Qt::DecorationRole:
       if (index.column() == kFlagsColumn) {
@@ -121,8 +147,9 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
     case Qt::ToolTipRole:
       if (index.column() == kFlagsColumn && fix.flags != 0) return flagDescriptions(fix.flags);
       if (index.column() == kUsedColumn) {
-        return used ? tr("The path goes through this fix.")
-                    : tr("The path skips this fix (an excluding flag, or excluded by hand).");
+        return used ? tr("The path goes through this fix. Untick to exclude it.")
+                    : tr("The path skips this fix (an excluding flag, or excluded by hand). "
+                         "Tick to use it anyway.");
       }
       return {};
     case Qt::TextAlignmentRole:
@@ -138,8 +165,8 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
 
 QVariant QcTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal) return {};
-  static const char* const names[kColumnCount] = {"row", "time",      "t_s",   "x_m",
-                                                  "y_m", "speed_m_s", "flags", "used"};
+  static const char* const names[kColumnCount] = {"row",       "time",     "t_s",   "x_m", "y_m",
+                                                  "speed_m_s", "severity", "flags", "used"};
   static const char* const tips[kColumnCount] = {
       "Line in the file (the header is line 1)",
       "Time stamp as in the file: ISO 8601 UTC, or seconds",
@@ -147,12 +174,54 @@ QVariant QcTableModel::headerData(int section, Qt::Orientation orientation, int 
       "East of the origin (the first fix), metres",
       "North of the origin, metres",
       "Speed from the previous used fix, m/s",
+      "excluded: a flag keeps the fix off the path; check: used against such a flag (by "
+      "hand); note: a flag that only informs (gap, time reversal)",
       "Quality-control flags; hover a cell for what they mean",
-      "Whether the path goes through this fix"};
+      "Whether the path goes through this fix; tick or untick to override the flags"};
   if (section < 0 || section >= kColumnCount) return {};
   if (role == Qt::DisplayRole) return QString::fromLatin1(names[section]);
   if (role == Qt::ToolTipRole) return tr(tips[section]);
   return {};
+}
+
+Qt::ItemFlags QcTableModel::flags(const QModelIndex& index) const {
+  Qt::ItemFlags f = QAbstractTableModel::flags(index);
+  if (index.column() == kUsedColumn && table_) {
+    const std::size_t i = rows_[static_cast<std::size_t>(index.row())];
+    if ((table_->fixes[i].flags & kInvalid) == 0) f |= Qt::ItemIsUserCheckable;
+  }
+  return f;
+}
+
+bool QcTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (!table_ || role != Qt::CheckStateRole || index.column() != kUsedColumn) return false;
+  const std::size_t i = rows_[static_cast<std::size_t>(index.row())];
+  emit useToggled(i, value.toInt() == Qt::Checked);
+  return true;
+}
+
+void QcTableModel::refresh() {
+  if (rows_.empty()) return;
+  emit dataChanged(index(0, 0), index(static_cast<int>(rows_.size()) - 1, kColumnCount - 1));
+}
+
+int qcSeverity(const QcTable& table, std::size_t i) {
+  const std::uint32_t flags = table.fixes[i].flags;
+  if (flags == 0) return 0;
+  if (flags & kExcludingFlags) return table.used[i] ? 2 : 3;
+  return 1;
+}
+
+QString qcSeverityName(int severity) {
+  switch (severity) {
+    case 3:
+      return QObject::tr("excluded");
+    case 2:
+      return QObject::tr("check");
+    case 1:
+      return QObject::tr("note");
+  }
+  return QString();
 }
 
 QString flagDescriptions(std::uint32_t flags) {

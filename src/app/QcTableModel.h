@@ -21,6 +21,7 @@ class QcTableModel : public QAbstractTableModel {
     kXColumn,
     kYColumn,
     kSpeedColumn,
+    kSeverityColumn,  // excluded, check (an excluding flag the user overrode), note, -
     kFlagsColumn,
     kUsedColumn,
     kColumnCount
@@ -45,6 +46,17 @@ class QcTableModel : public QAbstractTableModel {
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
   QVariant headerData(int section, Qt::Orientation orientation,
                       int role = Qt::DisplayRole) const override;
+  // The used column is a check box: ticking it asks (useToggled) to force the fix in or out.
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  // Rows changed in place (after an override): repaint without losing the selection.
+  void refresh();
+
+  // The role a sort proxy sorts by: numbers for numeric columns, severity rank, text otherwise.
+  static constexpr int kSortRole = Qt::UserRole + 1;
+
+ signals:
+  void useToggled(std::size_t fix_index, bool use);
 
  private:
   void rebuildRows();
@@ -53,6 +65,11 @@ class QcTableModel : public QAbstractTableModel {
   bool flagged_only_ = true;
   std::vector<std::size_t> rows_;
 };
+
+// 3 excluded by a flag, 2 used against an excluding flag (the user's override), 1 with a flag
+// that only informs (gap, time reversal), 0 unflagged.
+int qcSeverity(const QcTable& table, std::size_t fix_index);
+QString qcSeverityName(int severity);
 
 // "11 of 678 fixes flagged, 669 used: exact_duplicate 3, ..." for the dock's label.
 QString flagCountsText(const QcTable& table);

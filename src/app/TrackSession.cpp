@@ -5,17 +5,39 @@
 namespace sharksim::app {
 
 std::unique_ptr<TrackSession> TrackSession::open(const std::string& path,
-                                                 const std::string& individual_id) {
+                                                 const std::string& individual_id,
+                                                 const AnalysisOptions& options,
+                                                 const SimulationOptions& model,
+                                                 const Progress& progress) {
+  auto report = [&](const char* stage) {
+    if (progress) progress(stage);
+  };
   auto session = std::make_unique<TrackSession>();
   session->path = path;
+  session->options = options;
+  session->model = model;
+  report("Reading");
   session->file = loadTrackFile(path, session->options);
   session->individual = selectIndividual(session->file, individual_id);
+  report("Quality control");
   session->table = session->analyse(session->individual);
+  report("Path and shark");
+  session->rebuildSimulation();
   return session;
 }
 
 QcTable TrackSession::analyse(std::size_t individual_index) const {
   return analyseIndividual(file, individual_index, options);
+}
+
+void TrackSession::rebuildSimulation() {
+  sim.reset();
+  if (table.summary.used == 0) return;
+  try {
+    sim = std::make_unique<Simulation>(table, model);
+  } catch (const std::invalid_argument&) {
+    sim.reset();  // no used fix with a position
+  }
 }
 
 std::vector<std::string> TrackSession::individualIds() const {

@@ -1,29 +1,44 @@
-// The file the window shows: everything read from it and the QC table of the chosen individual.
-// Built whole or not at all, so the window never holds a half-loaded track.
+// The file the window shows: everything read from it, the QC table of the chosen individual and
+// the simulation built on it. Built whole or not at all (on a worker thread), so the window never
+// holds a half-loaded track.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
 
 namespace sharksim::app {
 
 struct TrackSession {
   std::string path;
-  AnalysisOptions options;  // the CLI's defaults, so exports match `sharksim-cli qc`
+  AnalysisOptions options;  // the CLI's defaults unless the settings say otherwise
+  SimulationOptions model;
   TrackFile file;
   std::size_t individual = 0;
   QcTable table;
+  // Of `table`; null when no fix is used (the user excluded them all).
+  std::unique_ptr<Simulation> sim;
 
-  // Reads and analyses `path`; "" picks the first individual. Throws ReadError,
+  // Stages as they start ("Reading", "Quality control", "Path and shark"), for a progress
+  // dialog; called on the loading thread.
+  using Progress = std::function<void(const char* stage)>;
+
+  // Reads, analyses and models `path`; "" picks the first individual. Throws ReadError,
   // std::invalid_argument (unknown individual) or another std::exception.
   static std::unique_ptr<TrackSession> open(const std::string& path,
-                                            const std::string& individual_id = "");
+                                            const std::string& individual_id,
+                                            const AnalysisOptions& options,
+                                            const SimulationOptions& model,
+                                            const Progress& progress = {});
 
   // The QC table of another individual of the same file. Throws like open().
   QcTable analyse(std::size_t individual_index) const;
+  // After the table's overrides or the model changed. Never throws: no used fix gives no sim.
+  void rebuildSimulation();
 
   std::vector<std::string> individualIds() const;
   // "file.csv" or "file.csv - ID": the scene's and the screenshot's title.

@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "MainWindow.h"
+#include "PlaybackBar.h"
 #include "core/Version.h"
 
 namespace {
@@ -27,6 +28,7 @@ struct Options {
                                 "Individual (animal) to show in a multi-animal file; default: the "
                                 "first.",
                                 "ID"};
+  QCommandLineOption time{"time", "Start at this clock time, s since the first fix.", "S"};
   QCommandLineOption screenshot{
       "screenshot",
       "Open FILE, save a PNG of the whole window to PATH once it is shown, and quit (exit status "
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
   Options options;
   parser.addOption(options.individual);
   parser.addOption(options.screenshot);
+  parser.addOption(options.time);
   parser.addOption(options.window_size);
   parser.addPositionalArgument("FILE", "Track file: CSV, Movebank CSV or MATLAB .mat.", "[FILE]");
 
@@ -127,6 +130,8 @@ int main(int argc, char** argv) {
   QTimer::singleShot(0, &window, [&] {
     if (file.isEmpty()) return;
     const bool opened = window.openFile(file, individual);
+    if (opened && parser.isSet(options.time))
+      window.playbackBar()->seek(parser.value(options.time).toDouble());
     if (screenshot.isEmpty()) return;
     if (!opened) {
       std::cerr << "sharksim: error: " << window.lastError().toStdString() << "\n";

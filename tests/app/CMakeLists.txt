@@ -4,7 +4,8 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
 add_executable(sharksim_app_tests test_main_window.cpp)
-target_link_libraries(sharksim_app_tests PRIVATE sharksim_app GTest::gtest)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+target_link_libraries(sharksim_app_tests PRIVATE sharksim_app Qt5::Test GTest::gtest)
 add_dependencies(sharksim_app_tests sharksim-cli)
 target_compile_definitions(sharksim_app_tests PRIVATE
   SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>"

@@ -13,6 +13,7 @@
 #include <QProcess>
 #include <QSet>
 #include <QSettings>
+#include <QSortFilterProxyModel>
 #include <QSurfaceFormat>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -20,10 +21,17 @@
 #include <fstream>
 #include <memory>
 
+#include <QTest>
+#include <QtCharts/QChartView>
+
+#include "KinematicsPlots.h"
 #include "MainWindow.h"
+#include "PlaybackBar.h"
 #include "QcTableModel.h"
 #include "core/sim/TrackLoader.h"
+#include "core/track/QcFlags.h"
 #include "render/FlagStyle.h"
+#include "render/PlaybackScene.h"
 
 namespace sharksim::app {
 namespace {
@@ -148,17 +156,80 @@ TEST_F(MainWindowTest, ExportedQcCsvIsWhatTheCommandLineWrites) {
   EXPECT_FALSE(window_->exportQcCsv(kSeals));
 }
 
-TEST_F(MainWindowTest, SelectingAFixCentresTheViewOnIt) {
+TEST_F(MainWindowTest, SelectingAFixJumpsTheAnimationThere) {
   ASSERT_TRUE(window_->openFile(kSample));
   auto* view = window_->findChild<QTableView*>("qcTableView");
   ASSERT_NE(view, nullptr);
   const int row = 5;
-  view->selectionModel()->select(window_->qcModel()->index(row, 0),
+  view->selectionModel()->select(window_->qcSortModel()->index(row, 0),
                                  QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
-  const Fix& fix = window_->table()->fixes[window_->qcModel()->fixIndex(row)];
-  const double* focal = window_->renderer()->GetActiveCamera()->GetFocalPoint();
-  EXPECT_NEAR(focal[0], fix.x_m, 1e-6);
-  EXPECT_NEAR(focal[1], fix.y_m, 1e-6);
+  const std::size_t fix = window_->qcModel()->fixIndex(
+      window_->qcSortModel()->mapToSource(window_->qcSortModel()->index(row, 0)).row());
+  EXPECT_NEAR(window_->playbackBar()->clock().time_s(), window_->table()->t_s(fix), 1e-9);
+  EXPECT_NEAR(window_->scene()->frame().t_s, window_->table()->t_s(fix), 1e-9);
+}
+
+// The smoke test: a real file, play, seek by clicking a plot, select a QC row, toggle a
+// fix, export a screenshot and look at it.
+TEST_F(MainWindowTest, SmokeOpenPlaySeekSelectToggleExport) {
+  ASSERT_TRUE(window_->openFile(kSample)) << window_->lastError().toStdString();
+  PlaybackBar* bar = window_->playbackBar();
+  bar->setRate(20.0);
+  bar->togglePlay();
+  QTest::qWait(600);
+  bar->togglePlay();
+  const double played_to = bar->clock().time_s();
+  EXPECT_GT(played_to, 5.0);  // 0.6 s at x20, less what the first frames took
+  EXPECT_NEAR(window_->scene()->frame().t_s, played_to, 1e-9);
+
+  KinematicsPlots* plots = window_->plots();
+  QWidget* viewport = plots->speedView()->viewport();
+  const int x = plots->xAtTime(1200.0);
+  QTest::mouseClick(viewport, Qt::LeftButton, Qt::NoModifier, QPoint(x, viewport->height() / 2));
+  EXPECT_NEAR(bar->clock().time_s(), plots->timeAtX(x), 1e-6);
+  EXPECT_NEAR(bar->clock().time_s(), 1200.0, 10.0);
+  EXPECT_NEAR(plots->cursorTime(), bar->clock().time_s(), 1e-9);
+
+  auto* view = window_->findChild<QTableView*>("qcTableView");
+  view->selectionModel()->select(window_->qcSortModel()->index(2, 0),
+                                 QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  const std::size_t fix = window_->qcModel()->fixIndex(
+      window_->qcSortModel()->mapToSource(window_->qcSortModel()->index(2, 0)).row());
+  EXPECT_NEAR(bar->clock().time_s(), window_->table()->t_s(fix), 1e-9);
+
+  // A speed outlier, excluded by QC: the user puts it back on the path.
+  std::size_t outlier = window_->table()->size();
+  for (std::size_t i = 0; i < window_->table()->size(); ++i) {
+    if ((window_->table()->fixes[i].flags & kSpeed) && !window_->table()->used[i]) outlier = i;
+  }
+  ASSERT_LT(outlier, window_->table()->size());
+  const std::size_t used_before = window_->table()->summary.used;
+  const int model_row = window_->qcModel()->rowOfFix(outlier);
+  ASSERT_GE(model_row, 0);
+  const QModelIndex used_cell = window_->qcModel()->index(model_row, QcTableModel::kUsedColumn);
+  EXPECT_TRUE(window_->qcModel()->flags(used_cell) & Qt::ItemIsUserCheckable);
+  ASSERT_TRUE(window_->qcModel()->setData(used_cell, Qt::Checked, Qt::CheckStateRole));
+  EXPECT_EQ(window_->table()->summary.used, used_before + 1);
+  EXPECT_TRUE(window_->table()->used[outlier]);
+  EXPECT_EQ(window_->qcModel()->data(used_cell, Qt::CheckStateRole).toInt(), Qt::Checked);
+  EXPECT_EQ(window_->qcModel()
+                ->data(window_->qcModel()->index(model_row, QcTableModel::kSeverityColumn))
+                .toString(),
+            "check");
+  EXPECT_FALSE(window_->scene()->empty());
+
+  const QString path = outputPath("smoke_screenshot.png");
+  ASSERT_TRUE(window_->saveScreenshot(path, QSize(640, 360))) << window_->lastError().toStdString();
+  const QImage image = QImage(path).convertToFormat(QImage::Format_RGB32);
+  ASSERT_EQ(image.size(), QSize(640, 360));
+  int passed_red = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int xx = 0; xx < image.width(); ++xx) {
+      const QRgb p = image.pixel(xx, y);
+      passed_red += qRed(p) > 190 && qGreen(p) < 60 && qBlue(p) < 60;
+    }
+  }
+  EXPECT_GT(passed_red, 30) << "the path already swum (red) is missing from " << path.toStdString();
 }
 
 TEST_F(MainWindowTest, TheGrabbedWindowShowsTheTrackAndItsFlags) {

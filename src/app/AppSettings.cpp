@@ -1,0 +1,109 @@
+#include "AppSettings.h"
+
+#include <QSettings>
+#include <QStringList>
+
+namespace sharksim::app {
+namespace {
+
+QString member(const QSettings& settings, const char* key, const QStringList& allowed,
+               const QString& fallback) {
+  const QString value = settings.value(key, fallback).toString();
+  return allowed.contains(value) ? value : fallback;
+}
+
+}  // namespace
+
+AppSettings AppSettings::load() {
+  const QSettings settings;
+  AppSettings s;
+  const double length = settings.value("model/body_length_m", s.body_length_m).toDouble();
+  if (length > 0.05 && length < 20.0) s.body_length_m = length;
+  s.preset = member(settings, "qc/preset",
+                    {"auto", "leopard-shark-auv", "argos-marine-mammal", "gps", "none"}, s.preset);
+  const double vmax = settings.value("qc/vmax_m_s", 0.0).toDouble();
+  s.vmax_m_s = vmax > 0.0 ? vmax : 0.0;
+  s.harmonics = member(settings, "model/harmonics", {"A", "B", "C", "D"}, s.harmonics);
+  s.spline = member(settings, "model/spline", {"thesis", "catmull-rom", "centripetal"}, s.spline);
+  s.colouring = member(settings, "view/colouring", {"knots", "time", "speed", "qc"}, s.colouring);
+  s.camera =
+      member(settings, "view/camera", {"follow", "orbit", "top", "overview", "free"}, s.camera);
+  const double rate = settings.value("playback/rate", 1.0).toDouble();
+  if (rate >= 0.25 && rate <= 1000.0) s.playback_rate = rate;
+  return s;
+}
+
+void AppSettings::save() const {
+  QSettings settings;
+  settings.setValue("model/body_length_m", body_length_m);
+  settings.setValue("qc/preset", preset);
+  settings.setValue("qc/vmax_m_s", vmax_m_s);
+  settings.setValue("model/harmonics", harmonics);
+  settings.setValue("model/spline", spline);
+  settings.setValue("view/colouring", colouring);
+  settings.setValue("view/camera", camera);
+  settings.setValue("playback/rate", playback_rate);
+}
+
+AnalysisOptions AppSettings::analysis() const {
+  AnalysisOptions options;
+  options.preset = preset.toStdString();
+  options.body_length_m = body_length_m;
+  if (vmax_m_s > 0.0) options.vmax_m_s = vmax_m_s;
+  return options;
+}
+
+SimulationOptions AppSettings::simulation() const {
+  SimulationOptions options;
+  options.body_length_m = body_length_m;
+  options.harmonics = harmonicModeFromName(harmonics.toStdString());
+  options.spline.kind = splineKindFromName(spline.toStdString());
+  return options;
+}
+
+render::PathColouring AppSettings::pathColouring() const {
+  if (colouring == "time") return render::PathColouring::Time;
+  if (colouring == "speed") return render::PathColouring::Speed;
+  if (colouring == "qc") return render::PathColouring::Qc;
+  return render::PathColouring::Knots;
+}
+
+render::CameraMode AppSettings::cameraMode() const {
+  if (camera == "orbit") return render::CameraMode::Orbit;
+  if (camera == "top") return render::CameraMode::Top;
+  if (camera == "overview") return render::CameraMode::Overview;
+  if (camera == "free") return render::CameraMode::Free;
+  return render::CameraMode::Follow;
+}
+
+QString colouringName(render::PathColouring colouring) {
+  switch (colouring) {
+    case render::PathColouring::Time:
+      return "time";
+    case render::PathColouring::Speed:
+      return "speed";
+    case render::PathColouring::Qc:
+      return "qc";
+    case render::PathColouring::Knots:
+      break;
+  }
+  return "knots";
+}
+
+QString cameraModeName(render::CameraMode mode) {
+  switch (mode) {
+    case render::CameraMode::Orbit:
+      return "orbit";
+    case render::CameraMode::Top:
+      return "top";
+    case render::CameraMode::Overview:
+      return "overview";
+    case render::CameraMode::Free:
+      return "free";
+    case render::CameraMode::Follow:
+      break;
+  }
+  return "follow";
+}
+
+}  // namespace sharksim::app

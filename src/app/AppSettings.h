@@ -1,0 +1,37 @@
+// What the user chose and keeps between sessions (QSettings): the animal, the QC preset, the
+// model and the view. Turned into the core's and the render library's options here, so the
+// widgets never assemble options themselves.
+#pragma once
+
+#include <QString>
+
+#include "core/sim/Simulation.h"
+#include "core/sim/TrackLoader.h"
+#include "render/CameraRig.h"
+#include "render/TrackColouring.h"
+
+namespace sharksim::app {
+
+struct AppSettings {
+  double body_length_m = 1.0;  // sets the size class (Table 4.1) and the vmax of the presets
+  QString preset = "auto";     // QC preset: auto, leopard-shark-auv, argos-marine-mammal, gps, none
+  double vmax_m_s = 0.0;       // 0: the preset's
+  QString harmonics = "B";     // A-D
+  QString spline = "centripetal";
+  QString colouring = "knots";  // knots, time, speed, qc
+  QString camera = "follow";    // follow, orbit, top, overview, free
+  double playback_rate = 1.0;
+
+  static AppSettings load();  // from QSettings, defaults where absent or invalid
+  void save() const;
+
+  AnalysisOptions analysis() const;
+  SimulationOptions simulation() const;
+  render::PathColouring pathColouring() const;
+  render::CameraMode cameraMode() const;
+};
+
+QString colouringName(render::PathColouring colouring);
+QString cameraModeName(render::CameraMode mode);
+
+}  // namespace sharksim::app

@@ -1,0 +1,85 @@
+#include "Exports.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "core/sim/KinematicsCsv.h"
+#include "core/util/AtomicFile.h"
+#include "render/OffscreenView.h"
+#include "render/VideoEncoder.h"
+
+namespace sharksim::app {
+namespace {
+
+Simulation& requireSimulation(TrackSession& session) {
+  if (!session.sim) throw std::runtime_error("no fix is used: there is no path to draw");
+  return *session.sim;
+}
+
+render::PlaybackOptions playbackOptions(const ExportView& view) {
+  render::PlaybackOptions options;
+  options.title = view.title;
+  options.colouring = view.colouring;
+  // Free is the user's own camera, which an offscreen view does not have: follow instead.
+  options.camera =
+      view.camera == render::CameraMode::Free ? render::CameraMode::Follow : view.camera;
+  return options;
+}
+
+}  // namespace
+
+void exportScreenshot(TrackSession& session, const ExportView& view, const std::string& png_path) {
+  Simulation& sim = requireSimulation(session);
+  render::OffscreenView offscreen(view.width, view.height);
+  render::PlaybackScene scene;
+  scene.build(sim, session.table, offscreen.renderer(), playbackOptions(view));
+  scene.setTime(view.t_s);
+  offscreen.render();
+  offscreen.writePng(png_path);
+}
+
+std::size_t videoFrameCount(const VideoRange& range) {
+  if (!(range.to_s > range.from_s) || !(range.fps > 0) || !(range.speed > 0)) return 0;
+  return static_cast<std::size_t>(
+      std::max(1.0, std::round((range.to_s - range.from_s) / range.speed * range.fps)));
+}
+
+bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange& range,
+                 const std::string& video_path,
+                 const std::function<bool(std::size_t, std::size_t)>& progress) {
+  Simulation& sim = requireSimulation(session);
+  const std::size_t frames = videoFrameCount(range);
+  if (frames == 0) throw std::invalid_argument("the video's end must be after its start");
+  render::OffscreenView offscreen(view.width, view.height);
+  render::PlaybackScene scene;
+  scene.build(sim, session.table, offscreen.renderer(), playbackOptions(view));
+  render::VideoOptions options;
+  options.width = view.width;
+  options.height = view.height;
+  options.fps = range.fps;
+  render::VideoEncoder encoder(video_path, options);
+  std::vector<std::uint8_t> rgb;
+  const double wall_dt = 1.0 / range.fps;
+  for (std::size_t k = 0; k < frames; ++k) {
+    const double t = std::min(range.to_s, range.from_s + double(k) * range.speed * wall_dt);
+    scene.setTime(t, k == 0 ? 0.0 : wall_dt);
+    offscreen.render();
+    offscreen.readRgb(rgb);
+    encoder.addFrame(rgb.data());
+    if (progress && !progress(k + 1, frames)) return false;  // the encoder removes its file
+  }
+  encoder.finish();
+  return true;
+}
+
+void exportKinematicsCsv(const TrackSession& session, double dt_s, const std::string& csv_path) {
+  if (!session.sim) throw std::runtime_error("no fix is used: there is no path to sample");
+  const Simulation& sim = *session.sim;
+  AtomicFile output(csv_path, session.path);
+  writeKinematicsCsv(output.stream(), sim, regularTimes(sim.startTime_s(), sim.endTime_s(), dt_s));
+  output.commit();
+}
+
+}  // namespace sharksim::app

@@ -1,0 +1,41 @@
+// What the window writes: an annotated screenshot and a video of the playback scene (offscreen,
+// at any size), and the kinematics table; the same files `sharksim-cli render`, `video` and
+// `kinematics` write, through the same render and core code. Plots and QC CSV are exported by
+// their own widgets and QcCsv.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "TrackSession.h"
+#include "render/PlaybackScene.h"
+
+namespace sharksim::app {
+
+struct ExportView {
+  double t_s = 0.0;
+  render::PathColouring colouring = render::PathColouring::Knots;
+  render::CameraMode camera = render::CameraMode::Follow;
+  std::string title;
+  int width = 1920, height = 1080;
+};
+
+// Throws std::exception with a message naming the file on any failure; nothing is left behind.
+void exportScreenshot(TrackSession& session, const ExportView& view, const std::string& png_path);
+
+struct VideoRange {
+  double from_s = 0.0, to_s = 0.0;
+  double fps = 30.0;
+  double speed = 1.0;  // clock seconds per video second
+};
+// Frames of the range; `progress(done, total)` after each frame returns false to cancel, which
+// removes the partial file and returns false. Throws on failure.
+bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange& range,
+                 const std::string& video_path,
+                 const std::function<bool(std::size_t, std::size_t)>& progress);
+std::size_t videoFrameCount(const VideoRange& range);
+
+// Every dt_s over the path's time range, as `sharksim-cli kinematics --dt`.
+void exportKinematicsCsv(const TrackSession& session, double dt_s, const std::string& csv_path);
+
+}  // namespace sharksim::app

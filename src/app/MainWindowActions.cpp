@@ -1,0 +1,426 @@
+// The main window's menus, shortcuts and exports: each action forwards to the session, the
+// playback bar, the scene or Exports.h, and reports errors the way the CLI prints them.
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <QActionGroup>
+#include <QApplication>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QItemSelectionModel>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QProgressDialog>
+#include <QSortFilterProxyModel>
+#include <QTimer>
+#include <QToolTip>
+#include <QWheelEvent>
+
+#include "AboutText.h"
+#include "Exports.h"
+#include "KinematicsPlots.h"
+#include "MainWindow.h"
+#include "PlaybackBar.h"
+#include "QcTableModel.h"
+#include "RecentFiles.h"
+#include "SettingsDialog.h"
+#include "TrackSession.h"
+#include "core/track/QcCsv.h"
+#include "core/util/AtomicFile.h"
+#include "render/PlaybackScene.h"
+#include "render/TrackScene.h"
+#include "ui_MainWindow.h"
+
+namespace sharksim::app {
+namespace {
+
+const char* const kFileFilter =
+    "Track files (*.csv *.txt *.tsv *.mat);;CSV files (*.csv *.txt *.tsv);;MATLAB files (*.mat);;"
+    "All files (*)";
+
+// "1920x1080" -> size; an empty size when it is not one.
+QSize parseSize(const QString& text) {
+  const QStringList parts = text.toLower().split('x');
+  const int w = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
+  const int h = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
+  return w > 0 && h > 0 && w <= 16384 && h <= 16384 ? QSize(w, h) : QSize();
+}
+
+QString baseName(const std::string& path) {
+  return QFileInfo(QString::fromStdString(path)).completeBaseName();
+}
+
+}  // namespace
+
+void MainWindow::buildMenus() {
+  QMenu* view = ui_->menuView;
+  view->addSeparator();
+  colouring_group_ = new QActionGroup(this);
+  const std::pair<render::PathColouring, QString> colourings[] = {
+      {render::PathColouring::Knots, tr("Colour path by &progress (thesis)")},
+      {render::PathColouring::Time, tr("Colour path by &time")},
+      {render::PathColouring::Speed, tr("Colour path by &speed")},
+      {render::PathColouring::Qc, tr("Colour path by &QC flag")}};
+  for (const auto& [colouring, label] : colourings) {
+    QAction* a = view->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(colouring == settings_.pathColouring());
+    a->setData(colouringName(colouring));
+    colouring_group_->addAction(a);
+  }
+  view->addSeparator();
+  camera_group_ = new QActionGroup(this);
+  const std::tuple<render::CameraMode, QString, QString> cameras[] = {
+      {render::CameraMode::Follow, tr("&Follow the shark"), "F"},
+      {render::CameraMode::Orbit, tr("&Orbit the shark"), "O"},
+      {render::CameraMode::Top, tr("&Map (top down)"), "M"},
+      {render::CameraMode::Overview, tr("Whole &track"), "T"},
+      {render::CameraMode::Free, tr("Free &camera"), "C"}};
+  for (const auto& [mode, label, key] : cameras) {
+    QAction* a = view->addAction(label);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(key));
+    a->setChecked(mode == settings_.cameraMode());
+    a->setData(cameraModeName(mode));
+    camera_group_->addAction(a);
+  }
+  QMenu* playback =
+      menuBar()
+          ->insertMenu(ui_->menuHelp->menuAction(), new QMenu(tr("&Playback", "menu"), this))
+          ->menu();
+  auto add = [&](const QString& label, const QKeySequence& key, auto slot) {
+    QAction* a = playback->addAction(label);
+    a->setShortcut(key);
+    a->setShortcutContext(Qt::WindowShortcut);
+    connect(a, &QAction::triggered, playback_, slot);
+    return a;
+  };
+  add(tr("&Play / pause"), QKeySequence(Qt::Key_Space), &PlaybackBar::togglePlay);
+  add(tr("Step &forward"), QKeySequence(Qt::CTRL | Qt::Key_Right), &PlaybackBar::stepForward);
+  add(tr("Step &back"), QKeySequence(Qt::CTRL | Qt::Key_Left), &PlaybackBar::stepBack);
+  add(tr("F&aster"), QKeySequence(Qt::Key_BracketRight), &PlaybackBar::faster);
+  add(tr("S&lower"), QKeySequence(Qt::Key_BracketLeft), &PlaybackBar::slower);
+
+  QMenu* file = ui_->menuFile;
+  QAction* before = ui_->actionQuit;
+  auto exportAction = [&](const QString& label, const QString& tip) {
+    QAction* a = new QAction(label, this);
+    a->setStatusTip(tip);
+    a->setToolTip(tip);
+    a->setObjectName(label);
+    file->insertAction(before, a);
+    return a;
+  };
+  QAction* kinematics = exportAction(tr("Export &kinematics as CSV..."),
+                                     tr("Path state and locomotion every 0.1 s, the same file as "
+                                        "sharksim-cli kinematics"));
+  QAction* video =
+      exportAction(tr("Export &video..."), tr("MP4 (ffmpeg) or OGV of the playback, at any size"));
+  QAction* plots = exportAction(tr("Export &plots..."), tr("The kinematics plots as PNG or SVG"));
+  file->insertSeparator(before);
+  QAction* preferences =
+      exportAction(tr("P&references..."), tr("Body length, QC preset and vmax, harmonics, spline"));
+  file->insertSeparator(before);
+  connect(kinematics, &QAction::triggered, this, [this] {
+    if (!session_) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export kinematics"),
+                                                      baseName(session_->path) + "_kinematics.csv",
+                                                      tr("CSV files (*.csv)"));
+    if (!path.isEmpty() && exportKinematicsCsv(path))
+      statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+  connect(video, &QAction::triggered, this, [this] {
+    if (!session_ || !session_->sim) return;
+    bool ok = false;
+    const QString size =
+        QInputDialog::getText(this, tr("Export video"), tr("Size in pixels (width x height):"),
+                              QLineEdit::Normal, "1280x720", &ok);
+    if (!ok) return;
+    const double span = session_->sim->endTime_s() - session_->sim->startTime_s();
+    const double speed = QInputDialog::getDouble(
+        this, tr("Export video"), tr("Playback speed (clock seconds per video second):"),
+        std::max(1.0, span / 60.0), 0.01, 1e7, 2, &ok);
+    if (!ok) return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export video"), baseName(session_->path) + ".mp4",
+                                     tr("MP4 video (*.mp4);;Ogg Theora video (*.ogv)"));
+    if (path.isEmpty()) return;
+    if (exportVideo(path, session_->sim->startTime_s(), session_->sim->endTime_s(), 30.0, speed,
+                    parseSize(size)))
+      statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+  connect(plots, &QAction::triggered, this, [this] {
+    if (!session_) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export plots"),
+                                                      baseName(session_->path) + "_plots.svg",
+                                                      tr("SVG drawing (*.svg);;PNG image (*.png)"));
+    if (!path.isEmpty() && exportPlots(path)) statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+  connect(preferences, &QAction::triggered, this, [this] {
+    SettingsDialog dialog(settings_, this);
+    if (dialog.exec() == QDialog::Accepted) applySettings(dialog.settings());
+  });
+}
+
+void MainWindow::connectActions() {
+  connect(ui_->actionOpen, &QAction::triggered, this, [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open track"), QString(), kFileFilter);
+    if (!path.isEmpty()) openFile(path);
+  });
+  connect(ui_->actionQuit, &QAction::triggered, this, &QWidget::close);
+  connect(ui_->actionResetView, &QAction::triggered, this,
+          [this] { setCameraMode(render::CameraMode::Overview); });
+  connect(ui_->actionAbout, &QAction::triggered, this,
+          [this] { QMessageBox::about(this, tr("About SharkSim"), aboutHtml()); });
+  connect(ui_->flaggedOnlyCheck, &QCheckBox::toggled, this, [this](bool only) {
+    model_->setFlaggedOnly(only);
+    if (!scene_->empty()) scene_->track().highlightFix(std::nullopt);
+    render();
+  });
+  connect(ui_->qcTableView->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+          [this] { focusSelectedFix(); });
+  connect(model_, &QcTableModel::useToggled, this,
+          [this](std::size_t fix, bool used) { setFixUsed(fix, used); });
+  connect(individual_picker_, qOverload<int>(&QComboBox::activated), this,
+          [this](int index) { selectIndividual(index); });
+  connect(playback_, &PlaybackBar::timeChanged, this, &MainWindow::showTime);
+  connect(playback_, &PlaybackBar::rateChanged, this,
+          [this](double rate) { settings_.playback_rate = rate; });
+  connect(plots_, &KinematicsPlots::seekRequested, playback_, &PlaybackBar::seek);
+  connect(colouring_group_, &QActionGroup::triggered, this, [this](QAction* a) {
+    settings_.colouring = a->data().toString();
+    if (!scene_->empty()) {
+      scene_->setColouring(settings_.pathColouring());
+      render();
+    }
+  });
+  connect(camera_group_, &QActionGroup::triggered, this, [this](QAction* a) {
+    AppSettings probe = settings_;
+    probe.camera = a->data().toString();
+    setCameraMode(probe.cameraMode());
+  });
+}
+
+void MainWindow::setCameraMode(render::CameraMode mode) {
+  settings_.camera = cameraModeName(mode);
+  for (QAction* a : camera_group_->actions()) a->setChecked(a->data() == settings_.camera);
+  if (scene_->empty()) return;
+  scene_->setCameraMode(mode);
+  // A blend to the new mode needs frames even while paused.
+  for (int k = 1; k <= 12; ++k) {
+    QTimer::singleShot(k * 50, this, [this] {
+      if (!playback_->clock().playing()) showTime(playback_->clock().time_s(), 0.05);
+    });
+  }
+}
+
+void MainWindow::applySettings(const AppSettings& settings) {
+  const bool reanalyse =
+      settings.preset != settings_.preset || settings.vmax_m_s != settings_.vmax_m_s ||
+      settings.body_length_m != settings_.body_length_m ||
+      settings.harmonics != settings_.harmonics || settings.spline != settings_.spline;
+  settings_ = settings;
+  settings_.save();
+  if (reanalyse && session_) {
+    const QString path = QString::fromStdString(session_->path);
+    const QString id = QString::fromStdString(session_->table.individual);
+    openFile(path, id);
+  }
+}
+
+bool MainWindow::exportQcCsv(const QString& path) {
+  if (!session_) return false;
+  try {
+    AtomicFile output(path.toStdString(), session_->path);
+    writeQcCsvHeader(output.stream());
+    writeQcCsvRows(output.stream(), session_->table);
+    output.commit();
+  } catch (const std::exception& e) {
+    reportError(tr("Export QC flags"), QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::exportKinematicsCsv(const QString& path, double dt_s) {
+  if (!session_) return false;
+  try {
+    app::exportKinematicsCsv(*session_, dt_s, path.toStdString());
+  } catch (const std::exception& e) {
+    reportError(tr("Export kinematics"), QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::saveScreenshot(const QString& path, QSize size) {
+  if (!session_) return false;
+  if (size.isEmpty()) size = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
+  ExportView view{playback_->clock().time_s(),
+                  settings_.pathColouring(),
+                  settings_.cameraMode(),
+                  session_->title(),
+                  size.width(),
+                  size.height()};
+  try {
+    exportScreenshot(*session_, view, path.toStdString());
+  } catch (const std::exception& e) {
+    reportError(tr("Save screenshot"), QString::fromStdString(e.what()));
+    return false;
+  }
+  showTime(playback_->clock().time_s(), 0.0);  // the offscreen frame posed the shared shark
+  return true;
+}
+
+bool MainWindow::exportVideo(const QString& path, double from_s, double to_s, double fps,
+                             double speed, QSize size) {
+  if (!session_) return false;
+  if (size.isEmpty()) {
+    reportError(tr("Export video"), tr("the size must look like 1280x720"));
+    return false;
+  }
+  ExportView view{from_s,
+                  settings_.pathColouring(),
+                  settings_.cameraMode(),
+                  session_->title(),
+                  size.width(),
+                  size.height()};
+  const VideoRange range{from_s, to_s, fps, speed};
+  QProgressDialog progress(tr("Writing %1 ...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
+                           static_cast<int>(videoFrameCount(range)), this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  bool done = false;
+  try {
+    done = app::exportVideo(*session_, view, range, path.toStdString(),
+                            [&progress](std::size_t k, std::size_t) {
+                              progress.setValue(static_cast<int>(k));
+                              QApplication::processEvents();
+                              return !progress.wasCanceled();
+                            });
+  } catch (const std::exception& e) {
+    reportError(tr("Export video"), QString::fromStdString(e.what()));
+    return false;
+  }
+  showTime(playback_->clock().time_s(), 0.0);
+  if (!done) statusBar()->showMessage(tr("Video cancelled; nothing was written"));
+  return done;
+}
+
+bool MainWindow::exportPlots(const QString& path) {
+  QString error;
+  const bool ok = path.endsWith(".svg", Qt::CaseInsensitive)
+                      ? plots_->exportSvg(path, &error)
+                      : plots_->exportPng(path, QSize(1600, 700), &error);
+  if (!ok) reportError(tr("Export plots"), error);
+  return ok;
+}
+
+void MainWindow::rebuildRecentMenu() {
+  ui_->menuRecent->clear();
+  const QStringList files = recent_->list();
+  for (const QString& file : files) {
+    QAction* action = ui_->menuRecent->addAction(QFileInfo(file).fileName());
+    action->setToolTip(file);
+    action->setStatusTip(file);
+    connect(action, &QAction::triggered, this, [this, file] { openFile(file); });
+  }
+  if (!files.isEmpty()) {
+    ui_->menuRecent->addSeparator();
+    connect(ui_->menuRecent->addAction(tr("Clear list")), &QAction::triggered, this, [this] {
+      recent_->clear();
+      rebuildRecentMenu();
+    });
+  }
+  ui_->menuRecent->setEnabled(!files.isEmpty());
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != ui_->trackView || scene_->empty()) return QMainWindow::eventFilter(watched, event);
+  const render::CameraMode mode = settings_.cameraMode();
+  auto redraw = [this] {
+    if (!playback_->clock().playing()) showTime(playback_->clock().time_s(), 0.0);
+  };
+  switch (event->type()) {
+    case QEvent::MouseButtonPress:
+      drag_from_ = static_cast<QMouseEvent*>(event)->pos();
+      dragging_ = true;
+      if (mode == render::CameraMode::Orbit) return true;  // the rig turns, not VTK's style
+      if (mode != render::CameraMode::Free) setCameraMode(render::CameraMode::Free);
+      break;
+    case QEvent::MouseMove:
+      if (dragging_ && mode == render::CameraMode::Orbit) {
+        const QPoint d = static_cast<QMouseEvent*>(event)->pos() - drag_from_;
+        drag_from_ = static_cast<QMouseEvent*>(event)->pos();
+        scene_->cameraRig().orbitBy(0.4 * d.x(), 0.4 * d.y());
+        redraw();
+        return true;
+      }
+      break;
+    case QEvent::MouseButtonRelease:
+      dragging_ = false;
+      if (mode == render::CameraMode::Orbit) return true;
+      break;
+    case QEvent::Wheel:
+      if (mode != render::CameraMode::Free && mode != render::CameraMode::Overview) {
+        const double steps = static_cast<QWheelEvent*>(event)->angleDelta().y() / 120.0;
+        scene_->cameraRig().zoomBy(std::pow(1.15, steps));
+        redraw();
+        return true;
+      }
+      break;
+    case QEvent::Resize:
+      // The render window learns its new size after this event: draw again once it has.
+      QTimer::singleShot(0, this, [this] {
+        if (!scene_->empty()) showTime(playback_->clock().time_s(), 0.0);
+      });
+      break;
+    case QEvent::ToolTip: {
+      auto* help = static_cast<QHelpEvent*>(event);
+      // VTK counts pixels from the bottom-left corner, in device pixels.
+      const double ratio = ui_->trackView->devicePixelRatioF();
+      const int x = static_cast<int>(help->pos().x() * ratio);
+      const int y = static_cast<int>((ui_->trackView->height() - help->pos().y()) * ratio);
+      if (const auto family = scene_->track().legendFamilyAt(x, y)) {
+        QToolTip::showText(help->globalPos(),
+                           flagDescriptions(render::flagFamilyStyle(*family).bits), ui_->trackView);
+        return true;
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::connectExports() {
+  connect(ui_->actionExportQc, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export QC flags"), baseName(session_->path) + "_qc.csv", tr("CSV files (*.csv)"));
+    if (!path.isEmpty() && exportQcCsv(path)) statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+  connect(ui_->actionSaveScreenshot, &QAction::triggered, this, [this] {
+    const QSize view = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
+    bool ok = false;
+    const QString text = QInputDialog::getText(
+        this, tr("Save screenshot"), tr("Size in pixels (width x height):"), QLineEdit::Normal,
+        QString("%1x%2").arg(view.width()).arg(view.height()), &ok);
+    if (!ok) return;
+    const QSize size = parseSize(text);
+    if (size.isEmpty()) {
+      reportError(tr("Save screenshot"), tr("'%1' is not a size like 1920x1080.").arg(text));
+      return;
+    }
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "sharksim.png",
+                                                      tr("PNG images (*.png)"));
+    if (!path.isEmpty() && saveScreenshot(path, size))
+      statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+}
+
+}  // namespace sharksim::app
