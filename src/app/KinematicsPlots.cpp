@@ -1,7 +1,9 @@
 #include "KinematicsPlots.h"
 
 #include <QCoreApplication>
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QImage>
 #include <QMouseEvent>
 #include <QPainter>
@@ -25,27 +27,23 @@ using namespace QtCharts;
 namespace sharksim::app {
 namespace {
 
-// Both plot areas get the same fixed margins, so the two time axes line up pixel for pixel
-// however wide each plot's y labels are (Qt Charts would otherwise size each on its own).
-constexpr int kLeftMargin_px = 74;
+// Both plot areas get the same margins, from the fonts rather than from Qt Charts' own layout,
+// so the two time axes line up pixel for pixel however wide each plot's y labels are.
 constexpr int kRightMargin_px = 20;
-constexpr int kLegendMargin_px = 30;  // the speed plot's legend sits above its plot area
 constexpr int kPlainMargin_px = 10;
-constexpr int kTimeLabelsMargin_px = 50;
 constexpr double kTimeTickSpacing_px = 90.0;
 constexpr double kValueTickSpacing_px = 36.0;
 constexpr double kWheelZoomPerNotch = 0.8;
 constexpr double kMinSpan_s = 1.0;
+constexpr int kFixDot_px = 4;
 
 // 1, 2 or 5 times a power of ten, near span / count: ticks people read at a glance.
 double niceStep(double span, double count) {
   const double raw = span / std::max(1.0, count);
   if (!(raw > 0.0)) return 1.0;
   const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (raw <= m * power * (1.0 + 1e-9)) return m * power;
-  }
-  return 10.0 * power;
+  const double m = raw / power;
+  return (m <= 1.000001 ? 1.0 : m <= 2.000001 ? 2.0 : m <= 5.000001 ? 5.0 : 10.0) * power;
 }
 
 // Value axes round out to whole steps with fixed ticks, so both ends are labelled (Qt's dynamic
@@ -128,6 +126,8 @@ KinematicsPlots::Plot KinematicsPlots::makePlot(const QString& y_title, bool tim
   plot.view->setRenderHint(QPainter::Antialiasing);
   plot.view->setFrameShape(QFrame::NoFrame);
   plot.view->setMinimumHeight(120);
+  // Thousands of fix markers move on every range change; a BSP index would be rebuilt each time.
+  plot.view->scene()->setItemIndexMethod(QGraphicsScene::NoIndex);
   plot.view->viewport()->setCursor(Qt::CrossCursor);
   plot.view->viewport()->installEventFilter(this);
   connect(plot.chart, &QChart::geometryChanged, this,
@@ -156,7 +156,7 @@ KinematicsPlots::KinematicsPlots(QWidget* parent) : QWidget(parent) {
   fix_speed_ = add(speed_, new QScatterSeries);
   fix_speed_->setName(tr("speed between fixes"));
   fix_speed_->setMarkerShape(QScatterSeries::MarkerShapeCircle);
-  fix_speed_->setMarkerSize(4.5);
+  fix_speed_->setMarkerSize(kFixDot_px + 0.5);
   fix_speed_->setColor(QColor(40, 40, 40));
   fix_speed_->setBorderColor(Qt::transparent);
   vmax_line_ = add(speed_, line("vmax", QColor(200, 30, 30), 1.5, Qt::DashLine));
@@ -195,11 +195,6 @@ void KinematicsPlots::adopt(std::shared_ptr<const KinematicsSeries> series, doub
 QString KinematicsPlots::timeAxisTitle() const {
   const char* unit = unit_s_ == 1.0 ? "s" : unit_s_ == 60.0 ? "min" : "h";
   return tr("time since first fix (%1)").arg(unit);
-}
-
-void KinematicsPlots::setCursorTime(double t_s) {
-  cursor_t_s_ = t_s;
-  updateCursor();
 }
 
 void KinematicsPlots::resetZoom() {
@@ -251,9 +246,14 @@ int KinematicsPlots::xAtTime(double t_s) const {
 
 void KinematicsPlots::layoutPlotArea(const Plot& plot, bool time_labels) {
   const QSizeF size = plot.chart->size();
-  const double top_px = time_labels ? kPlainMargin_px : kLegendMargin_px;
-  const double bottom_px = time_labels ? kTimeLabelsMargin_px : kPlainMargin_px;
-  const QRectF area(kLeftMargin_px, top_px, size.width() - kLeftMargin_px - kRightMargin_px,
+  const double labels_px = QFontMetricsF(plot.x->labelsFont()).height();
+  const double title_px = QFontMetricsF(plot.x->titleFont()).height();
+  const double legend_px = QFontMetricsF(plot.chart->legend()->font()).height() + 12.0;
+  const double left_px =
+      title_px + QFontMetricsF(plot.y->labelsFont()).horizontalAdvance("00.00") + 16.0;
+  const double top_px = time_labels ? kPlainMargin_px : legend_px;
+  const double bottom_px = time_labels ? labels_px + title_px + 16.0 : kPlainMargin_px;
+  const QRectF area(left_px, top_px, size.width() - left_px - kRightMargin_px,
                     size.height() - top_px - bottom_px);
   if (area.width() <= 0.0 || area.height() <= 0.0 || area == plot.chart->plotArea()) return;
   plot.chart->setPlotArea(area);
@@ -272,7 +272,9 @@ void KinematicsPlots::redecimate() {
   const KinematicsSeries& s = *series_;
   const auto buckets = static_cast<std::size_t>(std::max(1, plotWidth_px()));
   const DecimatedSeries speed = decimateMinMax(s.grid_t_s, s.path_speed_m_s, t0_s_, t1_s_, buckets);
-  const DecimatedSeries fixes = decimateMinMax(s.fix_t_s, s.fix_speed_m_s, t0_s_, t1_s_, buckets);
+  // One bucket per dot width keeps every visible extreme with fewer scene items (one per dot).
+  const DecimatedSeries fixes = decimateMinMax(s.fix_t_s, s.fix_speed_m_s, t0_s_, t1_s_,
+                                               std::max<std::size_t>(1, buckets / kFixDot_px));
   const DecimatedSeries tail = decimateMinMax(s.grid_t_s, s.tail_beat_hz, t0_s_, t1_s_, buckets);
   path_speed_->replace(toPoints(speed, unit_s_));
   fix_speed_->replace(toPoints(fixes, unit_s_));

@@ -37,7 +37,10 @@ class KinematicsPlots : public QWidget {
   bool hasSeries() const { return series_ != nullptr; }
 
   // Moves the cursor only (two 2-point series): cheap enough for every frame while playing.
-  void setCursorTime(double t_s);
+  void setCursorTime(double t_s) {
+    cursor_t_s_ = t_s;
+    updateCursor();
+  }
   double cursorTime() const { return cursor_t_s_; }
 
   // Clamped to the track; both plots show the same range. Emits visibleRangeChanged.

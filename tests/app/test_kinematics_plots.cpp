@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iomanip>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -236,15 +237,15 @@ double msSince(std::chrono::steady_clock::time_point start) {
 TEST(KinematicsPlotsTiming, DISABLED_MillionFixTrack) {
   using Clock = std::chrono::steady_clock;
   std::ostringstream csv;
-  csv << "t,x,y\n";
+  csv << std::fixed << std::setprecision(3) << "t,x,y\n";
   std::mt19937 random(7);
   std::normal_distribution<double> turn(0.0, 0.3);
-  std::uniform_real_distribution<double> speed(0.2, 1.2);
+  std::uniform_real_distribution<double> pace(0.2, 1.2);
   double x = 0.0, y = 0.0, heading = 0.0;
   for (int i = 0; i < 1000000; ++i) {
     csv << 3.0 * i << ',' << x << ',' << y << '\n';
     heading += turn(random);
-    const double step_m = 3.0 * (i % 5000 == 0 ? 4.0 : speed(random));  // a sprint now and then
+    const double step_m = 3.0 * (i % 5000 == 0 ? 4.0 : pace(random));  // a sprint now and then
     x += step_m * std::cos(heading);
     y += step_m * std::sin(heading);
   }
@@ -262,6 +263,14 @@ TEST(KinematicsPlotsTiming, DISABLED_MillionFixTrack) {
               msSince(start), series.grid_t_s.size(), series.step_s, series.fix_t_s.size(),
               series.illegal.size());
 
+  start = Clock::now();
+  const DecimatedSeries speed =
+      decimateMinMax(series.grid_t_s, series.path_speed_m_s, 0.0, series.end_s, 1500);
+  const DecimatedSeries fixes =
+      decimateMinMax(series.fix_t_s, series.fix_speed_m_s, 0.0, series.end_s, 1500);
+  std::printf("decimateMinMax alone, path speed + fix speeds, whole track: %.1f ms (%zu + %zu)\n",
+              msSince(start), speed.t_s.size(), fixes.t_s.size());
+
   KinematicsPlots plots;
   plots.resize(1600, 700);
   plots.show();
@@ -271,23 +280,34 @@ TEST(KinematicsPlotsTiming, DISABLED_MillionFixTrack) {
   std::printf("setSeries (whole track, %d px): %.1f ms\n", plots.plotWidth_px(), msSince(start));
   start = Clock::now();
   QApplication::processEvents();
-  plots.repaint();
   std::printf("first paint: %.1f ms\n", msSince(start));
   const auto [t0_s, t1_s] = plots.visibleRange();
   start = Clock::now();
   plots.zoomAround(0.5 * (t0_s + t1_s), 0.8);
-  std::printf("one wheel notch (re-decimation): %.1f ms\n", msSince(start));
+  std::printf("one wheel notch (re-decimation, series and axes updated): %.1f ms\n",
+              msSince(start));
+  start = Clock::now();
+  for (int i = 0; i < 20; ++i) {
+    plots.zoomAround(0.3 * t0_s + 0.7 * t1_s, i % 2 ? 1.25 : 0.8);
+    QApplication::processEvents();
+  }
+  std::printf("wheel notch + repaint, mean of 20: %.1f ms\n", msSince(start) / 20.0);
   start = Clock::now();
   plots.resetZoom();
-  plots.repaint();
-  std::printf("reset + paint: %.1f ms\n", msSince(start));
+  QApplication::processEvents();
+  std::printf("reset + repaint: %.1f ms\n", msSince(start));
   start = Clock::now();
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < 600; ++i) plots.setCursorTime(t0_s + i * 100.0);
+  std::printf("setCursorTime alone: %.3f ms per call\n", msSince(start) / 600.0);
+  start = Clock::now();
+  for (int i = 0; i < 300; ++i) {
     plots.setCursorTime(t0_s + i * 100.0);
-    plots.repaint();
+    QApplication::processEvents();  // the scenes repaint here
   }
-  std::printf("cursor move + paint: %.2f ms per frame\n", msSince(start) / 600.0);
-  std::printf("path speed points shown: %d\n", plots.pathSpeedSeries()->count());
+  std::printf("setCursorTime + repaint of both plots: %.2f ms per frame\n", msSince(start) / 300.0);
+  std::printf("points shown: path speed %d, fix speeds %d (plot %d px wide)\n",
+              plots.pathSpeedSeries()->count(), plots.fixSpeedSeries()->count(),
+              plots.plotWidth_px());
   plots.grab().toImage().save(outputPath("kinematics_plots_million.png"));
 }
 
