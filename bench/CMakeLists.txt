@@ -9,3 +9,10 @@ if(TARGET sharksim_render)
   target_link_libraries(sharksim_render_bench PRIVATE sharksim_render benchmark::benchmark_main)
   target_compile_definitions(sharksim_render_bench PRIVATE SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The desktop window loading and playing a large file (needs an X display and the app).
+if(TARGET sharksim_app)
+  add_executable(sharksim_app_bench bench_app_load.cpp)
+  target_link_libraries(sharksim_app_bench PRIVATE sharksim_app)
+  vtk_module_autoinit(TARGETS sharksim_app_bench MODULES ${VTK_LIBRARIES})
+endif()

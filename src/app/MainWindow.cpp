@@ -69,6 +69,9 @@ MainWindow::MainWindow(QWidget* parent)
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   ui_->trackView->setRenderWindow(window);
   render_window_ = window;
+  // No multisampling and no FXAA: under Mesa llvmpipe (headless machines, VMs) either costs more
+  // than the whole scene (FXAA alone took the sample's window from 17 to 12 frames/s).
+  window->SetMultiSamples(0);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   renderer_ = renderer;

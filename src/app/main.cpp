@@ -1,6 +1,7 @@
 // sharksim: the desktop application. Command line: sharksim [FILE] [--individual ID]
 // [--screenshot PATH] [--version] [--help].
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -111,6 +112,9 @@ int main(int argc, char** argv) {
     return kExitInternal;
   }
 
+  // No multisampled framebuffer: under Mesa llvmpipe (headless, VMs) 8x MSAA multiplies the
+  // cost of every frame; the renderer smooths edges with FXAA instead.
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName("SharkSim");

@@ -231,6 +231,14 @@ TEST_F(KinematicsPlotsTest, NothingToExportWithoutATrack) {
 }  // namespace
 }  // namespace sharksim::app
 
+#if defined(__SANITIZE_ADDRESS__)
+// Qt's platform plugins keep their allocations to exit; ctest lists the tests by running this
+// binary, outside the test environment that turns leak checks off for GUI tests.
+extern "C" const char* __asan_default_options() {
+  return "detect_leaks=0";
+}
+#endif
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   // Pure widgets: without an X display the offscreen platform does as well.

@@ -1,0 +1,83 @@
+// The window while a large file loads and plays (issue: the event loop never blocked over
+// 100 ms while loading 1,000,000 fixes; plays at the render frame rate with every panel shown).
+// A 10 ms timer records the longest gap between its ticks during MainWindow::openFile and
+// during 3 s of playback; prints both, the load time and the frames drawn per second.
+// Usage: xvfb-run -a -s "-screen 0 1920x1080x24" sharksim_app_bench TRACK.csv
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+#include <cstdlib>
+
+#include "MainWindow.h"
+#include "PlaybackBar.h"
+
+namespace {
+
+// The longest wait between two ticks of a 10 ms timer while `run` executes.
+template <class Run>
+double longestStall_ms(Run run) {
+  QElapsedTimer since_tick;
+  double worst = 0.0;
+  QTimer timer;
+  timer.setInterval(10);
+  QObject::connect(&timer, &QTimer::timeout,
+                   [&] { worst = std::max(worst, static_cast<double>(since_tick.restart())); });
+  since_tick.start();
+  timer.start();
+  run();
+  // One more tick: a stall at the very end (building the scene) shows only at the next one.
+  QElapsedTimer tail;
+  tail.start();
+  while (tail.elapsed() < 30) QApplication::processEvents(QEventLoop::AllEvents, 5);
+  return worst;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s TRACK.csv\n", argv[0]);
+    return 2;
+  }
+  // No multisampled framebuffer: under Mesa llvmpipe (headless, VMs) 8x MSAA multiplies the
+  // cost of every frame; the renderer smooths edges with FXAA instead.
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("SharkSimBench");
+  sharksim::app::MainWindow window;
+  window.setDialogsEnabled(false);
+  const int width = argc > 2 ? std::atoi(argv[2]) : 1600,
+            height = argc > 3 ? std::atoi(argv[3]) : 1000;
+  window.resize(width, height);
+  window.show();
+  QApplication::processEvents();
+  QElapsedTimer load;
+  load.start();
+  bool opened = false;
+  const double load_stall =
+      longestStall_ms([&] { opened = window.openFile(QString::fromLocal8Bit(argv[1])); });
+  const double load_ms = static_cast<double>(load.elapsed());
+  if (!opened) {
+    std::fprintf(stderr, "cannot open: %s\n", window.lastError().toLocal8Bit().constData());
+    return 1;
+  }
+  int frames = 0;
+  QObject::connect(window.playbackBar(), &sharksim::app::PlaybackBar::timeChanged,
+                   [&frames] { ++frames; });
+  window.playbackBar()->setRate(5.0);
+  window.playbackBar()->togglePlay();
+  QElapsedTimer play;
+  play.start();
+  const double play_stall = longestStall_ms([&] {
+    while (play.elapsed() < 3000) QApplication::processEvents(QEventLoop::AllEvents, 5);
+  });
+  std::printf(
+      "load_ms %.0f\nload_longest_stall_ms %.0f\nplay_fps %.1f\nplay_longest_stall_ms %.0f\n",
+      load_ms, load_stall, frames / (static_cast<double>(play.elapsed()) / 1000.0), play_stall);
+  return 0;
+}
