@@ -9,6 +9,7 @@
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -48,6 +49,7 @@ namespace {
 struct LoadResult {
   std::unique_ptr<TrackSession> session;
   std::unique_ptr<KinematicsSeries> series;
+  std::shared_ptr<render::PlaybackPrep> scene;
   QString error;
 };
 
@@ -145,13 +147,17 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
           &QEventLoop::quit);
   // Only copies cross to the worker: if the user cancels, the window forgets the load and the
   // worker finishes on its own.
-  watcher.setFuture(QtConcurrent::run([file, id, analysis, model] {
+  const render::PlaybackOptions scene_options = playbackOptions();
+  watcher.setFuture(QtConcurrent::run([file, id, analysis, model, scene_options] {
     auto result = std::make_shared<LoadResult>();
     try {
       result->session = TrackSession::open(file, id, analysis, model);
-      if (result->session->sim) {
+      if (const Simulation* sim = result->session->sim.get()) {
         result->series = std::make_unique<KinematicsSeries>(
-            computeKinematicsSeries(*result->session->sim, result->session->table));
+            computeKinematicsSeries(*sim, result->session->table));
+        // The scene's geometry too: for a million fixes it takes seconds, which the GUI
+        // thread must not spend.
+        result->scene = render::preparePlaybackScene(*sim, result->session->table, scene_options);
       }
     } catch (const std::exception& e) {
       result->error = QString::fromStdString(e.what());
@@ -187,6 +193,10 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   session_ = std::move(result->session);
   if (result->series)
     plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  // The window stays responsive between the steps left to the GUI thread (plots, scene actors,
+  // the first frame): each is under 100 ms even for a million fixes, but not all three together.
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+  prepared_scene_ = std::move(result->scene);
   showSession(result->series != nullptr);
   recent_->add(path);
   rebuildRecentMenu();
@@ -261,14 +271,12 @@ void MainWindow::showTable(bool series_ready) {
     render();
     return;
   }
-  render::PlaybackOptions options;
-  options.title = session_->title();
-  options.colouring = settings_.pathColouring();
-  options.camera = settings_.cameraMode();
-  scene_->build(*session_->sim, session_->table, renderer_, options);
+  scene_->build(*session_->sim, session_->table, renderer_, playbackOptions(),
+                std::move(prepared_scene_));
   playback_->setTrack(session_->sim->startTime_s(), session_->sim->endTime_s(),
                       session_->table.time_kind, session_->table.summary.start_time_s);
   playback_->setRate(settings_.playback_rate);
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   if (series_ready) {
     series_ready = false;  // computed by the loading thread
   } else {
@@ -276,6 +284,14 @@ void MainWindow::showTable(bool series_ready) {
                       session_->table.options.vmax_m_s);
   }
   showTime(session_->sim->startTime_s(), 0.0);
+}
+
+render::PlaybackOptions MainWindow::playbackOptions() const {
+  render::PlaybackOptions options;
+  options.title = session_ ? session_->title() : std::string();
+  options.colouring = settings_.pathColouring();
+  options.camera = settings_.cameraMode();
+  return options;
 }
 
 void MainWindow::showTime(double t_s, double wall_dt_s) {

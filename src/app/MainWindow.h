@@ -25,6 +25,8 @@ class MainWindow;
 
 namespace sharksim::render {
 class PlaybackScene;
+struct PlaybackPrep;
+struct PlaybackOptions;
 class TrackScene;
 }  // namespace sharksim::render
 
@@ -101,11 +103,13 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void render();
   void setCameraMode(render::CameraMode mode);
+  render::PlaybackOptions playbackOptions() const;
 
   std::unique_ptr<Ui::MainWindow> ui_;
   std::unique_ptr<TrackSession> session_;
   std::unique_ptr<render::PlaybackScene> scene_;
-  std::unique_ptr<render::TrackScene> placeholder_;  // the "open a file" message
+  std::unique_ptr<render::TrackScene> placeholder_;       // the "open a file" message
+  std::shared_ptr<render::PlaybackPrep> prepared_scene_;  // from the loading thread, once
   std::unique_ptr<RecentFiles> recent_;
   AppSettings settings_;
   QcTableModel* model_ = nullptr;

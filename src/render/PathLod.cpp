@@ -307,7 +307,14 @@ void PathLod::build(const Simulation& sim, const QcTable& table, vtkRenderer* re
   counts_.chunks = d.chunks.size();
   for (const auto& c : d.chunks) counts_.full_points += c->levels[0].points;
   d.repaint();
-  d.forEachPiece([&](Piece& p) { renderer->AddActor(p.actor); });
+  if (renderer) attach(renderer);
+}
+
+void PathLod::attach(vtkRenderer* renderer) {
+  Impl& d = *impl_;
+  if (d.renderer) d.forEachPiece([&](Piece& p) { d.renderer->RemoveActor(p.actor); });
+  d.renderer = renderer;
+  if (renderer) d.forEachPiece([&](Piece& p) { renderer->AddActor(p.actor); });
 }
 
 void PathLod::clear() {

@@ -50,6 +50,9 @@ class PathLod {
   // Replaces what an earlier build added with the path of `sim` (built from `table`).
   void build(const Simulation& sim, const QcTable& table, vtkRenderer* renderer,
              const PathLodOptions& options = {});
+  // `renderer` may be null: the pieces are then built (on any thread: data objects only) and
+  // shown later by attach() on the rendering thread.
+  void attach(vtkRenderer* renderer);
   void clear();  // removes the actors from the renderer
 
   void setColouring(PathColouring colouring);

@@ -42,9 +42,9 @@ struct PlaybackScene::Parts {
   const QcTable* table = nullptr;
   vtkRenderer* renderer = nullptr;
   PlaybackOptions options;
-  QcTable display_table;  // lifted copy when the data have no depth
+  std::shared_ptr<PlaybackPrep> prep;  // the heavy half: geometry, lifted table, path levels
   TrackScene track;
-  PathLod path;
+  PathLod* path = nullptr;  // in prep
   vtkSmartPointer<vtkScalarBarActor> speed_bar;
   Hud hud;
   CameraRig rig;
@@ -71,7 +71,8 @@ bool PlaybackScene::empty() const {
 void PlaybackScene::clear() {
   Parts& p = *parts_;
   p.track.clear();
-  p.path.clear();
+  if (p.path) p.path->attach(nullptr);
+  p.path = nullptr;
   if (p.renderer && p.speed_bar) p.renderer->RemoveViewProp(p.speed_bar);
   p.speed_bar = nullptr;
   p.hud.clear();
@@ -84,7 +85,7 @@ void PlaybackScene::clear() {
   p.sim = nullptr;
   p.table = nullptr;
   p.overview.reset();
-  p.display_table = QcTable{};
+  p.prep.reset();
 }
 
 namespace {
@@ -109,28 +110,33 @@ std::vector<LegendEntry> pathLegend(PathColouring colouring) {
   return {};
 }
 
+SceneOptions sceneOptions(const PlaybackOptions& options) {
+  SceneOptions scene;
+  scene.show_title = !options.title.empty();
+  scene.show_legend = options.show_legend;
+  scene.show_time_bar = options.colouring == PathColouring::Time;
+  scene.show_path = false;  // PathLod draws the swum spline
+  scene.max_plain_markers = options.max_plain_markers;
+  scene.path_legend = pathLegend(options.colouring);
+  return scene;
+}
+
 }  // namespace
 
 void PlaybackScene::buildTrack() {
   Parts& p = *parts_;
-  SceneOptions scene;
-  scene.show_title = !p.options.title.empty();
-  scene.show_legend = p.options.show_legend;
-  scene.show_time_bar = p.options.colouring == PathColouring::Time;
-  scene.show_path = false;  // PathLod draws the swum spline
-  scene.max_plain_markers = p.options.max_plain_markers;
-  scene.path_legend = pathLegend(p.options.colouring);
-  p.track.build(p.sim->liftsDisplay() ? p.display_table : *p.table, p.renderer, p.options.title,
-                scene);
+  const SceneOptions scene = sceneOptions(p.options);
+  p.track.build(p.sim->liftsDisplay() ? p.prep->display_table : *p.table, p.renderer,
+                p.options.title, scene, p.prep->track);
 }
 
 void PlaybackScene::applyColouring() {
   Parts& p = *parts_;
-  p.path.setColouring(p.options.colouring);
+  p.path->setColouring(p.options.colouring);
   if (p.speed_bar) p.renderer->RemoveViewProp(p.speed_bar);
   p.speed_bar = nullptr;
   if (p.options.colouring == PathColouring::Speed) {
-    p.speed_bar = p.path.makeSpeedBar();
+    p.speed_bar = p.path->makeSpeedBar();
     p.renderer->AddViewProp(p.speed_bar);
   }
   // Plain markers: by time in the time colouring (as the path), else a neutral grey so the
@@ -159,24 +165,32 @@ PathColouring PlaybackScene::colouring() const {
 }
 
 const PathLod& PlaybackScene::pathLod() const {
-  return parts_->path;
+  return *parts_->path;
+}
+
+std::shared_ptr<PlaybackPrep> preparePlaybackScene(const Simulation& sim, const QcTable& table,
+                                                   const PlaybackOptions& options) {
+  auto prep = std::make_shared<PlaybackPrep>();
+  if (sim.liftsDisplay()) prep->display_table = liftedForDisplay(table, sim);
+  prep->track =
+      prepareTrackScene(sim.liftsDisplay() ? prep->display_table : table, sceneOptions(options));
+  prep->path = std::make_unique<PathLod>();
+  prep->path->build(sim, table, nullptr);
+  return prep;
 }
 
 void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* renderer,
-                          const PlaybackOptions& options) {
+                          const PlaybackOptions& options, std::shared_ptr<PlaybackPrep> prepared) {
   clear();
   Parts& p = *parts_;
   p.sim = &sim;
   p.table = &table;
   p.renderer = renderer;
   p.options = options;
-  const QcTable* shown = &table;
-  if (sim.liftsDisplay()) {
-    p.display_table = liftedForDisplay(table, sim);
-    shown = &p.display_table;
-  }
+  p.prep = prepared ? std::move(prepared) : preparePlaybackScene(sim, table, options);
   buildTrack();
-  p.path.build(sim, table, renderer);
+  p.path = p.prep->path.get();
+  p.path->attach(renderer);
   applyColouring();
   p.shark = std::make_unique<SharkActor>(sim.mesh());
   renderer->AddActor(p.shark->actor());
@@ -259,8 +273,8 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   p.locator_points->Modified();
   auto* locator_mapper = vtkPointGaussianMapper::SafeDownCast(p.locator->GetMapper());
   locator_mapper->SetScaleFactor(7.0 * m_per_px);
-  p.path.setCurrentMarker(p.frame.state.marker);
-  p.path.update(p.renderer);
+  p.path->setCurrentMarker(p.frame.state.marker);
+  p.path->update(p.renderer);
   if (p.options.show_hud)
     p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
 }

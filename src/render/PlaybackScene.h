@@ -18,6 +18,7 @@ namespace sharksim::render {
 class TrackScene;
 class SharkActor;
 class PathLod;
+struct TrackScenePrep;
 
 struct PlaybackOptions {
   std::string title;  // top-left; empty for none
@@ -29,6 +30,17 @@ struct PlaybackOptions {
   PathColouring colouring = PathColouring::Knots;
 };
 
+// The heavy half of build (the track's geometry, the lifted table, the path's levels of
+// detail): data objects only, no renderer and no text, so a loading thread can make it and the
+// window only creates actors. Keep `sim` and `table` as they were when it was made.
+struct PlaybackPrep {
+  QcTable display_table;  // lifted copy when the data have no depth; else empty
+  std::shared_ptr<const TrackScenePrep> track;
+  std::unique_ptr<PathLod> path;
+};
+std::shared_ptr<PlaybackPrep> preparePlaybackScene(const Simulation& sim, const QcTable& table,
+                                                   const PlaybackOptions& options);
+
 class PlaybackScene {
  public:
   PlaybackScene();
@@ -37,8 +49,9 @@ class PlaybackScene {
   PlaybackScene& operator=(const PlaybackScene&) = delete;
 
   // Fills `renderer`. `sim` and `table` must outlive the scene (or the next build/clear).
+  // `prepared` (preparePlaybackScene with the same options) skips the heavy half.
   void build(Simulation& sim, const QcTable& table, vtkRenderer* renderer,
-             const PlaybackOptions& options = {});
+             const PlaybackOptions& options = {}, std::shared_ptr<PlaybackPrep> prepared = {});
   void clear();
   bool empty() const;
 

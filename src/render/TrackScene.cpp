@@ -121,7 +121,7 @@ double chooseFlaggedMarkerRadius_m(double marker_radius_m, double diagonal_m) {
 struct TrackScene::Parts {
   vtkSmartPointer<vtkRenderer> renderer;
   std::vector<vtkSmartPointer<vtkProp>> props;
-  std::vector<std::array<double, 3>> positions;  // per fix; NaN without a position
+  std::shared_ptr<const TrackScenePrep> prepared;
   SceneMetrics metrics;
   SceneLegend legend;
   vtkSmartPointer<vtkActor> plain_markers;
@@ -209,14 +209,18 @@ void TrackScene::showMessage(vtkRenderer* renderer, const std::string& message) 
   parts_->add(text);
 }
 
-void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
-                       const SceneOptions& options) {
-  clear();
-  Parts& p = *parts_;
-  p.renderer = renderer;
-  setBackground(renderer);
+struct TrackScenePrep {
+  SceneMetrics metrics;
+  TrackGeometry geometry;
+  std::vector<std::array<double, 3>> positions;  // per fix; NaN without a position
+  std::vector<std::size_t> family_counts;
+  std::size_t flagged = 0;
+};
 
-  SceneMetrics& m = p.metrics;
+std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
+                                                        const SceneOptions& options) {
+  auto prep = std::make_shared<TrackScenePrep>();
+  SceneMetrics& m = prep->metrics;
   m.time_axis = chooseTimeAxis(table.summary.duration_s);
   // The extent first: gap dashes and marker sizes are fractions of its diagonal.
   double extent[6] = {0, 0, 0, 0, 0, 0};
@@ -238,19 +242,43 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
       options.max_plain_markers > 0 && table.summary.used > options.max_plain_markers
           ? (table.summary.used + options.max_plain_markers - 1) / options.max_plain_markers
           : 1;
-  const TrackGeometry geometry =
+  prep->geometry =
       buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0, plain_stride);
   std::copy(std::begin(extent), std::end(extent), std::begin(m.bounds));
   m.marker_radius_m = chooseMarkerRadius_m(table.summary.median_step_m, m.diagonal_m);
+  if (prep->geometry.has_bounds) m.grid_spacing_m = planGrid(m.bounds).spacing_m;
+  prep->positions.resize(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Fix& fix = table.fixes[i];
+    prep->positions[i] = hasPosition(fix) ? std::array<double, 3>{fix.x_m, fix.y_m, fix.z_m}
+                                          : std::array<double, 3>{kNaN, kNaN, kNaN};
+    prep->flagged += fix.flags != 0;
+  }
+  prep->family_counts = countFlagFamilies(table);
+  return prep;
+}
+
+void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
+                       const SceneOptions& options) {
+  build(table, renderer, title, options, prepareTrackScene(table, options));
+}
+
+void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
+                       const SceneOptions& options,
+                       const std::shared_ptr<const TrackScenePrep>& prepared) {
+  clear();
+  Parts& p = *parts_;
+  p.renderer = renderer;
+  p.prepared = prepared;
+  setBackground(renderer);
+  SceneMetrics& m = p.metrics;
+  m = prepared->metrics;
+  const TrackGeometry& geometry = prepared->geometry;
 
   const double t_end = table.summary.duration_s / m.time_axis.seconds_per_unit;
   auto colours = makeTimeColourFunction(0.0, t_end);
 
-  if (geometry.has_bounds) {
-    const GridPlan grid = planGrid(m.bounds);
-    m.grid_spacing_m = grid.spacing_m;
-    p.add(makeGridActor(grid));
-  }
+  if (geometry.has_bounds) p.add(makeGridActor(planGrid(m.bounds)));
   if (options.show_path) p.add(makeLineActor(geometry.raw, 1.0, {0.6, 0.6, 0.62}));
   p.add(makeLineActor(geometry.gaps, 2.0, {0.35, 0.35, 0.35}));
   if (options.show_path) p.add(makeLineActor(geometry.path, 2.5, {0, 0, 0}, colours));
@@ -272,14 +300,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   p.add(p.halo);
   p.markers.push_back({p.halo, flagged_r * 1.8});
 
-  p.positions.resize(table.size());
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const Fix& fix = table.fixes[i];
-    p.positions[i] = hasPosition(fix) ? std::array<double, 3>{fix.x_m, fix.y_m, fix.z_m}
-                                      : std::array<double, 3>{kNaN, kNaN, kNaN};
-  }
-
-  const std::vector<std::size_t> family_counts = countFlagFamilies(table);
+  const std::vector<std::size_t>& family_counts = prepared->family_counts;
   if (options.show_legend) {
     p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options.path_legend));
     for (const auto& prop : p.legend.props()) p.add(prop);
@@ -288,8 +309,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
     for (const auto& prop : makeTimeBar(m.time_axis, t_end)) p.add(prop);
   }
 
-  std::size_t flagged = 0;
-  for (const Fix& fix : table.fixes) flagged += fix.flags != 0;
+  const std::size_t flagged = prepared->flagged;
   const std::string subtitle =
       std::to_string(table.size()) + " fixes, " + std::to_string(table.summary.used) + " used, " +
       std::to_string(flagged) + " flagged   |   " + formatDuration(table.summary.duration_s) +
@@ -352,8 +372,8 @@ void TrackScene::resetCamera() {
 
 bool TrackScene::focusOnFix(std::size_t fix_index) {
   Parts& p = *parts_;
-  if (!p.renderer || fix_index >= p.positions.size()) return false;
-  const auto& target = p.positions[fix_index];
+  if (!p.renderer || !p.prepared || fix_index >= p.prepared->positions.size()) return false;
+  const auto& target = p.prepared->positions[fix_index];
   if (!std::isfinite(target[0])) return false;
   vtkCamera* camera = p.renderer->GetActiveCamera();
   double focal[3], position[3];
@@ -370,8 +390,9 @@ void TrackScene::highlightFix(std::optional<std::size_t> fix_index) {
   Parts& p = *parts_;
   if (!p.halo) return;
   p.halo_points->Reset();
-  if (fix_index && *fix_index < p.positions.size() && std::isfinite(p.positions[*fix_index][0])) {
-    p.halo_points->InsertNextPoint(p.positions[*fix_index].data());
+  if (fix_index && p.prepared && *fix_index < p.prepared->positions.size() &&
+      std::isfinite(p.prepared->positions[*fix_index][0])) {
+    p.halo_points->InsertNextPoint(p.prepared->positions[*fix_index].data());
   }
   p.halo_points->Modified();
   p.halo_data->Modified();

@@ -55,6 +55,13 @@ struct SceneOptions {
 // Flagged fixes stand out: larger than the plain ones, and at least 1/170 of the diagonal.
 double chooseFlaggedMarkerRadius_m(double marker_radius_m, double diagonal_m);
 
+// The heavy half of building a scene, with no renderer, no text and no rendering: extent,
+// metrics, the geometry of every fix and gap. Safe to compute on a loading thread, so a
+// million-fix scene does not stall the window; build() then only makes actors.
+struct TrackScenePrep;
+std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
+                                                        const SceneOptions& options);
+
 class TrackScene {
  public:
   TrackScene();
@@ -65,6 +72,9 @@ class TrackScene {
   // Removes what an earlier build added and fills `renderer` with `table`; fits the camera.
   void build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
              const SceneOptions& options = {});
+  // The same from a preparation of this table with the same max_plain_markers.
+  void build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
+             const SceneOptions& options, const std::shared_ptr<const TrackScenePrep>& prepared);
   void clear();
   bool empty() const;
   // No track: the scene's background with one centred line of text (what to do next).

@@ -291,6 +291,7 @@ class VtkOggBackend : public VideoEncoder::Backend {
     }
     image_->Modified();
     writer_->Write();
+    ++frames_;
     check("cannot encode a frame");
   }
 
@@ -301,7 +302,18 @@ class VtkOggBackend : public VideoEncoder::Backend {
   }
 
   void abort() noexcept override {
-    if (started_) writer_->End();  // closes the file, which the caller then removes
+    if (started_) {
+      // VTK 9.1's writer frees streams it only sets up at the first frame: End() (and its
+      // destructor) after Start() without a frame reads freed memory (found by ASan). One
+      // blank frame first; the caller removes the file anyway.
+      if (frames_ == 0) {
+        std::memset(image_->GetScalarPointer(), 0,
+                    static_cast<std::size_t>(options_.width) * options_.height * 3);
+        image_->Modified();
+        writer_->Write();
+      }
+      writer_->End();  // closes the file, which the caller then removes
+    }
     started_ = false;
   }
 
@@ -318,6 +330,7 @@ class VtkOggBackend : public VideoEncoder::Backend {
   vtkNew<vtkImageData> image_;
   vtkNew<vtkOggTheoraWriter> writer_;
   bool started_ = false;
+  std::size_t frames_ = 0;
 };
 
 // Words of a fixed part of the command line (none of them contains a space).
