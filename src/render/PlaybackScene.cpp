@@ -24,6 +24,12 @@
 #include "render/TrackScene.h"
 
 namespace sharksim::render {
+namespace {
+
+// How far the follow and orbit views draw, in body lengths.
+constexpr double kFollowViewDepth_bl = 400.0;
+
+}  // namespace
 
 QcTable liftedForDisplay(const QcTable& table, const Simulation& sim) {
   QcTable lifted = table;
@@ -257,6 +263,15 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
     apply(*pose, camera);
   p.renderer->ResetCameraClippingRange();
+  if (p.rig.mode() == CameraMode::Follow || p.rig.mode() == CameraMode::Orbit) {
+    // Close to the shark, the track beyond a few hundred body lengths is a few pixels of
+    // line at the horizon; not drawing it keeps a dense million-fix track as cheap as a
+    // small one (its chunks are culled) without changing what one sees near the animal.
+    double range[2];
+    camera->GetClippingRange(range);
+    const double far_m = kFollowViewDepth_bl * p.sim->options().body_length_m;
+    if (range[1] > far_m) camera->SetClippingRange(std::min(range[0], 0.5 * far_m), far_m);
+  }
   // Markers about 4 px across at the shark, never larger than the overview's.
   const double m_per_px = metresPerPixel(camera, p.renderer->GetSize()[1]);
   const double base = p.track.metrics().marker_radius_m;

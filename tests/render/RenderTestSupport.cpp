@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <random>
 #include <set>
 #include <stdexcept>
 
@@ -19,6 +21,39 @@ QcTable loadDataTable(const std::string& file_name, const std::string& individua
   const AnalysisOptions options;
   const TrackFile file = loadTrackFile(std::string(SHARKSIM_DATA_DIR) + "/" + file_name, options);
   return analyseIndividual(file, selectIndividual(file, individual), options);
+}
+
+// A correlated random walk, every fix used, 1-5 s and 1-2 m apart, level (so the display
+// lifts it); speeds are the chords' as QC computes them.
+QcTable randomWalk(std::size_t n, unsigned seed) {
+  QcTable table;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> interval(1.0, 5.0), step(1.0, 2.0);
+  std::normal_distribution<double> turn(0.0, 0.3);
+  table.fixes.resize(n);
+  table.speed_m_s.assign(n, std::nan(""));
+  double t = 0, x = 0, y = 0, heading = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    Fix& f = table.fixes[i];
+    f.time_s = t;
+    f.x_m = x;
+    f.y_m = y;
+    f.row = static_cast<std::uint32_t>(i + 2);
+    const double dt = interval(rng), s = step(rng);
+    heading += turn(rng);
+    x += s * std::cos(heading);
+    y += s * std::sin(heading);
+    t += dt;
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    const Fix &a = table.fixes[i - 1], &b = table.fixes[i];
+    table.speed_m_s[i] = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) / (b.time_s - a.time_s);
+  }
+  table.overrides.assign(n, UseOverride::Automatic);
+  table.used.assign(n, 1);
+  table.summary.fixes = table.summary.used = n;
+  table.summary.end_time_s = table.summary.duration_s = table.fixes[n - 1].time_s;
+  return table;
 }
 
 std::size_t RgbImage::countNear(const Rgb8& colour, int tolerance) const {

@@ -14,6 +14,10 @@ namespace sharksim::render::test {
 // The QC table of one individual of a file in data/ ("" = the first individual).
 QcTable loadDataTable(const std::string& file_name, const std::string& individual = "");
 
+// A correlated random walk, every fix used, 1-5 s and 1-2 m apart, level (so the display
+// lifts it); speeds are the chords' as QC computes them.
+QcTable randomWalk(std::size_t n, unsigned seed);
+
 struct RgbImage {
   int width = 0;
   int height = 0;

@@ -5,9 +5,11 @@
 #include <cmath>
 
 #include <vtkActor.h>
+#include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
+#include "render/PathLod.h"
 
 #include "RenderTestSupport.h"
 #include "core/path/DisplayOffset.h"
@@ -140,6 +142,29 @@ TEST(PlaybackScene, LocatorRingOnlyWhenTheSharkIsTooSmallToSee) {
   std::vector<std::uint8_t> close_up;
   view.readRgb(close_up);
   EXPECT_NE(close_up, with_ring);
+}
+
+TEST(PlaybackScene, FollowViewDrawsOnlyTheTrackNearTheShark) {
+  if (!test::haveDisplay()) return;
+  const QcTable table = test::randomWalk(120000, 3);
+  Simulation sim(table, smallShark());
+  OffscreenView view(640, 360);
+  PlaybackScene scene;
+  scene.build(sim, table, view.renderer());
+  scene.setTime(0.5 * (sim.startTime_s() + sim.endTime_s()));
+  view.render();
+  double range[2];
+  view.renderer()->GetActiveCamera()->GetClippingRange(range);
+  EXPECT_LE(range[1], 400.0 + 1e-9);  // 400 body lengths
+  const std::size_t follow_points = scene.pathLod().drawnPointCount();
+  EXPECT_LT(scene.pathLod().drawnActorCount(), scene.pathLod().chunkCount());
+  scene.setCameraMode(CameraMode::Overview);
+  scene.setTime(0.5 * (sim.startTime_s() + sim.endTime_s()));
+  view.render();
+  view.renderer()->GetActiveCamera()->GetClippingRange(range);
+  EXPECT_GT(range[1], 400.0);  // the whole track
+  EXPECT_GT(scene.pathLod().drawnPointCount(), 0u);
+  EXPECT_GT(follow_points, 0u);
 }
 
 TEST(PlaybackScene, DataWithoutDepthAreLiftedForDisplayOnly) {
