@@ -15,6 +15,7 @@ add_library(sharksim_app STATIC
   KinematicsPlots.cpp
   MainWindow.cpp
   MainWindowActions.cpp
+  MainWindowExports.cpp
   PlaybackBar.cpp
   QcTableModel.cpp
   RecentFiles.cpp

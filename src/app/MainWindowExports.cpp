@@ -1,0 +1,167 @@
+// The main window's exports: each writes the same file as the matching sharksim-cli command,
+// through Exports.h, and reports failures with the core's messages.
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <QActionGroup>
+#include <QApplication>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QItemSelectionModel>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QProgressDialog>
+#include <QSortFilterProxyModel>
+#include <QTimer>
+#include <QToolTip>
+#include <QWheelEvent>
+
+#include "AboutText.h"
+#include "Exports.h"
+#include "KinematicsPlots.h"
+#include "MainWindow.h"
+#include "PlaybackBar.h"
+#include "QcTableModel.h"
+#include "RecentFiles.h"
+#include "SettingsDialog.h"
+#include "TrackSession.h"
+#include "core/track/QcCsv.h"
+#include "core/util/AtomicFile.h"
+#include "render/PlaybackScene.h"
+#include "render/TrackScene.h"
+#include "ui_MainWindow.h"
+
+namespace sharksim::app {
+namespace {
+
+// "1920x1080" -> size; an empty size when it is not one.
+QSize parseSize(const QString& text) {
+  const QStringList parts = text.toLower().split('x');
+  const int w = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
+  const int h = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
+  return w > 0 && h > 0 && w <= 16384 && h <= 16384 ? QSize(w, h) : QSize();
+}
+
+QString baseName(const std::string& path) {
+  return QFileInfo(QString::fromStdString(path)).completeBaseName();
+}
+
+}  // namespace
+
+bool MainWindow::exportQcCsv(const QString& path) {
+  if (!session_) return false;
+  try {
+    AtomicFile output(path.toStdString(), session_->path);
+    writeQcCsvHeader(output.stream());
+    writeQcCsvRows(output.stream(), session_->table);
+    output.commit();
+  } catch (const std::exception& e) {
+    reportError(tr("Export QC flags"), QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::exportKinematicsCsv(const QString& path, double dt_s) {
+  if (!session_) return false;
+  try {
+    app::exportKinematicsCsv(*session_, dt_s, path.toStdString());
+  } catch (const std::exception& e) {
+    reportError(tr("Export kinematics"), QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::saveScreenshot(const QString& path, QSize size) {
+  if (!session_) return false;
+  if (size.isEmpty()) size = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
+  ExportView view{playback_->clock().time_s(),
+                  settings_.pathColouring(),
+                  settings_.cameraMode(),
+                  session_->title(),
+                  size.width(),
+                  size.height()};
+  try {
+    exportScreenshot(*session_, view, path.toStdString());
+  } catch (const std::exception& e) {
+    reportError(tr("Save screenshot"), QString::fromStdString(e.what()));
+    return false;
+  }
+  showTime(playback_->clock().time_s(), 0.0);  // the offscreen frame posed the shared shark
+  return true;
+}
+
+bool MainWindow::exportVideo(const QString& path, double from_s, double to_s, double fps,
+                             double speed, QSize size) {
+  if (!session_) return false;
+  if (size.isEmpty()) {
+    reportError(tr("Export video"), tr("the size must look like 1280x720"));
+    return false;
+  }
+  ExportView view{from_s,
+                  settings_.pathColouring(),
+                  settings_.cameraMode(),
+                  session_->title(),
+                  size.width(),
+                  size.height()};
+  const VideoRange range{from_s, to_s, fps, speed};
+  QProgressDialog progress(tr("Writing %1 ...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
+                           static_cast<int>(videoFrameCount(range)), this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  bool done = false;
+  try {
+    done = app::exportVideo(*session_, view, range, path.toStdString(),
+                            [&progress](std::size_t k, std::size_t) {
+                              progress.setValue(static_cast<int>(k));
+                              QApplication::processEvents();
+                              return !progress.wasCanceled();
+                            });
+  } catch (const std::exception& e) {
+    reportError(tr("Export video"), QString::fromStdString(e.what()));
+    return false;
+  }
+  showTime(playback_->clock().time_s(), 0.0);
+  if (!done) statusBar()->showMessage(tr("Video cancelled; nothing was written"));
+  return done;
+}
+
+bool MainWindow::exportPlots(const QString& path) {
+  QString error;
+  const bool ok = path.endsWith(".svg", Qt::CaseInsensitive)
+                      ? plots_->exportSvg(path, &error)
+                      : plots_->exportPng(path, QSize(1600, 700), &error);
+  if (!ok) reportError(tr("Export plots"), error);
+  return ok;
+}
+
+void MainWindow::connectExports() {
+  connect(ui_->actionExportQc, &QAction::triggered, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export QC flags"), baseName(session_->path) + "_qc.csv", tr("CSV files (*.csv)"));
+    if (!path.isEmpty() && exportQcCsv(path)) statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+  connect(ui_->actionSaveScreenshot, &QAction::triggered, this, [this] {
+    const QSize view = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
+    bool ok = false;
+    const QString text = QInputDialog::getText(
+        this, tr("Save screenshot"), tr("Size in pixels (width x height):"), QLineEdit::Normal,
+        QString("%1x%2").arg(view.width()).arg(view.height()), &ok);
+    if (!ok) return;
+    const QSize size = parseSize(text);
+    if (size.isEmpty()) {
+      reportError(tr("Save screenshot"), tr("'%1' is not a size like 1920x1080.").arg(text));
+      return;
+    }
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "sharksim.png",
+                                                      tr("PNG images (*.png)"));
+    if (!path.isEmpty() && saveScreenshot(path, size))
+      statusBar()->showMessage(tr("Wrote %1").arg(path));
+  });
+}
+
+}  // namespace sharksim::app
