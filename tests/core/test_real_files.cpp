@@ -119,7 +119,9 @@ TEST(RealFiles, SyntheticSampleFlagsMatchItsTruth) {
   // The hairpin is a real turn, not an error.
   for (std::uint32_t line : truth["hairpin"].get<Lines>()) {
     for (const Fix& f : t.fixes) {
-      if (f.row == line) EXPECT_EQ(f.flags, 0u) << "hairpin line " << line;
+      if (f.row == line) {
+        EXPECT_EQ(f.flags, 0u) << "hairpin line " << line;
+      }
     }
   }
   EXPECT_EQ(t.summary.used, t.size() - 9);
