@@ -22,7 +22,12 @@ using test::renderOutputPath;
 // exact colour; a small tolerance absorbs texture-mapped colour interpolation.
 constexpr int kTolerance = 6;
 
-const SceneOptions kGeometryOnly{false, false, false};
+SceneOptions geometryOnly() {
+  SceneOptions options;
+  options.show_title = options.show_legend = options.show_time_bar = false;
+  return options;
+}
+const SceneOptions kGeometryOnly = geometryOnly();
 
 // How many of ten evenly spaced time colours appear on at least `min_pixels` pixels.
 int timeColoursPresent(const test::RgbImage& image, std::size_t min_pixels) {
