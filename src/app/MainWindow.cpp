@@ -95,6 +95,9 @@ MainWindow::MainWindow(QWidget* parent)
   ui_->qcTableView->setSortingEnabled(true);
   ui_->qcTableView->sortByColumn(QcTableModel::kRowColumn, Qt::AscendingOrder);
   ui_->qcTableView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // Column widths from the first 100 rows, not 1,000 (Qt's default): a million-fix track's
+  // thousands of flagged rows otherwise cost the first paint tens of milliseconds.
+  ui_->qcTableView->horizontalHeader()->setResizeContentsPrecision(100);
   ui_->qcTableView->horizontalHeader()->setStretchLastSection(false);
   ui_->qcTableView->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
   ui_->qcDock->setMinimumWidth(360);
