@@ -164,7 +164,7 @@ KinematicsPlots::KinematicsPlots(QWidget* parent) : QWidget(parent) {
   speed_.cursor = add(speed_, line(QString(), cursor_colour, 2.0));
   showInLegend(speed_.chart, speed_.cursor, false);
 
-  tail_ = makePlot(tr("beat (Hz)"), true);  // short: the lower plot is only ~110 px tall
+  tail_ = makePlot(tr("Hz"), true);  // short: the lower plot is ~110 px tall; the dock names it
   tail_.chart->legend()->hide();
   tail_.x->setTitleText(timeAxisTitle());
   tail_beat_ = add(tail_, line(tr("tail-beat frequency"), QColor(0, 128, 96), 1.5));

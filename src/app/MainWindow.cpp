@@ -23,6 +23,7 @@
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QSortFilterProxyModel>
+#include <QTimer>
 #include <QtConcurrent/QtConcurrent>
 #include <exception>
 
@@ -32,6 +33,7 @@
 #include "RecentFiles.h"
 #include "TrackSession.h"
 #include "core/sim/KinematicsSeries.h"
+#include "core/track/QcFlags.h"
 #include "render/PlaybackScene.h"
 #include "render/TrackScene.h"
 #include "ui_MainWindow.h"
@@ -104,7 +106,7 @@ MainWindow::MainWindow(QWidget* parent)
   resizeDocks({ui_->qcDock}, {560}, Qt::Horizontal);
 
   plots_ = new KinematicsPlots(this);
-  auto* plots_dock = new QDockWidget(tr("Kinematics"), this);
+  auto* plots_dock = new QDockWidget(tr("Kinematics: speed (top) and tail-beat frequency"), this);
   plots_dock->setObjectName("plotsDock");
   plots_dock->setWidget(plots_);
   addDockWidget(Qt::BottomDockWidgetArea, plots_dock);
@@ -131,6 +133,50 @@ MainWindow::~MainWindow() {
   // The members go before the QWidget base, which hides the table view while it dies, and the
   // view then asks the model for its rows: the model must not point into the session any more.
   model_->setTable(nullptr);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (!warmed_up_) QTimer::singleShot(0, this, [this] { warmUpRenderer(); });
+}
+
+void MainWindow::warmUpRenderer() {
+  if (warmed_up_ || !scene_->empty()) return;
+  warmed_up_ = true;
+  // Six level fixes, one of them excluded as too fast: lines, beads, rings, the shark, text.
+  QcTable tiny;
+  const double xs[] = {0, 1, 2, 9, 3, 4};
+  for (int i = 0; i < 6; ++i) {
+    Fix fix;
+    fix.time_s = 2.0 * i;
+    fix.x_m = xs[i];
+    fix.y_m = 0.3 * i;
+    fix.row = static_cast<std::uint32_t>(i + 2);
+    tiny.fixes.push_back(fix);
+  }
+  tiny.fixes[3].flags = kSpeed;
+  tiny.speed_m_s.assign(6, 0.5);
+  tiny.overrides.assign(6, UseOverride::Automatic);
+  tiny.used = {1, 1, 1, 0, 1, 1};
+  tiny.summary.fixes = 6;
+  tiny.summary.used = 5;
+  tiny.summary.end_time_s = tiny.summary.duration_s = 10.0;
+  tiny.summary.median_step_m = 1.0;
+  try {
+    SimulationOptions model;
+    model.mesh_vertices = kMinSharkVertices;
+    Simulation sim(tiny, model);
+    render::PlaybackScene warm;
+    warm.build(sim, tiny, renderer_, playbackOptions());
+    render();
+    warm.clear();
+  } catch (const std::exception&) {
+    // Only a warm-up: the first file then compiles the shaders itself.
+  }
+  if (scene_->empty())
+    placeholder_->showMessage(renderer_,
+                              tr("Open a track file: File > Open, or drop it here.").toStdString());
+  render();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

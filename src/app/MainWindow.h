@@ -88,8 +88,13 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
+  // Draws a tiny track once, out of sight of the user, when the window first shows: llvmpipe
+  // compiles every shader of the scene on its first use (about 60 ms), which would otherwise
+  // fall into the first file's load.
+  void warmUpRenderer();
   void buildMenus();
   void connectActions();
   void connectExports();
@@ -123,6 +128,7 @@ class MainWindow : public QMainWindow {
   vtkRenderer* renderer_ = nullptr;                        // owned by the render window
   bool dialogs_enabled_ = true;
   bool loading_ = false;
+  bool warmed_up_ = false;
   QPoint drag_from_;
   bool dragging_ = false;
   QString last_error_;
