@@ -95,8 +95,8 @@ TEST(CliRender, SwimsARiggedGltfSharkOrSaysWhyNot) {
   const std::string dir = makeTempDir();
   const std::string model = dir + "/shark.glb";
   ASSERT_EQ(runCli({"model", "--out", model}).exit_status, 0);
-  CliResult r = runCli({"render", kThesis, "--model", model, "--size", "200x120", "--out",
-                        dir + "/with model.png"});
+  CliResult r = runCli(
+      {"render", kThesis, "--model", model, "--size", "200x120", "--out", dir + "/with model.png"});
   ASSERT_EQ(r.exit_status, 0) << r.err;
   EXPECT_EQ(pngSize(dir + "/with model.png"), std::make_pair(200, 120));
   writeFile(dir + "/not a model.glb", "solid cube\n");
