@@ -62,48 +62,11 @@ SimulationOptions AppSettings::simulation() const {
 }
 
 render::PathColouring AppSettings::pathColouring() const {
-  if (colouring == "time") return render::PathColouring::Time;
-  if (colouring == "speed") return render::PathColouring::Speed;
-  if (colouring == "qc") return render::PathColouring::Qc;
-  return render::PathColouring::Knots;
+  return render::pathColouringFromName(colouring.toStdString());
 }
 
 render::CameraMode AppSettings::cameraMode() const {
-  if (camera == "orbit") return render::CameraMode::Orbit;
-  if (camera == "top") return render::CameraMode::Top;
-  if (camera == "overview") return render::CameraMode::Overview;
-  if (camera == "free") return render::CameraMode::Free;
-  return render::CameraMode::Follow;
-}
-
-QString colouringName(render::PathColouring colouring) {
-  switch (colouring) {
-    case render::PathColouring::Time:
-      return "time";
-    case render::PathColouring::Speed:
-      return "speed";
-    case render::PathColouring::Qc:
-      return "qc";
-    case render::PathColouring::Knots:
-      break;
-  }
-  return "knots";
-}
-
-QString cameraModeName(render::CameraMode mode) {
-  switch (mode) {
-    case render::CameraMode::Orbit:
-      return "orbit";
-    case render::CameraMode::Top:
-      return "top";
-    case render::CameraMode::Overview:
-      return "overview";
-    case render::CameraMode::Free:
-      return "free";
-    case render::CameraMode::Follow:
-      break;
-  }
-  return "follow";
+  return render::cameraModeFromName(camera.toStdString());
 }
 
 }  // namespace sharksim::app

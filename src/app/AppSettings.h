@@ -31,7 +31,4 @@ struct AppSettings {
   render::CameraMode cameraMode() const;
 };
 
-QString colouringName(render::PathColouring colouring);
-QString cameraModeName(render::CameraMode mode);
-
 }  // namespace sharksim::app

@@ -11,6 +11,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 add_library(sharksim_app STATIC
   AboutText.cpp
   AppSettings.cpp
+  DialogInput.cpp
   Exports.cpp
   KinematicsPlots.cpp
   MainWindow.cpp

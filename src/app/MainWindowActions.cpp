@@ -20,6 +20,7 @@
 #include <QWheelEvent>
 
 #include "AboutText.h"
+#include "DialogInput.h"
 #include "Exports.h"
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
@@ -41,18 +42,6 @@ const char* const kFileFilter =
     "Track files (*.csv *.txt *.tsv *.mat);;CSV files (*.csv *.txt *.tsv);;MATLAB files (*.mat);;"
     "All files (*)";
 
-// "1920x1080" -> size; an empty size when it is not one.
-QSize parseSize(const QString& text) {
-  const QStringList parts = text.toLower().split('x');
-  const int w = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
-  const int h = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
-  return w > 0 && h > 0 && w <= 16384 && h <= 16384 ? QSize(w, h) : QSize();
-}
-
-QString baseName(const std::string& path) {
-  return QFileInfo(QString::fromStdString(path)).completeBaseName();
-}
-
 }  // namespace
 
 void MainWindow::buildMenus() {
@@ -68,7 +57,7 @@ void MainWindow::buildMenus() {
     QAction* a = view->addAction(label);
     a->setCheckable(true);
     a->setChecked(colouring == settings_.pathColouring());
-    a->setData(colouringName(colouring));
+    a->setData(QString::fromLatin1(render::pathColouringName(colouring)));
     colouring_group_->addAction(a);
   }
   view->addSeparator();
@@ -84,7 +73,7 @@ void MainWindow::buildMenus() {
     a->setCheckable(true);
     a->setShortcut(QKeySequence(key));
     a->setChecked(mode == settings_.cameraMode());
-    a->setData(cameraModeName(mode));
+    a->setData(QString::fromLatin1(render::cameraModeName(mode)));
     camera_group_->addAction(a);
   }
   QMenu* playback =
@@ -199,14 +188,12 @@ void MainWindow::connectActions() {
     }
   });
   connect(camera_group_, &QActionGroup::triggered, this, [this](QAction* a) {
-    AppSettings probe = settings_;
-    probe.camera = a->data().toString();
-    setCameraMode(probe.cameraMode());
+    setCameraMode(render::cameraModeFromName(a->data().toString().toStdString()));
   });
 }
 
 void MainWindow::setCameraMode(render::CameraMode mode) {
-  settings_.camera = cameraModeName(mode);
+  settings_.camera = QString::fromLatin1(render::cameraModeName(mode));
   for (QAction* a : camera_group_->actions()) a->setChecked(a->data() == settings_.camera);
   if (scene_->empty()) return;
   scene_->setCameraMode(mode);

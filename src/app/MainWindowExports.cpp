@@ -20,6 +20,7 @@
 #include <QWheelEvent>
 
 #include "AboutText.h"
+#include "DialogInput.h"
 #include "Exports.h"
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
@@ -35,21 +36,7 @@
 #include "ui_MainWindow.h"
 
 namespace sharksim::app {
-namespace {
-
-// "1920x1080" -> size; an empty size when it is not one.
-QSize parseSize(const QString& text) {
-  const QStringList parts = text.toLower().split('x');
-  const int w = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
-  const int h = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
-  return w > 0 && h > 0 && w <= 16384 && h <= 16384 ? QSize(w, h) : QSize();
-}
-
-QString baseName(const std::string& path) {
-  return QFileInfo(QString::fromStdString(path)).completeBaseName();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 bool MainWindow::exportQcCsv(const QString& path) {
   if (!session_) return false;

@@ -16,7 +16,6 @@ namespace sharksim::app {
 namespace {
 
 constexpr int kSliderSteps = 10000;
-const double kRates[] = {0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
 
 }  // namespace
 
@@ -35,7 +34,7 @@ PlaybackBar::PlaybackBar(QWidget* parent) : QWidget(parent) {
   play_ = button(QStyle::SP_MediaPlay, tr("Play / pause (Space)"));
   forward_ = button(QStyle::SP_MediaSeekForward, tr("Step forward (Ctrl+Right)"));
   rate_ = new QComboBox(this);
-  for (double r : kRates) rate_->addItem(QString("x%1").arg(r), r);
+  for (double r : PlaybackClock::kRates) rate_->addItem(QString("x%1").arg(r), r);
   rate_->setCurrentIndex(2);
   rate_->setToolTip(tr("Playback speed: clock seconds per real second ([ slower, ] faster)"));
   layout->addWidget(rate_);

@@ -79,14 +79,8 @@ std::unique_ptr<OffscreenPlayback> buildOffscreenPlayback(SceneArguments& args) 
     if (file.individuals.size() > 1) options.title += " - " + playback->table.individual;
   }
   options.show_legend = !args.no_legend;
-  options.colouring = args.colour == "time"    ? render::PathColouring::Time
-                      : args.colour == "speed" ? render::PathColouring::Speed
-                      : args.colour == "qc"    ? render::PathColouring::Qc
-                                               : render::PathColouring::Knots;
-  options.camera = args.view == "orbit"      ? render::CameraMode::Orbit
-                   : args.view == "top"      ? render::CameraMode::Top
-                   : args.view == "overview" ? render::CameraMode::Overview
-                                             : render::CameraMode::Follow;
+  options.colouring = render::pathColouringFromName(args.colour);  // --colour checked the name
+  options.camera = render::cameraModeFromName(args.view);
   playback->scene.build(*playback->sim, playback->table, playback->view->renderer(), options);
   return playback;
 }

@@ -12,6 +12,28 @@
 #include "render/CameraFit.h"
 
 namespace sharksim::render {
+
+const char* cameraModeName(CameraMode mode) {
+  switch (mode) {
+    case CameraMode::Orbit:
+      return "orbit";
+    case CameraMode::Top:
+      return "top";
+    case CameraMode::Overview:
+      return "overview";
+    case CameraMode::Free:
+      return "free";
+    case CameraMode::Follow:
+      break;
+  }
+  return "follow";
+}
+
+CameraMode cameraModeFromName(const std::string& name) {
+  for (CameraMode m : {CameraMode::Orbit, CameraMode::Top, CameraMode::Overview, CameraMode::Free})
+    if (name == cameraModeName(m)) return m;
+  return CameraMode::Follow;
+}
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;

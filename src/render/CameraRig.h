@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 
 #include <glm/vec3.hpp>
 
@@ -15,6 +16,10 @@ class vtkRenderer;
 namespace sharksim::render {
 
 enum class CameraMode { Follow, Orbit, Top, Overview, Free };
+// "follow", "orbit", "top", "overview", "free": the names of --view and of the settings file.
+const char* cameraModeName(CameraMode mode);
+// The mode of a name; Follow for anything else (callers validate names they take in).
+CameraMode cameraModeFromName(const std::string& name);
 
 struct CameraPose {
   glm::dvec3 position{0.0, -1.0, 0.0};

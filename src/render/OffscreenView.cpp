@@ -68,9 +68,8 @@ void OffscreenView::writePng(const std::string& png_path) const {
   writeRgbPng(rgb, width_, height_, png_path);
 }
 
-void writeRgbPng(const std::vector<std::uint8_t>& rgb, int width, int height,
-                 const std::string& png_path) {
-  AtomicFile output(png_path);
+void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, std::ostream& out,
+               const std::string& what) {
   vtkNew<vtkImageData> image;
   image->SetDimensions(width, height, 1);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
@@ -81,10 +80,16 @@ void writeRgbPng(const std::vector<std::uint8_t>& rgb, int width, int height,
   writer->Write();
   vtkUnsignedCharArray* bytes = writer->GetResult();
   if (writer->GetErrorCode() != 0 || bytes == nullptr || bytes->GetNumberOfTuples() == 0) {
-    throw std::runtime_error(png_path + ": PNG encoding failed");
+    throw std::runtime_error(what + ": PNG encoding failed");
   }
-  output.stream().write(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                        static_cast<std::streamsize>(bytes->GetNumberOfTuples()));
+  out.write(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+            static_cast<std::streamsize>(bytes->GetNumberOfTuples()));
+}
+
+void writeRgbPng(const std::vector<std::uint8_t>& rgb, int width, int height,
+                 const std::string& png_path) {
+  AtomicFile output(png_path);
+  encodePng(rgb, width, height, output.stream(), png_path);
   output.commit();
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ class OffscreenView {
   vtkSmartPointer<vtkRenderer> renderer_;
 };
 
+// Encodes RGB pixels (bottom row first) as PNG into `out`; throws std::runtime_error naming
+// `what` when encoding fails.
+void encodePng(const std::vector<std::uint8_t>& rgb, int width, int height, std::ostream& out,
+               const std::string& what);
 // Encodes RGB pixels (bottom row first) as PNG and writes them atomically.
 void writeRgbPng(const std::vector<std::uint8_t>& rgb, int width, int height,
                  const std::string& png_path);

@@ -15,6 +15,26 @@
 #include "render/TimeColours.h"
 
 namespace sharksim::render {
+
+const char* pathColouringName(PathColouring colouring) {
+  switch (colouring) {
+    case PathColouring::Time:
+      return "time";
+    case PathColouring::Speed:
+      return "speed";
+    case PathColouring::Qc:
+      return "qc";
+    case PathColouring::Knots:
+      break;
+  }
+  return "knots";
+}
+
+PathColouring pathColouringFromName(const std::string& name) {
+  for (PathColouring c : {PathColouring::Time, PathColouring::Speed, PathColouring::Qc})
+    if (name == pathColouringName(c)) return c;
+  return PathColouring::Knots;
+}
 namespace {
 
 constexpr int kKnotsTableSize = 256;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include <vtkSmartPointer.h>
 
@@ -30,6 +31,11 @@ enum class PathColouring {
 // thesis counts knots, and a knot count reads the same on an AUV track and an Argos one).
 // White at the shark, yellow at +yellow_knots, green at +green_knots, fading to black at
 // +black_knots and black beyond.
+// "knots", "time", "speed", "qc": the names of --colour and of the settings file.
+const char* pathColouringName(PathColouring colouring);
+// The colouring of a name; Knots for anything else (callers validate names they take in).
+PathColouring pathColouringFromName(const std::string& name);
+
 struct KnotsHorizon {
   double yellow_knots = 8.0;
   double green_knots = 24.0;

@@ -15,6 +15,7 @@
 #include "RenderTestSupport.h"
 #include "render/CameraRig.h"
 #include "render/Hud.h"
+#include "render/TrackColouring.h"
 
 namespace sharksim::render {
 namespace {
@@ -235,6 +236,25 @@ TEST(CameraRig, OrbitAndZoomMoveTheCameraRoundTheShark) {
   // Free leaves the camera alone.
   rig.setMode(CameraMode::Free, pose);
   EXPECT_FALSE(rig.advance(t, kBounds, 1.5, 0.1).has_value());
+}
+
+}  // namespace
+}  // namespace sharksim::render
+
+namespace sharksim::render {
+namespace {
+
+TEST(ViewNames, RoundTripAndUnknownNamesFallBackToTheDefaults) {
+  for (CameraMode m : {CameraMode::Follow, CameraMode::Orbit, CameraMode::Top, CameraMode::Overview,
+                       CameraMode::Free})
+    EXPECT_EQ(cameraModeFromName(cameraModeName(m)), m);
+  EXPECT_STREQ(cameraModeName(CameraMode::Top), "top");
+  EXPECT_EQ(cameraModeFromName("sideways"), CameraMode::Follow);
+  for (PathColouring c :
+       {PathColouring::Knots, PathColouring::Time, PathColouring::Speed, PathColouring::Qc})
+    EXPECT_EQ(pathColouringFromName(pathColouringName(c)), c);
+  EXPECT_STREQ(pathColouringName(PathColouring::Qc), "qc");
+  EXPECT_EQ(pathColouringFromName("rainbow"), PathColouring::Knots);
 }
 
 }  // namespace

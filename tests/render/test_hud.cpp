@@ -213,7 +213,9 @@ TEST(HudRender, OverTheSampleTrackWithTheRigsViews) {
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
   TrackScene scene;
-  scene.build(table, renderer, "", {false, true, true});
+  SceneOptions no_title;
+  no_title.show_title = false;
+  scene.build(table, renderer, "", no_title);
   Hud hud;
   HudOptions options;
   options.title = "sample_leopard_shark_auv.csv";

@@ -7,8 +7,7 @@
 namespace sharksim {
 namespace {
 
-constexpr std::array<double, 12> kRates = {0.25, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
-constexpr std::size_t kRateCount = kRates.size();
+constexpr std::size_t kRateCount = PlaybackClock::kRates.size();
 
 }  // namespace
 

@@ -2,11 +2,16 @@
 // clock seconds out; no timer of its own, so Qt (or a test, or a video writer) drives it.
 #pragma once
 
+#include <array>
+
 namespace sharksim {
 
 class PlaybackClock {
  public:
   static constexpr double kMinRate = 0.25, kMaxRate = 1000.0;
+  // The 1-2-5 ladder faster() and slower() step along, for rate pickers.
+  static constexpr std::array<double, 12> kRates = {0.25, 0.5, 1,   2,   5,   10,
+                                                    20,   50,  100, 200, 500, 1000};
 
   PlaybackClock(double start_s = 0.0, double end_s = 0.0);
 
