@@ -17,6 +17,7 @@ add_library(sharksim_app STATIC
   MainWindow.cpp
   MainWindowActions.cpp
   MainWindowExports.cpp
+  MainWindowView.cpp
   PlaybackBar.cpp
   QcTableModel.cpp
   RecentFiles.cpp

@@ -1,6 +1,6 @@
 #include "MainWindow.h"
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
@@ -81,9 +81,7 @@ MainWindow::MainWindow(QWidget* parent)
   renderer_ = renderer;
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   ui_->trackView->interactor()->SetInteractorStyle(style);
-  ui_->trackView->installEventFilter(this);
-  ui_->trackView->setToolTip(
-      tr("Drag to turn the camera (orbit view: round the shark), wheel to zoom"));
+  setUpTrackViewInput();
 
   playback_ = new PlaybackBar(this);
   ui_->centralLayout->addWidget(playback_);
@@ -375,7 +373,7 @@ QStringList MainWindow::individuals() const {
   return ids;
 }
 
-QVTKOpenGLNativeWidget* MainWindow::trackView() const {
+QVTKOpenGLStereoWidget* MainWindow::trackView() const {
   return ui_->trackView;
 }
 vtkRenderer* MainWindow::renderer() const {

@@ -3,6 +3,7 @@
 // the core's, drawing is the render library's, the widgets only show and forward.
 #pragma once
 
+#include <QImage>
 #include <QMainWindow>
 #include <QSize>
 #include <QString>
@@ -15,7 +16,8 @@
 class QActionGroup;
 class QComboBox;
 class QSortFilterProxyModel;
-class QVTKOpenGLNativeWidget;
+class QTimer;
+class QVTKOpenGLStereoWidget;
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
@@ -61,6 +63,8 @@ class MainWindow : public QMainWindow {
   bool exportVideo(const QString& path, double from_s, double to_s, double fps, double speed,
                    QSize size);
   bool exportPlots(const QString& path);  // .png or .svg
+  // The whole window as on screen, 3D view included (a plain grab() leaves the view blank).
+  QImage grabWindow();
 
   // Off in tests and batch screenshots: errors go to lastError() and errorOccurred() only.
   void setDialogsEnabled(bool enabled) { dialogs_enabled_ = enabled; }
@@ -71,7 +75,7 @@ class MainWindow : public QMainWindow {
   QSortFilterProxyModel* qcSortModel() const { return sorted_; }
   const QcTable* table() const;  // nullptr before the first successful open
   QStringList individuals() const;
-  QVTKOpenGLNativeWidget* trackView() const;
+  QVTKOpenGLStereoWidget* trackView() const;
   vtkRenderer* renderer() const;
   KinematicsPlots* plots() const { return plots_; }
   PlaybackBar* playbackBar() const { return playback_; }
@@ -95,6 +99,8 @@ class MainWindow : public QMainWindow {
   // compiles every shader of the scene on its first use (about 60 ms), which would otherwise
   // fall into the first file's load.
   void warmUpRenderer();
+  void setUpTrackViewInput();
+  void showTrackViewToolTip();
   void buildMenus();
   void connectActions();
   void connectExports();
@@ -129,6 +135,8 @@ class MainWindow : public QMainWindow {
   bool dialogs_enabled_ = true;
   bool loading_ = false;
   bool warmed_up_ = false;
+  QTimer* hover_timer_ = nullptr;  // tool tips over the 3D view
+  QPoint hover_pos_;
   QPoint drag_from_;
   bool dragging_ = false;
   QString last_error_;

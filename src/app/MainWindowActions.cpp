@@ -1,6 +1,6 @@
 // The main window's menus, shortcuts and exports: each action forwards to the session, the
 // playback bar, the scene or Exports.h, and reports errors the way the CLI prints them.
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -12,12 +12,9 @@
 #include <QInputDialog>
 #include <QItemSelectionModel>
 #include <QMessageBox>
-#include <QMouseEvent>
 #include <QProgressDialog>
 #include <QSortFilterProxyModel>
 #include <QTimer>
-#include <QToolTip>
-#include <QWheelEvent>
 
 #include "AboutText.h"
 #include "DialogInput.h"
@@ -236,65 +233,6 @@ void MainWindow::rebuildRecentMenu() {
     });
   }
   ui_->menuRecent->setEnabled(!files.isEmpty());
-}
-
-bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != ui_->trackView || scene_->empty()) return QMainWindow::eventFilter(watched, event);
-  const render::CameraMode mode = settings_.cameraMode();
-  auto redraw = [this] {
-    if (!playback_->clock().playing()) showTime(playback_->clock().time_s(), 0.0);
-  };
-  switch (event->type()) {
-    case QEvent::MouseButtonPress:
-      drag_from_ = static_cast<QMouseEvent*>(event)->pos();
-      dragging_ = true;
-      if (mode == render::CameraMode::Orbit) return true;  // the rig turns, not VTK's style
-      if (mode != render::CameraMode::Free) setCameraMode(render::CameraMode::Free);
-      break;
-    case QEvent::MouseMove:
-      if (dragging_ && mode == render::CameraMode::Orbit) {
-        const QPoint d = static_cast<QMouseEvent*>(event)->pos() - drag_from_;
-        drag_from_ = static_cast<QMouseEvent*>(event)->pos();
-        scene_->cameraRig().orbitBy(0.4 * d.x(), 0.4 * d.y());
-        redraw();
-        return true;
-      }
-      break;
-    case QEvent::MouseButtonRelease:
-      dragging_ = false;
-      if (mode == render::CameraMode::Orbit) return true;
-      break;
-    case QEvent::Wheel:
-      if (mode != render::CameraMode::Free && mode != render::CameraMode::Overview) {
-        const double steps = static_cast<QWheelEvent*>(event)->angleDelta().y() / 120.0;
-        scene_->cameraRig().zoomBy(std::pow(1.15, steps));
-        redraw();
-        return true;
-      }
-      break;
-    case QEvent::Resize:
-      // The render window learns its new size after this event: draw again once it has.
-      QTimer::singleShot(0, this, [this] {
-        if (!scene_->empty()) showTime(playback_->clock().time_s(), 0.0);
-      });
-      break;
-    case QEvent::ToolTip: {
-      auto* help = static_cast<QHelpEvent*>(event);
-      // VTK counts pixels from the bottom-left corner, in device pixels.
-      const double ratio = ui_->trackView->devicePixelRatioF();
-      const int x = static_cast<int>(help->pos().x() * ratio);
-      const int y = static_cast<int>((ui_->trackView->height() - help->pos().y()) * ratio);
-      if (const auto family = scene_->track().legendFamilyAt(x, y)) {
-        QToolTip::showText(help->globalPos(),
-                           flagDescriptions(render::flagFamilyStyle(*family).bits), ui_->trackView);
-        return true;
-      }
-      break;
-    }
-    default:
-      break;
-  }
-  return QMainWindow::eventFilter(watched, event);
 }
 
 }  // namespace sharksim::app

@@ -1,6 +1,6 @@
 // The main window's exports: each writes the same file as the matching sharksim-cli command,
 // through Exports.h, and reports failures with the core's messages.
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>

@@ -40,8 +40,8 @@ struct Options {
 };
 
 // The window grabbed whole (3D view, dock, toolbar), written via a temporary file and a rename.
-bool saveWindowPng(QWidget& window, const QString& path) {
-  const QImage image = window.grab().toImage();
+bool saveWindowPng(sharksim::app::MainWindow& window, const QString& path) {
+  const QImage image = window.grabWindow();
   const QString temporary = path + ".tmp.png";
   if (image.isNull() || !image.save(temporary, "PNG")) {
     QFile::remove(temporary);

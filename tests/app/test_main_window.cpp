@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkCamera.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
@@ -10,6 +11,7 @@
 #include <QFile>
 #include <QImage>
 #include <QItemSelectionModel>
+#include <QMimeData>
 #include <QProcess>
 #include <QSet>
 #include <QSettings>
@@ -85,6 +87,21 @@ TEST_F(MainWindowTest, OpeningTheSampleListsItsFlaggedFixes) {
   window_->qcModel()->setFlaggedOnly(false);
   EXPECT_EQ(window_->qcModel()->rowCount(), 678);
   EXPECT_EQ(window_->individuals().size(), 1);
+}
+
+// The 3D view is a window of its own: a file dropped on it must still reach the main window.
+TEST_F(MainWindowTest, AFileDroppedOnTheViewOpens) {
+  QWindow* view = window_->trackView()->embeddedOpenGLWindow();
+  ASSERT_NE(view, nullptr);
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(kSample)});
+  QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(view, &drop);
+  ASSERT_NE(window_->table(), nullptr) << window_->lastError().toStdString();
+  EXPECT_EQ(window_->table()->size(), 678u);
 }
 
 TEST_F(MainWindowTest, ABadFileReportsTheReadersMessageAndKeepsTheTrack) {
@@ -236,7 +253,7 @@ TEST_F(MainWindowTest, TheGrabbedWindowShowsTheTrackAndItsFlags) {
   ASSERT_TRUE(window_->openFile(kSample));
   QApplication::processEvents();
   const QString path = outputPath("window_grab.png");
-  ASSERT_TRUE(window_->grab().save(path, "PNG"));
+  ASSERT_TRUE(window_->grabWindow().save(path, "PNG"));
   const QImage image = QImage(path).convertToFormat(QImage::Format_RGB32);
   ASSERT_FALSE(image.isNull());
   EXPECT_EQ(image.size(), window_->size() * window_->devicePixelRatioF());

@@ -1,0 +1,131 @@
+// The 3D view's input. The view is a QVTKOpenGLStereoWidget: a native window inside the main
+// window. Under Mesa llvmpipe (headless machines, VMs) that doubles the frame rate over
+// QVTKOpenGLNativeWidget, whose every frame Qt composes with the whole window in software
+// (measured in docs/performance.md). The price is that mouse, drop and hover events reach the
+// embedded window, not the widget, so they are filtered here; and a grab of the main window
+// leaves the view blank, so grabWindow() draws the view's own framebuffer into it.
+#include <QVTKOpenGLStereoWidget.h>
+#include <QDragEnterEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QTimer>
+#include <QToolTip>
+#include <QWheelEvent>
+#include <cmath>
+
+#include "MainWindow.h"
+#include "PlaybackBar.h"
+#include "QcTableModel.h"
+#include "render/PlaybackScene.h"
+#include "render/TrackScene.h"
+#include "ui_MainWindow.h"
+
+namespace sharksim::app {
+
+void MainWindow::setUpTrackViewInput() {
+  ui_->trackView->embeddedOpenGLWindow()->installEventFilter(this);
+  hover_timer_ = new QTimer(this);
+  hover_timer_->setSingleShot(true);
+  hover_timer_->setInterval(700);  // Qt's own tool-tip delay
+  connect(hover_timer_, &QTimer::timeout, this, &MainWindow::showTrackViewToolTip);
+}
+
+// Over a legend entry: what its flags mean; elsewhere: how to move the camera.
+void MainWindow::showTrackViewToolTip() {
+  QString text = tr("Drag to turn the camera (orbit view: round the shark), wheel to zoom");
+  if (!scene_->empty()) {
+    // VTK counts pixels from the bottom-left corner, in device pixels.
+    const double ratio = ui_->trackView->devicePixelRatioF();
+    const int x = static_cast<int>(hover_pos_.x() * ratio);
+    const int y = static_cast<int>((ui_->trackView->height() - hover_pos_.y()) * ratio);
+    if (const auto family = scene_->track().legendFamilyAt(x, y)) {
+      text = flagDescriptions(render::flagFamilyStyle(*family).bits);
+    }
+  }
+  QToolTip::showText(ui_->trackView->mapToGlobal(hover_pos_), text, ui_->trackView,
+                     QRect(hover_pos_ - QPoint(6, 6), QSize(12, 12)));
+}
+
+QImage MainWindow::grabWindow() {
+  QImage image = grab().toImage();
+  const QImage view = ui_->trackView->grabFramebuffer();
+  if (image.isNull() || view.isNull()) return image;
+  QPainter painter(&image);
+  painter.drawImage(QRect(ui_->trackView->mapTo(this, QPoint(0, 0)), ui_->trackView->size()), view);
+  return image;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != ui_->trackView->embeddedOpenGLWindow())
+    return QMainWindow::eventFilter(watched, event);
+  // The view is a window of its own (see the file comment): files dropped on it, and the
+  // pointer resting on it, reach the main window only through here.
+  switch (event->type()) {
+    case QEvent::DragEnter:
+    case QEvent::DragMove:
+      dragEnterEvent(static_cast<QDragEnterEvent*>(event));
+      return true;
+    case QEvent::Drop:
+      dropEvent(static_cast<QDropEvent*>(event));
+      return true;
+    case QEvent::MouseMove:
+      if (static_cast<QMouseEvent*>(event)->buttons() == Qt::NoButton) {
+        hover_pos_ = static_cast<QMouseEvent*>(event)->pos();
+        hover_timer_->start();
+      }
+      break;
+    case QEvent::MouseButtonPress:
+    case QEvent::Wheel:
+    case QEvent::Leave:
+      hover_timer_->stop();
+      QToolTip::hideText();
+      break;
+    default:
+      break;
+  }
+  if (scene_->empty()) return QMainWindow::eventFilter(watched, event);
+  const render::CameraMode mode = settings_.cameraMode();
+  auto redraw = [this] {
+    if (!playback_->clock().playing()) showTime(playback_->clock().time_s(), 0.0);
+  };
+  switch (event->type()) {
+    case QEvent::MouseButtonPress:
+      drag_from_ = static_cast<QMouseEvent*>(event)->pos();
+      dragging_ = true;
+      if (mode == render::CameraMode::Orbit) return true;  // the rig turns, not VTK's style
+      if (mode != render::CameraMode::Free) setCameraMode(render::CameraMode::Free);
+      break;
+    case QEvent::MouseMove:
+      if (dragging_ && mode == render::CameraMode::Orbit) {
+        const QPoint d = static_cast<QMouseEvent*>(event)->pos() - drag_from_;
+        drag_from_ = static_cast<QMouseEvent*>(event)->pos();
+        scene_->cameraRig().orbitBy(0.4 * d.x(), 0.4 * d.y());
+        redraw();
+        return true;
+      }
+      break;
+    case QEvent::MouseButtonRelease:
+      dragging_ = false;
+      if (mode == render::CameraMode::Orbit) return true;
+      break;
+    case QEvent::Wheel:
+      if (mode != render::CameraMode::Free && mode != render::CameraMode::Overview) {
+        const double steps = static_cast<QWheelEvent*>(event)->angleDelta().y() / 120.0;
+        scene_->cameraRig().zoomBy(std::pow(1.15, steps));
+        redraw();
+        return true;
+      }
+      break;
+    case QEvent::Resize:
+      // The render window learns its new size after this event: draw again once it has.
+      QTimer::singleShot(0, this, [this] {
+        if (!scene_->empty()) showTime(playback_->clock().time_s(), 0.0);
+      });
+      break;
+    default:
+      break;
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+}  // namespace sharksim::app
