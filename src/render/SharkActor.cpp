@@ -75,6 +75,9 @@ SharkActor::SharkActor(const SharkMesh& mesh) : mesh_(mesh) {
   property->SetDiffuse(0.85);
   property->SetSpecular(0.25);
   property->SetSpecularPower(18.0);
+  // A closed, consistently wound mesh (the generated shark; tested) never shows a back face:
+  // culling them halves the triangles llvmpipe sets up on the CPU, about 3 ms of a 16 ms frame.
+  if (mesh.closed) property->BackfaceCullingOn();
   model_to_world_ = vtkSmartPointer<vtkMatrix4x4>::New();
   actor_->SetUserMatrix(model_to_world_);
 }

@@ -116,6 +116,7 @@ TEST(SharkModel, BodyProportions) {
 
 TEST(SharkModel, ClosedConsistentMesh) {
   const SharkMesh& m = shark();
+  EXPECT_TRUE(m.closed) << "the renderer culls back faces of closed meshes only";
   const std::size_t n = m.vertexCount();
   ASSERT_EQ(m.triangles.size() % 3, 0u);
   std::set<std::pair<std::uint32_t, std::uint32_t>> directed;

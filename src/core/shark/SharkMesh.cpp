@@ -152,6 +152,7 @@ SharkMesh buildSharkMesh(const SharkMeshOptions& options) {
   mesh.u.assign(draft.u.begin(), draft.u.end());
   mesh.t.assign(draft.t.begin(), draft.t.end());
   mesh.triangles = std::move(draft.triangles);
+  mesh.closed = true;  // the body's rings end in single vertices, the fins are slabs with rims
   return mesh;
 }
 

@@ -44,6 +44,9 @@ struct SharkMesh {
   BigVector<MeshPart> part;
   BigVector<float> u, t;
   std::vector<std::uint32_t> triangles;  // 3 per triangle, counter-clockwise seen from outside
+  // Every edge used once each way, so no back face is ever visible (a renderer may cull them).
+  // True for the generated shark; a loaded model may have open, one-sided parts.
+  bool closed = false;
   SkinBinding skin;
 
   std::size_t vertexCount() const { return x_m.size(); }
