@@ -1,7 +1,8 @@
 // The window while a large file loads and plays (issue: the event loop never blocked over
 // 100 ms while loading 1,000,000 fixes; plays at the render frame rate with every panel shown).
 // A 10 ms timer records the longest gap between its ticks during MainWindow::openFile and
-// during 3 s of playback; prints both, the load time and the frames drawn per second.
+// during 3 s of playback; prints both, the load time and the frames drawn per second; then the
+// same for taking fix 1 off the path.
 // Usage: xvfb-run -a -s "-screen 0 1920x1080x24" sharksim_app_bench TRACK.csv
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -76,8 +77,20 @@ int main(int argc, char** argv) {
   const double play_stall = longestStall_ms([&] {
     while (play.elapsed() < 3000) QApplication::processEvents(QEventLoop::AllEvents, 5);
   });
+  const double play_fps = frames / (static_cast<double>(play.elapsed()) / 1000.0);
+  // Taking a fix off the path rebuilds the path, plots and scene (on the loading thread too).
+  QElapsedTimer toggle;
+  toggle.start();
+  bool toggled = false;
+  const double toggle_stall = longestStall_ms([&] { toggled = window.setFixUsed(1, false); });
+  const double toggle_ms = static_cast<double>(toggle.elapsed());
   std::printf(
-      "load_ms %.0f\nload_longest_stall_ms %.0f\nplay_fps %.1f\nplay_longest_stall_ms %.0f\n",
-      load_ms, load_stall, frames / (static_cast<double>(play.elapsed()) / 1000.0), play_stall);
+      "load_ms %.0f\nload_longest_stall_ms %.0f\nplay_fps %.1f\nplay_longest_stall_ms %.0f\n"
+      "toggle_ms %.0f\ntoggle_longest_stall_ms %.0f\n",
+      load_ms, load_stall, play_fps, play_stall, toggle_ms, toggle_stall);
+  if (!toggled) {
+    std::fprintf(stderr, "cannot toggle fix 1\n");
+    return 1;
+  }
   return 0;
 }

@@ -14,6 +14,7 @@ add_library(sharksim_app STATIC
   DialogInput.cpp
   Exports.cpp
   KinematicsPlots.cpp
+  BackgroundTask.h
   MainWindow.cpp
   MainWindowActions.cpp
   MainWindowExports.cpp

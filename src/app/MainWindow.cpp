@@ -13,20 +13,18 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QEventLoop>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProgressDialog>
 #include <QSortFilterProxyModel>
 #include <QTimer>
-#include <QtConcurrent/QtConcurrent>
 #include <exception>
+#include <future>
 
+#include "BackgroundTask.h"
 #include "KinematicsPlots.h"
 #include "PlaybackBar.h"
 #include "QcTableModel.h"
@@ -53,6 +51,14 @@ struct LoadResult {
   std::unique_ptr<KinematicsSeries> series;
   std::shared_ptr<render::PlaybackPrep> scene;
   QString error;
+};
+
+// What a rebuild after a changed override hands back to the GUI thread.
+struct RebuildResult {
+  QcTable table;
+  std::unique_ptr<Simulation> sim;  // null when no fix is used
+  std::unique_ptr<KinematicsSeries> series;
+  std::shared_ptr<render::PlaybackPrep> scene;
 };
 
 }  // namespace
@@ -188,47 +194,33 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   const AnalysisOptions analysis = settings_.analysis();
   const SimulationOptions model = settings_.simulation();
   const std::string file = path.toStdString(), id = individual.toStdString();
-  QFutureWatcher<std::shared_ptr<LoadResult>> watcher;
-  QEventLoop loop;
-  connect(&watcher, &QFutureWatcher<std::shared_ptr<LoadResult>>::finished, &loop,
-          &QEventLoop::quit);
   // Only copies cross to the worker: if the user cancels, the window forgets the load and the
   // worker finishes on its own.
   const render::PlaybackOptions scene_options = playbackOptions();
-  watcher.setFuture(QtConcurrent::run([file, id, analysis, model, scene_options] {
-    auto result = std::make_shared<LoadResult>();
-    try {
-      result->session = TrackSession::open(file, id, analysis, model);
-      if (const Simulation* sim = result->session->sim.get()) {
-        result->series = std::make_unique<KinematicsSeries>(
-            computeKinematicsSeries(*sim, result->session->table));
-        // The scene's geometry too: for a million fixes it takes seconds, which the GUI
-        // thread must not spend.
-        result->scene = render::preparePlaybackScene(*sim, result->session->table, scene_options);
-      }
-    } catch (const std::exception& e) {
-      result->error = QString::fromStdString(e.what());
-    }
-    return result;
-  }));
-  QProgressDialog progress(tr("Reading %1 ...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 0,
-                           this);
-  progress.setWindowTitle(tr("Open track"));
-  progress.setWindowModality(Qt::WindowModal);
-  progress.setMinimumDuration(400);
-  bool cancelled = false;
-  connect(&progress, &QProgressDialog::canceled, &loop, [&] {
-    cancelled = true;
-    loop.quit();
-  });
-  if (!watcher.isFinished()) loop.exec();
-  progress.reset();
+  std::shared_ptr<LoadResult> result = runWithProgress<LoadResult>(
+      this, tr("Open track"), tr("Reading %1 ...").arg(QFileInfo(path).fileName()),
+      [file, id, analysis, model, scene_options] {
+        auto result = std::make_shared<LoadResult>();
+        try {
+          result->session = TrackSession::open(file, id, analysis, model);
+          if (const Simulation* sim = result->session->sim.get()) {
+            result->series = std::make_unique<KinematicsSeries>(
+                computeKinematicsSeries(*sim, result->session->table));
+            // The scene's geometry too: for a million fixes it takes seconds, which the GUI
+            // thread must not spend.
+            result->scene =
+                render::preparePlaybackScene(*sim, result->session->table, scene_options);
+          }
+        } catch (const std::exception& e) {
+          result->error = QString::fromStdString(e.what());
+        }
+        return result;
+      });
   loading_ = false;
-  if (cancelled) {
+  if (!result) {
     statusBar()->showMessage(tr("Opening %1 cancelled").arg(path));
     return false;
   }
-  std::shared_ptr<LoadResult> result = watcher.result();
   if (!result->session) {
     // ReadError's message names the file, line and column, exactly as sharksim-cli prints it.
     reportError(tr("Open track"), result->error);
@@ -256,7 +248,8 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
 }
 
 bool MainWindow::selectIndividual(int index) {
-  if (!session_ || index < 0 || index >= static_cast<int>(session_->file.individuals.size())) {
+  if (!session_ || loading_ || index < 0 ||
+      index >= static_cast<int>(session_->file.individuals.size())) {
     return false;
   }
   if (static_cast<std::size_t>(index) == session_->individual) return true;
@@ -279,12 +272,56 @@ bool MainWindow::selectIndividual(int index) {
 }
 
 bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
-  if (!session_ || fix_index >= session_->table.size()) return false;
+  if (!session_ || fix_index >= session_->table.size() || loading_) return false;
+  loading_ = true;
   const double t_s = playback_->clock().time_s();
-  scene_->clear();  // it points into the simulation about to be rebuilt
-  session_->table.setOverride(fix_index, used ? UseOverride::ForceUse : UseOverride::ForceExclude);
-  session_->rebuildSimulation();
-  showTable();
+  // The path, plots and scene geometry are rebuilt on a worker from a copy of the table (a
+  // million fixes take seconds, the copy alone 150 ms); the window keeps showing and playing the
+  // old ones meanwhile. Nothing changes session_->table while loading_ is set, and the copy is
+  // waited for below even after a cancel, so the worker may read it.
+  const QcTable* source = &session_->table;
+  auto copied = std::make_shared<std::promise<void>>();
+  const std::shared_future<void> copy_done = copied->get_future().share();
+  const UseOverride override_to = used ? UseOverride::ForceUse : UseOverride::ForceExclude;
+  const SimulationOptions model = session_->model;
+  const render::PlaybackOptions scene_options = playbackOptions();
+  std::shared_ptr<RebuildResult> result = runWithProgress<RebuildResult>(
+      this, tr("Rebuild path"), tr("Rebuilding the path ..."),
+      [source, copied, fix_index, override_to, model, scene_options] {
+        auto result = std::make_shared<RebuildResult>();
+        try {
+          result->table = *source;
+        } catch (...) {
+          copied->set_value();
+          throw;
+        }
+        copied->set_value();
+        result->table.setOverride(fix_index, override_to);
+        if (result->table.summary.used > 0) {
+          try {
+            result->sim = std::make_unique<Simulation>(result->table, model);
+          } catch (const std::invalid_argument&) {
+            result->sim.reset();  // no used fix with a position
+          }
+        }
+        if (result->sim) {
+          result->series = std::make_unique<KinematicsSeries>(
+              computeKinematicsSeries(*result->sim, result->table));
+          result->scene = render::preparePlaybackScene(*result->sim, result->table, scene_options);
+        }
+        return result;
+      });
+  copy_done.wait();
+  loading_ = false;
+  if (!result) return false;  // cancelled: the track stays as it was
+  model_->setTable(nullptr);  // the model and the scene point into the table being replaced
+  scene_->clear();
+  session_->table = std::move(result->table);
+  session_->sim = std::move(result->sim);
+  if (result->series)
+    plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  prepared_scene_ = std::move(result->scene);
+  showTable(result->series != nullptr);
   playback_->seek(t_s);
   statusBar()->showMessage(tr("Line %1 %2 the path; %3 fixes used")
                                .arg(session_->table.fixes[fix_index].row)
