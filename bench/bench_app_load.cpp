@@ -4,15 +4,13 @@
 // during 3 s of playback; prints both, the load time and the frames drawn per second; then the
 // same for taking fix 1 off the path.
 // Usage: xvfb-run -a -s "-screen 0 1920x1080x24" sharksim_app_bench TRACK.csv
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
 
+#include "GlSetup.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
 
@@ -44,10 +42,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s TRACK.csv\n", argv[0]);
     return 2;
   }
-  // No multisampled framebuffer: under Mesa llvmpipe (headless, VMs) 8x MSAA multiplies the
-  // cost of every frame; the renderer smooths edges with FXAA instead.
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  sharksim::app::setUpOpenGl();  // as the application does
   QApplication app(argc, argv);
   QApplication::setOrganizationName("SharkSimBench");
   sharksim::app::MainWindow window;

@@ -13,6 +13,7 @@ add_library(sharksim_app STATIC
   AppSettings.cpp
   DialogInput.cpp
   Exports.cpp
+  GlSetup.cpp
   KinematicsPlots.cpp
   BackgroundTask.h
   MainWindow.cpp

@@ -425,6 +425,10 @@ void MainWindow::reportError(const QString& action, const QString& message) {
 }
 
 void MainWindow::render() {
+  // VTK's Qt adapter caps lines at 1 px when it creates its context, for the forward-compatible
+  // contexts Qt asks for by default; ours allows wide lines (GlSetup.h), so use them: otherwise
+  // VTK draws each path line 2w - 1 times. A setter: it changes nothing once it is 0.
+  render_window_->SetForceMaximumHardwareLineWidth(0);
   render_window_->Render();
 }
 

@@ -1,19 +1,17 @@
 // sharksim: the desktop application. Command line: sharksim [FILE] [--individual ID]
 // [--screenshot PATH] [--version] [--help].
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
 #include <QIcon>
 #include <QImage>
-#include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
+#include "GlSetup.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
 #include "core/Version.h"
@@ -112,10 +110,7 @@ int main(int argc, char** argv) {
     return kExitInternal;
   }
 
-  // No multisampled framebuffer: under Mesa llvmpipe (headless, VMs) 8x MSAA multiplies the
-  // cost of every frame; the renderer smooths edges with FXAA instead.
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  sharksim::app::setUpOpenGl();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("SharkSim");
   QApplication::setApplicationName("sharksim");

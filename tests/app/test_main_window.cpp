@@ -1,7 +1,6 @@
 // Smoke tests of the main window: open, errors, individuals, export, screenshots, selection.
 #include <gtest/gtest.h>
 
-#include <QVTKOpenGLNativeWidget.h>
 #include <QVTKOpenGLStereoWidget.h>
 #include <vtkCamera.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -16,7 +15,6 @@
 #include <QSet>
 #include <QSettings>
 #include <QSortFilterProxyModel>
-#include <QSurfaceFormat>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <cstdlib>
@@ -26,6 +24,7 @@
 #include <QTest>
 #include <QtCharts/QChartView>
 
+#include "GlSetup.h"
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
@@ -301,8 +300,7 @@ int main(int argc, char** argv) {
   std::unique_ptr<QTemporaryDir> settings;
   const char* display = std::getenv("DISPLAY");
   if (display != nullptr && *display != '\0') {
-    vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    sharksim::app::setUpOpenGl();
     app = std::make_unique<QApplication>(argc, argv);
     // Settings (the recent-files list) go to a throw-away folder, never the user's.
     settings = std::make_unique<QTemporaryDir>();
