@@ -51,6 +51,11 @@ int main(int argc, char** argv) {
             height = argc > 3 ? std::atoi(argv[3]) : 1000;
   window.resize(width, height);
   window.show();
+  // As a user would: the window is up, its view has compiled its shaders, then a file opens.
+  QElapsedTimer ready;
+  ready.start();
+  while (!window.rendererIsReady() && ready.elapsed() < 5000)
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
   QApplication::processEvents();
   QElapsedTimer load;
   load.start();

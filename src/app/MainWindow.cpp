@@ -21,8 +21,10 @@
 #include <QMimeData>
 #include <QSortFilterProxyModel>
 #include <QTimer>
+#include <algorithm>
 #include <exception>
 #include <future>
+#include <iterator>
 
 #include "BackgroundTask.h"
 #include "KinematicsPlots.h"
@@ -139,33 +141,40 @@ MainWindow::~MainWindow() {
   model_->setTable(nullptr);
 }
 
-void MainWindow::showEvent(QShowEvent* event) {
-  QMainWindow::showEvent(event);
-  if (!warmed_up_) QTimer::singleShot(0, this, [this] { warmUpRenderer(); });
-}
-
 void MainWindow::warmUpRenderer() {
-  if (warmed_up_ || !scene_->empty()) return;
+  if (warmed_up_) return;
   warmed_up_ = true;
-  // Six level fixes, one of them excluded as too fast: lines, beads, rings, the shark, text.
-  QcTable tiny;
-  const double xs[] = {0, 1, 2, 9, 3, 4};
-  for (int i = 0; i < 6; ++i) {
-    Fix fix;
-    fix.time_s = 2.0 * i;
-    fix.x_m = xs[i];
-    fix.y_m = 0.3 * i;
-    fix.row = static_cast<std::uint32_t>(i + 2);
-    tiny.fixes.push_back(fix);
+  if (!scene_->empty() || loading_) {
+    emit rendererReady();  // a track came first: its first frame compiled the shaders
+    return;
   }
-  tiny.fixes[3].flags = kSpeed;
-  tiny.speed_m_s.assign(6, 0.5);
-  tiny.overrides.assign(6, UseOverride::Automatic);
-  tiny.used = {1, 1, 1, 0, 1, 1};
-  tiny.summary.fixes = 6;
-  tiny.summary.used = 5;
-  tiny.summary.end_time_s = tiny.summary.duration_s = 10.0;
+  // Ten level fixes with one of each kind of marker (excluded rings for a speed outlier and for
+  // both duplicates, a note for a gap, whose dashes are drawn too): every shader the scene uses
+  // is then compiled here, not in the first file's first frame (the sample's took 70 ms).
+  QcTable tiny;
+  const double xs[] = {0, 1, 2, 9, 3, 3, 3.5, 4, 5, 6};
+  const double ts[] = {0, 2, 4, 6, 8, 8, 8, 10, 60, 62};
+  const std::uint32_t flags[] = {0, 0,          0, kSpeed, 0, kExactDuplicate, kDuplicateTime,
+                                 0, kGapBefore, 0};
+  constexpr std::size_t n = std::size(xs);
+  for (std::size_t i = 0; i < n; ++i) {
+    Fix fix;
+    fix.time_s = ts[i];
+    fix.x_m = xs[i];
+    fix.y_m = i == 5 ? 0.3 * 4 : 0.3 * static_cast<double>(i);
+    fix.row = static_cast<std::uint32_t>(i + 2);
+    fix.flags = flags[i];
+    tiny.fixes.push_back(fix);
+    tiny.used.push_back((flags[i] & kExcludingFlags) == 0);
+  }
+  tiny.speed_m_s.assign(n, 0.5);
+  tiny.overrides.assign(n, UseOverride::Automatic);
+  tiny.summary.fixes = n;
+  tiny.summary.used = static_cast<std::size_t>(std::count(tiny.used.begin(), tiny.used.end(), 1));
+  tiny.summary.end_time_s = tiny.summary.duration_s = ts[n - 1];
   tiny.summary.median_step_m = 1.0;
+  tiny.summary.median_interval_s = 2.0;
+  tiny.summary.gap_threshold_s = 30.0;
   try {
     SimulationOptions model;
     model.mesh_vertices = kMinSharkVertices;
@@ -181,6 +190,7 @@ void MainWindow::warmUpRenderer() {
     placeholder_->showMessage(renderer_,
                               tr("Open a track file: File > Open, or drop it here.").toStdString());
   render();
+  emit rendererReady();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

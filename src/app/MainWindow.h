@@ -82,9 +82,13 @@ class MainWindow : public QMainWindow {
   render::PlaybackScene* scene() const { return scene_.get(); }
   const AppSettings& settings() const { return settings_; }
   void applySettings(const AppSettings& settings);  // rebuilds the model if it changed
+  bool rendererIsReady() const { return warmed_up_; }
 
  signals:
   void trackLoaded(const QString& path);
+  // The view has its OpenGL context and the scene's shaders are compiled (see warmUpRenderer):
+  // a file opened from now on loads without that cost.
+  void rendererReady();
   void errorOccurred(const QString& message);
 
  protected:
@@ -92,12 +96,11 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
-  void showEvent(QShowEvent* event) override;
 
  private:
-  // Draws a tiny track once, out of sight of the user, when the window first shows: llvmpipe
-  // compiles every shader of the scene on its first use (about 60 ms), which would otherwise
-  // fall into the first file's load.
+  // Draws a tiny track once, out of sight of the user, after the view's first frame (when its
+  // OpenGL context exists): llvmpipe compiles every shader of the scene on its first use (70 ms
+  // for the sample), which would otherwise fall into the first file's load.
   void warmUpRenderer();
   void setUpTrackViewInput();
   void showTrackViewToolTip();

@@ -28,6 +28,11 @@ void MainWindow::setUpTrackViewInput() {
   hover_timer_->setSingleShot(true);
   hover_timer_->setInterval(700);  // Qt's own tool-tip delay
   connect(hover_timer_, &QTimer::timeout, this, &MainWindow::showTrackViewToolTip);
+  // The embedded window makes its OpenGL context on first show; compiling the shaders waits
+  // for its first frame, and for the event loop after it.
+  connect(ui_->trackView->embeddedOpenGLWindow(), &QOpenGLWindow::frameSwapped, this, [this] {
+    if (!warmed_up_) QTimer::singleShot(0, this, &MainWindow::warmUpRenderer);
+  });
 }
 
 // Over a legend entry: what its flags mean; elsewhere: how to move the camera.

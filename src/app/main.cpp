@@ -125,8 +125,12 @@ int main(int argc, char** argv) {
 
   const QString file = files.isEmpty() ? QString() : files.first();
   const QString individual = parser.value(options.individual);
-  // After the first event-loop turn, so the view has its size and the camera fits it.
-  QTimer::singleShot(0, &window, [&] {
+  // Once the view has drawn its first frame and compiled its shaders (or after 2 s, if it is
+  // never exposed), so the view has its size, the camera fits it and the load does not stall.
+  bool started = false;
+  auto open_file = [&] {
+    if (started) return;
+    started = true;
     if (file.isEmpty()) return;
     const bool opened = window.openFile(file, individual);
     if (opened && parser.isSet(options.time))
@@ -146,6 +150,9 @@ int main(int argc, char** argv) {
       return;
     }
     QApplication::exit(kExitOk);
-  });
+  };
+  QObject::connect(&window, &sharksim::app::MainWindow::rendererReady, &window,
+                   [&] { QTimer::singleShot(0, &window, open_file); });
+  QTimer::singleShot(window.rendererIsReady() ? 0 : 2000, &window, open_file);
   return QApplication::exec();
 }
