@@ -318,7 +318,21 @@ void KinematicsPlots::updateShading() {
   illegal_upper_->replace(upper);
 }
 
+void KinematicsPlots::setCursorTime(double t_s) {
+  cursor_t_s_ = t_s;
+  // Playing, the cursor mostly moves less than a pixel a frame (a 19,900-fix track is 1 px per
+  // 54 s of track time in a 1,300 px plot); each repaint of it cost 1.7 ms of every frame.
+  if (std::abs(cursorPx() - cursor_drawn_px_) < 0.25) return;
+  updateCursor();
+}
+
+double KinematicsPlots::cursorPx() const {
+  const double span_s = t1_s_ - t0_s_;
+  return span_s > 0.0 ? (cursor_t_s_ - t0_s_) / span_s * speed_.chart->plotArea().width() : 0.0;
+}
+
 void KinematicsPlots::updateCursor() {
+  cursor_drawn_px_ = cursorPx();
   const double x = toAxis(cursor_t_s_);
   for (const Plot* plot : {&speed_, &tail_}) {
     plot->cursor->replace(QVector<QPointF>{QPointF(x, plot->y->min()), QPointF(x, plot->y->max())});

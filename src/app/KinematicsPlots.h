@@ -36,11 +36,9 @@ class KinematicsPlots : public QWidget {
   void setSeries(KinematicsSeries series, double vmax_m_s);
   bool hasSeries() const { return series_ != nullptr; }
 
-  // Moves the cursor only (two 2-point series): cheap enough for every frame while playing.
-  void setCursorTime(double t_s) {
-    cursor_t_s_ = t_s;
-    updateCursor();
-  }
+  // Moves the cursor only (two 2-point series), and only when it moves a quarter pixel: every
+  // repaint of it repaints the plot items under it.
+  void setCursorTime(double t_s);
   double cursorTime() const { return cursor_t_s_; }
 
   // Clamped to the track; both plots show the same range. Emits visibleRangeChanged.
@@ -95,6 +93,7 @@ class KinematicsPlots : public QWidget {
   void updateTimeAxes();
   void updateShading();
   void updateCursor();
+  double cursorPx() const;
   void adopt(std::shared_ptr<const KinematicsSeries> series, double vmax_m_s);
   std::unique_ptr<KinematicsPlots> offscreenCopy(QSize size) const;
   double toAxis(double t_s) const { return t_s / unit_s_; }
@@ -103,6 +102,7 @@ class KinematicsPlots : public QWidget {
   double vmax_m_s_ = 0.0;
   double t0_s_ = 0.0, t1_s_ = 1.0;
   double cursor_t_s_ = 0.0;
+  double cursor_drawn_px_ = -1e9;  // from the plot area's left edge
   double unit_s_ = 1.0;  // axis unit: 1 (s), 60 (min) or 3600 (h), by the track's duration
   bool dragging_ = false;
 
