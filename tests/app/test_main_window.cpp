@@ -7,19 +7,23 @@
 #include <vtkRenderer.h>
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QImage>
 #include <QItemSelectionModel>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QProcess>
 #include <QSet>
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QToolTip>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include <QTest>
 #include <QtCharts/QChartView>
@@ -33,6 +37,7 @@
 #include "core/track/QcFlags.h"
 #include "render/FlagStyle.h"
 #include "render/PlaybackScene.h"
+#include "render/TrackScene.h"
 
 namespace sharksim::app {
 namespace {
@@ -101,6 +106,35 @@ TEST_F(MainWindowTest, AFileDroppedOnTheViewOpens) {
   QApplication::sendEvent(view, &drop);
   ASSERT_NE(window_->table(), nullptr) << window_->lastError().toStdString();
   EXPECT_EQ(window_->table()->size(), 678u);
+}
+
+// Resting the pointer on a legend entry of the view explains its flags (the view's own window
+// gets no tool-tip events from Qt: the main window times the hover itself).
+TEST_F(MainWindowTest, HoveringALegendEntryExplainsItsFlags) {
+  ASSERT_TRUE(window_->openFile(kSample));
+  QApplication::processEvents();
+  QVTKOpenGLStereoWidget* view = window_->trackView();
+  const int height = view->height();
+  // A point of the legend's speed entry, found through the scene (VTK counts from the bottom).
+  std::optional<QPoint> entry;
+  for (int y = 0; y < height && !entry; y += 2) {
+    for (int x = 0; x < view->width() && !entry; x += 4) {
+      if (window_->scene()->track().legendFamilyAt(x, height - y) == render::FlagFamily::Speed)
+        entry = QPoint(x, y);
+    }
+  }
+  ASSERT_TRUE(entry.has_value()) << "no speed entry in the legend";
+  QMouseEvent move(QEvent::MouseMove, *entry, view->mapToGlobal(*entry), Qt::NoButton, Qt::NoButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(view->embeddedOpenGLWindow(), &move);
+  QElapsedTimer waited;
+  waited.start();
+  while (!QToolTip::isVisible() && waited.elapsed() < 3000) QApplication::processEvents();
+  ASSERT_TRUE(QToolTip::isVisible());
+  EXPECT_EQ(QToolTip::text(),
+            flagDescriptions(render::flagFamilyStyle(render::FlagFamily::Speed).bits));
+  EXPECT_TRUE(QToolTip::text().contains("speed", Qt::CaseInsensitive))
+      << QToolTip::text().toStdString();
 }
 
 TEST_F(MainWindowTest, ABadFileReportsTheReadersMessageAndKeepsTheTrack) {
