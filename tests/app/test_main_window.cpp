@@ -6,6 +6,7 @@
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 #include <QApplication>
+#include <QCursor>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -124,6 +125,10 @@ TEST_F(MainWindowTest, HoveringALegendEntryExplainsItsFlags) {
     }
   }
   ASSERT_TRUE(entry.has_value()) << "no speed entry in the legend";
+  // The real pointer goes there too: where it is decides the enter and leave events the view's
+  // window gets (a leave hides the tip).
+  QCursor::setPos(view->mapToGlobal(*entry));
+  QApplication::processEvents();
   QMouseEvent move(QEvent::MouseMove, *entry, view->mapToGlobal(*entry), Qt::NoButton, Qt::NoButton,
                    Qt::NoModifier);
   QApplication::sendEvent(view->embeddedOpenGLWindow(), &move);
