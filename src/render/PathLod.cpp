@@ -118,6 +118,11 @@ Level makeLevel(const Samples& s, std::size_t stride, std::vector<std::size_t>& 
     level.data->GetPointData()->AddArray(array);
   }
   level.points = picked.size();
+  // The mapper's bounds (of the points its cells use) are cached once computed: here, on the
+  // thread that builds the geometry, not in the first frame's clipping range (36 ms of a
+  // million-fix load's GUI thread).
+  double bounds[6];
+  level.data->GetCellsBounds(bounds);
   return level;
 }
 

@@ -12,6 +12,8 @@
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
@@ -43,6 +45,28 @@ QcTable liftedForDisplay(const QcTable& table, const Simulation& sim) {
   return lifted;
 }
 
+namespace {
+
+// The union of the bounds of the renderer's 3D props, visible or not, except `skip`.
+void stillPropBounds(vtkRenderer* renderer, vtkProp* skip, double out[6]) {
+  double all[6] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+                   VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN};
+  vtkPropCollection* props = renderer->GetViewProps();
+  vtkCollectionSimpleIterator it;
+  props->InitTraversal(it);
+  while (vtkProp* prop = props->GetNextProp(it)) {
+    const double* b = prop == skip ? nullptr : prop->GetBounds();
+    if (b == nullptr || !(b[0] <= b[1])) continue;  // 2D, or empty
+    for (int k = 0; k < 6; k += 2) {
+      all[k] = std::min(all[k], b[k]);
+      all[k + 1] = std::max(all[k + 1], b[k + 1]);
+    }
+  }
+  std::copy(std::begin(all), std::end(all), out);
+}
+
+}  // namespace
+
 struct PlaybackScene::Parts {
   Simulation* sim = nullptr;
   const QcTable* table = nullptr;
@@ -55,6 +79,9 @@ struct PlaybackScene::Parts {
   Hud hud;
   CameraRig rig;
   TrackBounds bounds{};
+  // Of every 3D prop but the shark, taken once at build: VTK's own clipping range asks each of
+  // a million-fix track's hundreds of actors for its bounds at every frame (2 ms of 12).
+  double still_bounds[6] = {1, -1, 1, -1, 1, -1};
   std::optional<CameraPose> overview;
   int overview_size[2] = {0, 0};
   // A ring around the shark when it is drawn too small to see (overview, map views).
@@ -225,6 +252,7 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
     hud.north_y_px = legend_h > 0 ? -(legend_h + 16.0 + 40.0) : -44.0;
     p.hud.build(renderer, hud);
   }
+  stillPropBounds(renderer, p.shark->actor(), p.still_bounds);
   p.rig = CameraRig();
   p.rig.setMode(options.camera, renderer->GetActiveCamera());
   p.rig.finishTransition();  // the first view is the mode's own, not a blend from the fit
@@ -262,7 +290,13 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   }
   if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
     apply(*pose, camera);
-  p.renderer->ResetCameraClippingRange();
+  double bounds[6];
+  p.shark->worldBounds(bounds);
+  for (int k = 0; k < 6; k += 2) {
+    bounds[k] = std::min(bounds[k], p.still_bounds[k]);
+    bounds[k + 1] = std::max(bounds[k + 1], p.still_bounds[k + 1]);
+  }
+  p.renderer->ResetCameraClippingRange(bounds);
   if (p.rig.mode() == CameraMode::Follow || p.rig.mode() == CameraMode::Orbit) {
     // Close to the shark, the track beyond a few hundred body lengths is a few pixels of
     // line at the horizon; not drawing it keeps a dense million-fix track as cheap as a
