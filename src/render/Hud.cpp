@@ -6,6 +6,8 @@
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -32,9 +34,10 @@ const Rgba8 kGreyedInk{185, 188, 195, 255};
 const Rgba8 kRing{150, 155, 165, 255};
 const Rgba8 kWarningRed{200, 30, 30, 255};
 
-// The actor keeps its place in the renderer's drawing order; only its geometry changes.
-void setShapes(vtkActor2D* actor, const OverlayShapes& shapes, Corner corner) {
-  actor->SetMapper(shapes.makeActor(corner)->GetMapper());
+// The actor keeps its place in the renderer's drawing order and its mapper (with its shader
+// and buffers); only the geometry changes.
+void setShapes(vtkActor2D* actor, const OverlayShapes& shapes) {
+  vtkPolyDataMapper2D::SafeDownCast(actor->GetMapper())->SetInputData(shapes.makePolyData());
 }
 
 // A pale plate behind changing text keeps it legible where it crosses the track's markers.
@@ -268,14 +271,16 @@ void Hud::updateScaleBar(double metres_per_px) {
   shapes.rect(x0, y0, x1, y0 + kBarHeightPx, kInk);
   shapes.rect(x0, y0, x0 + 1, y0 + kBarHeightPx + tick_px, kInk);
   shapes.rect(x1 - 1, y0, x1, y0 + kBarHeightPx + tick_px, kInk);
-  setShapes(bar_, shapes, Corner::BottomLeft);
+  setShapes(bar_, shapes);
   bar_label_->SetInput(formatDistance(bar_m).c_str());
   bar_label_->GetPositionCoordinate()->SetValue(0.5 * (x0 + x1), y0 + kBarHeightPx + 4.0);
 }
 
 void Hud::updateNorthArrow() {
   const bool reliable = northReliable();
-  if (std::abs(north_.angle_deg - arrow_drawn_deg_) < 0.1 && reliable == arrow_drawn_reliable_) {
+  // Half a degree moves the 15 px arrow's tip 0.13 px; the smoothed follow camera turns a
+  // little every frame, and each rebuild re-uploads the arrow.
+  if (std::abs(north_.angle_deg - arrow_drawn_deg_) < 0.5 && reliable == arrow_drawn_reliable_) {
     return;
   }
   arrow_drawn_deg_ = north_.angle_deg;
@@ -295,7 +300,7 @@ void Hud::updateNorthArrow() {
   const auto left = at(-12.0, 8.0), right = at(-12.0, -8.0);
   shapes.polygon({tip, left, notch}, reliable ? kInk : kGreyedInk);
   shapes.polygon({tip, notch, right}, reliable ? kArrowShade : kGreyedInk);
-  setShapes(arrow_, shapes, options_.north_corner);
+  setShapes(arrow_, shapes);
   const auto label = at(28.0, 0.0);
   arrow_label_->GetPositionCoordinate()->SetValue(label[0], label[1]);
   const Rgba8& ink = reliable ? kInk : kGreyedInk;

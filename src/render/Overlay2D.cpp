@@ -80,13 +80,17 @@ void OverlayShapes::ring(double cx, double cy, double r_out, double r_in, const 
   }
 }
 
-vtkSmartPointer<vtkActor2D> OverlayShapes::makeActor(Corner corner) const {
+vtkSmartPointer<vtkPolyData> OverlayShapes::makePolyData() const {
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(points_);
   data->SetPolys(polys_);
   data->GetCellData()->SetScalars(colours_);
+  return data;
+}
+
+vtkSmartPointer<vtkActor2D> OverlayShapes::makeActor(Corner corner) const {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
-  mapper->SetInputData(data);
+  mapper->SetInputData(makePolyData());
   mapper->SetColorModeToDirectScalars();
   mapper->SetScalarModeToUseCellData();
   auto actor = vtkSmartPointer<vtkActor2D>::New();

@@ -12,6 +12,7 @@ class vtkActor2D;
 class vtkCellArray;
 class vtkCoordinate;
 class vtkPoints;
+class vtkPolyData;
 class vtkTextActor;
 class vtkUnsignedCharArray;
 
@@ -34,6 +35,7 @@ class OverlayShapes {
   void disc(double cx, double cy, double r, const Rgba8& colour);
   void ring(double cx, double cy, double r_out, double r_in, const Rgba8& colour);
   vtkSmartPointer<vtkActor2D> makeActor(Corner corner) const;
+  vtkSmartPointer<vtkPolyData> makePolyData() const;  // what makeActor's mapper draws
 
  private:
   vtkSmartPointer<vtkPoints> points_;
