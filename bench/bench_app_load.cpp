@@ -6,6 +6,7 @@
 // Usage: xvfb-run -a -s "-screen 0 1920x1080x24" sharksim_app_bench TRACK.csv
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTimer>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,14 @@
 #include "PlaybackBar.h"
 
 namespace {
+
+// Runs the event loop for `ms` as QApplication::exec() would: waiting, not spinning (a loop of
+// processEvents() calls would take a core from llvmpipe's rasterizer threads).
+void runEventLoop_ms(int ms) {
+  QEventLoop loop;
+  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+  loop.exec();
+}
 
 // The longest wait between two ticks of a 10 ms timer while `run` executes.
 template <class Run>
@@ -29,9 +38,7 @@ double longestStall_ms(Run run) {
   timer.start();
   run();
   // One more tick: a stall at the very end (building the scene) shows only at the next one.
-  QElapsedTimer tail;
-  tail.start();
-  while (tail.elapsed() < 30) QApplication::processEvents(QEventLoop::AllEvents, 5);
+  runEventLoop_ms(30);
   return worst;
 }
 
@@ -54,8 +61,7 @@ int main(int argc, char** argv) {
   // As a user would: the window is up, its view has compiled its shaders, then a file opens.
   QElapsedTimer ready;
   ready.start();
-  while (!window.rendererIsReady() && ready.elapsed() < 5000)
-    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  while (!window.rendererIsReady() && ready.elapsed() < 5000) runEventLoop_ms(20);
   QApplication::processEvents();
   QElapsedTimer load;
   load.start();
@@ -74,9 +80,7 @@ int main(int argc, char** argv) {
   window.playbackBar()->togglePlay();
   QElapsedTimer play;
   play.start();
-  const double play_stall = longestStall_ms([&] {
-    while (play.elapsed() < 3000) QApplication::processEvents(QEventLoop::AllEvents, 5);
-  });
+  const double play_stall = longestStall_ms([&] { runEventLoop_ms(3000); });
   const double play_fps = frames / (static_cast<double>(play.elapsed()) / 1000.0);
   // Taking a fix off the path rebuilds the path, plots and scene (on the loading thread too).
   QElapsedTimer toggle;
