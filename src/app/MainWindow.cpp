@@ -307,13 +307,7 @@ bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
         }
         copied->set_value();
         result->table.setOverride(fix_index, override_to);
-        if (result->table.summary.used > 0) {
-          try {
-            result->sim = std::make_unique<Simulation>(result->table, model);
-          } catch (const std::invalid_argument&) {
-            result->sim.reset();  // no used fix with a position
-          }
-        }
+        result->sim = TrackSession::simulate(result->table, model);
         if (result->sim) {
           result->series = std::make_unique<KinematicsSeries>(
               computeKinematicsSeries(*result->sim, result->table));

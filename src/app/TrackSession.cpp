@@ -32,11 +32,16 @@ QcTable TrackSession::analyse(std::size_t individual_index) const {
 
 void TrackSession::rebuildSimulation() {
   sim.reset();
-  if (table.summary.used == 0) return;
+  sim = simulate(table, model);
+}
+
+std::unique_ptr<Simulation> TrackSession::simulate(const QcTable& table,
+                                                   const SimulationOptions& model) {
+  if (table.summary.used == 0) return nullptr;
   try {
-    sim = std::make_unique<Simulation>(table, model);
+    return std::make_unique<Simulation>(table, model);
   } catch (const std::invalid_argument&) {
-    sim.reset();  // no used fix with a position
+    return nullptr;  // no used fix with a position
   }
 }
 

@@ -39,6 +39,8 @@ struct TrackSession {
   QcTable analyse(std::size_t individual_index) const;
   // After the table's overrides or the model changed. Never throws: no used fix gives no sim.
   void rebuildSimulation();
+  // The simulation of `table`, or null when no fix with a position is used. Never throws.
+  static std::unique_ptr<Simulation> simulate(const QcTable& table, const SimulationOptions& model);
 
   std::vector<std::string> individualIds() const;
   // "file.csv" or "file.csv - ID": the scene's and the screenshot's title.
