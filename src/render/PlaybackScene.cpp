@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkLightKit.h>
 #include <vtkMapper.h>
 #include <vtkNew.h>
@@ -24,6 +26,7 @@
 #include "render/SharkActor.h"
 #include "render/TrackGeometry.h"
 #include "render/TrackScene.h"
+#include "render/ViewDepth.h"
 
 namespace sharksim::render {
 namespace {
@@ -90,6 +93,13 @@ struct PlaybackScene::Parts {
   std::unique_ptr<SharkActor> shark;
   vtkSmartPointer<vtkLightKit> lights;
   SimFrame frame;
+  // Every render first brings the view-dependent parts up to date (clipping planes, marker
+  // sizes, levels of detail, scale bar), whoever moved the camera: the clock, the camera rig,
+  // or VTK's own interactor in the free view.
+  vtkSmartPointer<vtkCallbackCommand> before_render;
+  unsigned long before_render_tag = 0;
+  vtkMTimeType viewed_camera_mtime = 0;
+  int viewed_size[2] = {0, 0};
 };
 
 PlaybackScene::PlaybackScene() : parts_(std::make_unique<Parts>()) {}
@@ -113,6 +123,8 @@ void PlaybackScene::clear() {
   if (p.renderer && p.locator) p.renderer->RemoveActor(p.locator);
   p.locator = nullptr;
   if (p.renderer && p.lights) p.renderer->RemoveAllLights();
+  if (p.renderer && p.before_render_tag) p.renderer->RemoveObserver(p.before_render_tag);
+  p.before_render_tag = 0;
   p.shark.reset();
   p.lights = nullptr;
   p.sim = nullptr;
@@ -256,6 +268,12 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
   p.rig = CameraRig();
   p.rig.setMode(options.camera, renderer->GetActiveCamera());
   p.rig.finishTransition();  // the first view is the mode's own, not a blend from the fit
+  p.before_render = vtkSmartPointer<vtkCallbackCommand>::New();
+  p.before_render->SetClientData(this);
+  p.before_render->SetCallback([](vtkObject*, unsigned long, void* scene, void*) {
+    static_cast<PlaybackScene*>(scene)->updateViewIfMoved();
+  });
+  p.before_render_tag = renderer->AddObserver(vtkCommand::StartEvent, p.before_render);
   setTime(sim.startTime_s());
 }
 
@@ -290,22 +308,44 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   }
   if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
     apply(*pose, camera);
-  double bounds[6];
-  p.shark->worldBounds(bounds);
-  for (int k = 0; k < 6; k += 2) {
-    bounds[k] = std::min(bounds[k], p.still_bounds[k]);
-    bounds[k + 1] = std::max(bounds[k + 1], p.still_bounds[k + 1]);
+  p.locator_points->SetPoint(0, target.root.x, target.root.y, target.root.z);
+  p.locator_points->Modified();
+  p.path->setCurrentMarker(p.frame.state.marker);
+  updateView();
+  if (p.options.show_hud)
+    p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
+}
+
+void PlaybackScene::updateViewIfMoved() {
+  Parts& p = *parts_;
+  if (!p.sim) return;
+  const int* size = p.renderer->GetSize();
+  if (p.renderer->GetActiveCamera()->GetMTime() == p.viewed_camera_mtime &&
+      size[0] == p.viewed_size[0] && size[1] == p.viewed_size[1]) {
+    return;
   }
-  p.renderer->ResetCameraClippingRange(bounds);
+  updateView();
+  if (p.options.show_hud)
+    p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
+}
+
+void PlaybackScene::updateView() {
+  Parts& p = *parts_;
+  vtkCamera* camera = p.renderer->GetActiveCamera();
+  double shark_bounds[6];
+  p.shark->worldBounds(shark_bounds);
+  TrackBounds still, animal;
+  std::copy(std::begin(p.still_bounds), std::end(p.still_bounds), still.begin());
+  std::copy(std::begin(shark_bounds), std::end(shark_bounds), animal.begin());
+  DepthRangeOptions depth;
   if (p.rig.mode() == CameraMode::Follow || p.rig.mode() == CameraMode::Orbit) {
     // Close to the shark, the track beyond a few hundred body lengths is a few pixels of
     // line at the horizon; not drawing it keeps a dense million-fix track as cheap as a
     // small one (its chunks are culled) without changing what one sees near the animal.
-    double range[2];
-    camera->GetClippingRange(range);
-    const double far_m = kFollowViewDepth_bl * p.sim->options().body_length_m;
-    if (range[1] > far_m) camera->SetClippingRange(std::min(range[0], 0.5 * far_m), far_m);
+    depth.max_far_m = kFollowViewDepth_bl * p.sim->options().body_length_m;
   }
+  const DepthRange range = chooseDepthRange(poseOf(camera), still, animal, depth);
+  camera->SetClippingRange(range.near_m, range.far_m);
   // Markers about 4 px across at the shark, never larger than the overview's.
   const double m_per_px = metresPerPixel(camera, p.renderer->GetSize()[1]);
   const double base = p.track.metrics().marker_radius_m;
@@ -318,14 +358,13 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   // The locator: 14 px across, shown while the shark is shorter than 40 px on screen.
   const double body_px = p.sim->options().body_length_m / std::max(m_per_px, 1e-12);
   p.locator->SetVisibility(body_px < 40.0);
-  p.locator_points->SetPoint(0, target.root.x, target.root.y, target.root.z);
-  p.locator_points->Modified();
   auto* locator_mapper = vtkPointGaussianMapper::SafeDownCast(p.locator->GetMapper());
   locator_mapper->SetScaleFactor(7.0 * m_per_px);
-  p.path->setCurrentMarker(p.frame.state.marker);
   p.path->update(p.renderer);
-  if (p.options.show_hud)
-    p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
+  p.viewed_camera_mtime = camera->GetMTime();
+  const int* size = p.renderer->GetSize();
+  p.viewed_size[0] = size[0];
+  p.viewed_size[1] = size[1];
 }
 
 CameraRig& PlaybackScene::cameraRig() {

@@ -74,6 +74,9 @@ class PlaybackScene {
  private:
   void buildTrack();
   void applyColouring();
+  // What depends on the camera and the view's size, not on the clock.
+  void updateView();
+  void updateViewIfMoved();
 
   struct Parts;
   std::unique_ptr<Parts> parts_;
