@@ -24,7 +24,8 @@ class vtkScalarBarActor;
 
 namespace sharksim {
 class Simulation;
-}
+struct NearbyCurve;
+}  // namespace sharksim
 
 namespace sharksim::render {
 
@@ -37,6 +38,7 @@ struct PathLodOptions {
   std::size_t max_samples_per_segment = 8;
   double points_per_px = 2.0;
   double line_width_px = 2.0;
+  double gap_line_width_px = 1.5;
   KnotsHorizon horizon;
 };
 
@@ -61,9 +63,22 @@ class PathLod {
   // Levels of detail for the renderer's camera and size; call before each Render.
   void update(vtkRenderer* renderer);
 
+  // Close views: draw these samples of the spline (the path, and its stretches across gaps)
+  // instead of the levels of detail, until hideNear. `sim` and `table` are the build's.
+  void showNear(const Simulation& sim, const QcTable& table, const NearbyCurve& path,
+                const NearbyCurve& gaps);
+  void hideNear();
+  bool nearShown() const;
+  // How far the levels' chords stand off the spline (95th percentile over segments), and the
+  // float rounding of the farthest vertex from its piece's anchor: what a close view would
+  // magnify. Metres.
+  double chordError_m() const { return counts_.chord_error_m; }
+  double floatError_m() const { return counts_.float_error_m; }
+
   std::size_t chunkCount() const { return counts_.chunks; }
   std::size_t samplesPerSegment() const { return counts_.samples_per_segment; }
   std::size_t fullPointCount() const { return counts_.full_points; }  // all chunks, full detail
+  std::size_t gapPointCount() const;                                  // the spline across gaps
   // After update: points and actors (chunks and groups) drawn in the view.
   std::size_t drawnPointCount() const { return counts_.drawn_points; }
   std::size_t drawnActorCount() const { return counts_.drawn_actors; }
@@ -86,6 +101,7 @@ class PathLod {
     std::size_t chunks = 0, samples_per_segment = 1, full_points = 0;
     std::size_t drawn_points = 0, drawn_actors = 0;
     double speed_max_m_s = 1.0;
+    double chord_error_m = 0.0, float_error_m = 0.0;
   };
   struct Impl;
   std::unique_ptr<Impl> impl_;

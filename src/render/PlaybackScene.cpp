@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -20,6 +22,7 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 
+#include "render/CloseUp.h"
 #include "render/FixMarkers.h"
 #include "render/Hud.h"
 #include "render/PathLod.h"
@@ -91,6 +94,7 @@ struct PlaybackScene::Parts {
   vtkSmartPointer<vtkPoints> locator_points;
   vtkSmartPointer<vtkActor> locator;
   std::unique_ptr<SharkActor> shark;
+  CloseUp close_up;
   vtkSmartPointer<vtkLightKit> lights;
   SimFrame frame;
   // Every render first brings the view-dependent parts up to date (clipping planes, marker
@@ -130,6 +134,7 @@ void PlaybackScene::clear() {
   p.sim = nullptr;
   p.table = nullptr;
   p.overview.reset();
+  p.close_up.reset();
   p.prep.reset();
 }
 
@@ -160,7 +165,8 @@ SceneOptions sceneOptions(const PlaybackOptions& options) {
   scene.show_title = !options.title.empty();
   scene.show_legend = options.show_legend;
   scene.show_time_bar = options.colouring == PathColouring::Time;
-  scene.show_path = false;  // PathLod draws the swum spline
+  scene.show_path = false;  // PathLod draws the swum spline, across gaps too
+  scene.show_gaps = false;
   scene.max_plain_markers = options.max_plain_markers;
   scene.path_legend = pathLegend(options.colouring);
   return scene;
@@ -186,10 +192,7 @@ void PlaybackScene::applyColouring() {
   }
   // Plain markers: by time in the time colouring (as the path), else a neutral grey so the
   // path's colours read on their own.
-  if (vtkActor* markers = p.track.plainMarkers()) {
-    markers->GetMapper()->SetScalarVisibility(p.options.colouring == PathColouring::Time);
-    markers->GetProperty()->SetColor(0.35, 0.35, 0.38);
-  }
+  p.track.setPlainMarkerStyle(p.options.colouring == PathColouring::Time, {0.35, 0.35, 0.38});
 }
 
 void PlaybackScene::setColouring(PathColouring colouring) {
@@ -213,6 +216,10 @@ const PathLod& PlaybackScene::pathLod() const {
   return *parts_->path;
 }
 
+const CloseUp& PlaybackScene::closeUp() const {
+  return parts_->close_up;
+}
+
 std::shared_ptr<PlaybackPrep> preparePlaybackScene(const Simulation& sim, const QcTable& table,
                                                    const PlaybackOptions& options) {
   auto prep = std::make_shared<PlaybackPrep>();
@@ -221,6 +228,7 @@ std::shared_ptr<PlaybackPrep> preparePlaybackScene(const Simulation& sim, const 
       prepareTrackScene(sim.liftsDisplay() ? prep->display_table : table, sceneOptions(options));
   prep->path = std::make_unique<PathLod>();
   prep->path->build(sim, table, nullptr);
+  prep->close_up = makeCloseUpIndex(sim, sim.liftsDisplay() ? prep->display_table : table);
   return prep;
 }
 
@@ -308,8 +316,8 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   }
   if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
     apply(*pose, camera);
-  p.locator_points->SetPoint(0, target.root.x, target.root.y, target.root.z);
-  p.locator_points->Modified();
+  // The locator stands at the shark with its one point at its own origin: exact anywhere.
+  p.locator->SetPosition(target.root.x, target.root.y, target.root.z);
   p.path->setCurrentMarker(p.frame.state.marker);
   updateView();
   if (p.options.show_hud)
@@ -344,6 +352,17 @@ void PlaybackScene::updateView() {
     // small one (its chunks are culled) without changing what one sees near the animal.
     depth.max_far_m = kFollowViewDepth_bl * p.sim->options().body_length_m;
   }
+  const int* size = p.renderer->GetSize();
+  const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+  const CloseUp::View view = CloseUp::viewOf(camera, size[1], aspect, depth.max_far_m);
+  const double far_error_m =
+      std::max(p.path->chordError_m() + p.path->floatError_m(), p.track.floatError_m());
+  const QcTable& drawn = p.sim->liftsDisplay() ? p.prep->display_table : *p.table;
+  if (p.close_up.update(view, *p.sim, drawn, *p.prep->close_up, far_error_m, *p.path, p.track)) {
+    // Nothing is drawn beyond the close-up's edge: the far plane stops there.
+    const double inside_m = p.close_up.radius_m() - glm::length(view.eye - p.close_up.centre());
+    depth.max_far_m = std::min(depth.max_far_m, std::max(inside_m, 0.0));
+  }
   const DepthRange range = chooseDepthRange(poseOf(camera), still, animal, depth);
   camera->SetClippingRange(range.near_m, range.far_m);
   // Markers about 4 px across at the shark, never larger than the overview's.
@@ -362,7 +381,6 @@ void PlaybackScene::updateView() {
   locator_mapper->SetScaleFactor(7.0 * m_per_px);
   p.path->update(p.renderer);
   p.viewed_camera_mtime = camera->GetMTime();
-  const int* size = p.renderer->GetSize();
   p.viewed_size[0] = size[0];
   p.viewed_size[1] = size[1];
 }

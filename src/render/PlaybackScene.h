@@ -18,7 +18,9 @@ namespace sharksim::render {
 class TrackScene;
 class SharkActor;
 class PathLod;
+class CloseUp;
 struct TrackScenePrep;
+struct CloseUpIndex;
 
 struct PlaybackOptions {
   std::string title;  // top-left; empty for none
@@ -37,6 +39,7 @@ struct PlaybackPrep {
   QcTable display_table;  // lifted copy when the data have no depth; else empty
   std::shared_ptr<const TrackScenePrep> track;
   std::unique_ptr<PathLod> path;
+  std::shared_ptr<const CloseUpIndex> close_up;
 };
 std::shared_ptr<PlaybackPrep> preparePlaybackScene(const Simulation& sim, const QcTable& table,
                                                    const PlaybackOptions& options);
@@ -70,6 +73,8 @@ class PlaybackScene {
   void setColouring(PathColouring colouring);
   PathColouring colouring() const;
   const PathLod& pathLod() const;
+  // The exact path and fixes near the view, shown when the view magnifies the levels of detail.
+  const CloseUp& closeUp() const;
 
  private:
   void buildTrack();

@@ -23,15 +23,19 @@ constexpr Rgb8 kExcludedWithoutFlag{110, 110, 110};
 
 // Point sets whose every point is also a vertex cell, with one optional scalar array.
 struct PointSet {
+  glm::dvec3 origin{0.0};
   vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
   vtkSmartPointer<vtkCellArray> cells = vtkSmartPointer<vtkCellArray>::New();
   vtkSmartPointer<vtkDoubleArray> time;
   vtkSmartPointer<vtkUnsignedCharArray> colour;
 
-  PointSet() { points->SetDataTypeToDouble(); }
+  explicit PointSet(const glm::dvec3& o) : origin(o) { points->SetDataTypeToDouble(); }
 
+  vtkIdType point(double x, double y, double z) {
+    return points->InsertNextPoint(x - origin.x, y - origin.y, z - origin.z);
+  }
   vtkIdType add(const Fix& fix) {
-    const vtkIdType id = points->InsertNextPoint(fix.x_m, fix.y_m, fix.z_m);
+    const vtkIdType id = point(fix.x_m, fix.y_m, fix.z_m);
     cells->InsertNextCell(1, &id);
     return id;
   }
@@ -68,8 +72,8 @@ Rgb8 markerColour(std::uint32_t flags) {
 
 // The polyline cells: one per run of used fixes without a gap in it.
 vtkSmartPointer<vtkPolyData> buildPath(const QcTable& table, const std::vector<std::size_t>& rows,
-                                       double seconds_per_unit) {
-  PointSet set;
+                                       double seconds_per_unit, const glm::dvec3& origin) {
+  PointSet set(origin);
   set.useTime();
   set.cells = vtkSmartPointer<vtkCellArray>::New();
   std::vector<vtkIdType> run;
@@ -80,7 +84,7 @@ vtkSmartPointer<vtkPolyData> buildPath(const QcTable& table, const std::vector<s
   for (std::size_t i : rows) {
     const Fix& fix = table.fixes[i];
     if (fix.flags & kGapBefore) closeRun();
-    run.push_back(set.points->InsertNextPoint(fix.x_m, fix.y_m, fix.z_m));
+    run.push_back(set.point(fix.x_m, fix.y_m, fix.z_m));
     set.time->InsertNextValue(table.t_s(i) / seconds_per_unit);
   }
   closeRun();
@@ -93,8 +97,7 @@ vtkSmartPointer<vtkPolyData> buildPath(const QcTable& table, const std::vector<s
 
 // Dash and space of equal length along the segment from a to b; at least 3 dashes so a short
 // gap still reads as dashed, at most 400 so a huge one stays cheap.
-void addDashes(const Fix& a, const Fix& b, double dash_length_m, vtkPoints* points,
-               vtkCellArray* cells) {
+void addDashes(const Fix& a, const Fix& b, double dash_length_m, PointSet& set) {
   const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, dz = b.z_m - a.z_m;
   const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
   if (!(length > 0.0)) return;
@@ -102,10 +105,9 @@ void addDashes(const Fix& a, const Fix& b, double dash_length_m, vtkPoints* poin
   const double step = 1.0 / periods;
   for (int k = 0; k < static_cast<int>(periods); ++k) {
     const double f0 = k * step, f1 = (k + 0.5) * step;
-    const vtkIdType ids[2] = {
-        points->InsertNextPoint(a.x_m + f0 * dx, a.y_m + f0 * dy, a.z_m + f0 * dz),
-        points->InsertNextPoint(a.x_m + f1 * dx, a.y_m + f1 * dy, a.z_m + f1 * dz)};
-    cells->InsertNextCell(2, ids);
+    const vtkIdType ids[2] = {set.point(a.x_m + f0 * dx, a.y_m + f0 * dy, a.z_m + f0 * dz),
+                              set.point(a.x_m + f1 * dx, a.y_m + f1 * dy, a.z_m + f1 * dz)};
+    set.cells->InsertNextCell(2, ids);
   }
 }
 
@@ -116,32 +118,55 @@ bool hasPosition(const Fix& fix) {
          std::isfinite(fix.z_m);
 }
 
-TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
-                                 double dash_length_m, std::size_t plain_stride) {
+FixMarkerSets buildFixMarkerSets(const QcTable& table, double seconds_per_unit,
+                                 const glm::dvec3& origin, std::size_t plain_stride,
+                                 const std::vector<std::size_t>* only) {
   plain_stride = std::max<std::size_t>(plain_stride, 1);
   std::size_t plain_seen = 0;
-  TrackGeometry geometry;
-  const std::vector<std::size_t> rows = table.usedRows();
-  geometry.path = buildPath(table, rows, seconds_per_unit);
+  PointSet plain(origin), flagged(origin), excluded(origin);
+  plain.useTime();
+  flagged.useColour();
+  excluded.useColour();
+  auto addFix = [&](std::size_t i) {
+    const Fix& fix = table.fixes[i];
+    if (!hasPosition(fix)) return;
+    if (!table.used[i]) {
+      excluded.add(fix);
+      const Rgb8 c = markerColour(fix.flags);
+      excluded.colour->InsertNextTypedTuple(c.data());
+    } else if (fix.flags != 0) {
+      flagged.add(fix);
+      const Rgb8 c = markerColour(fix.flags);
+      flagged.colour->InsertNextTypedTuple(c.data());
+    } else if (plain_seen++ % plain_stride == 0) {
+      plain.add(fix);
+      plain.time->InsertNextValue(table.t_s(i) / seconds_per_unit);
+    }
+  };
+  if (only) {
+    for (std::size_t i : *only) addFix(i);
+  } else {
+    for (std::size_t i = 0; i < table.size(); ++i) addFix(i);
+  }
+  return {plain.finish(false), flagged.finish(false), excluded.finish(false)};
+}
 
-  PointSet gaps;
+TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
+                                 double dash_length_m, std::size_t plain_stride,
+                                 const glm::dvec3& origin) {
+  TrackGeometry geometry;
+  geometry.origin = origin;
+  const std::vector<std::size_t> rows = table.usedRows();
+  geometry.path = buildPath(table, rows, seconds_per_unit, origin);
+
+  PointSet gaps(origin);
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const Fix& fix = table.fixes[rows[k]];
-    if (fix.flags & kGapBefore) {
-      addDashes(table.fixes[rows[k - 1]], fix, dash_length_m, gaps.points, gaps.cells);
-    }
+    if (fix.flags & kGapBefore) addDashes(table.fixes[rows[k - 1]], fix, dash_length_m, gaps);
   }
   geometry.gaps = gaps.finish(true);
 
-  PointSet raw, plain, flagged, excluded;
-  plain.useTime();
-  auto plain_knot = vtkSmartPointer<vtkFloatArray>::New();
-  plain_knot->SetName(kKnotArray);
-  auto plain_speed = vtkSmartPointer<vtkFloatArray>::New();
-  plain_speed->SetName(kSpeedArray);
-  std::size_t knot = 0;
-  flagged.useColour();
-  excluded.useColour();
+  PointSet raw(origin);
   std::vector<vtkIdType> raw_ids;
   double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
                   std::numeric_limits<double>::max()};
@@ -155,35 +180,16 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
       lo[c] = std::min(lo[c], p[c]);
       hi[c] = std::max(hi[c], p[c]);
     }
-    raw_ids.push_back(raw.points->InsertNextPoint(p));
-    if (!table.used[i]) {
-      excluded.add(fix);
-      const Rgb8 c = markerColour(fix.flags);
-      excluded.colour->InsertNextTypedTuple(c.data());
-      continue;
-    }
-    const std::size_t this_knot = knot++;
-    if (fix.flags != 0) {
-      flagged.add(fix);
-      const Rgb8 c = markerColour(fix.flags);
-      flagged.colour->InsertNextTypedTuple(c.data());
-    } else if (plain_seen++ % plain_stride == 0) {
-      plain.add(fix);
-      plain.time->InsertNextValue(table.t_s(i) / seconds_per_unit);
-      plain_knot->InsertNextValue(static_cast<float>(this_knot));
-      const double v = table.speed_m_s[i];
-      plain_speed->InsertNextValue(std::isfinite(v) ? static_cast<float>(v) : 0.0f);
-    }
+    raw_ids.push_back(raw.point(p[0], p[1], p[2]));
   }
   if (raw_ids.size() >= 2) {
     raw.cells->InsertNextCell(static_cast<vtkIdType>(raw_ids.size()), raw_ids.data());
   }
   geometry.raw = raw.finish(true);
-  geometry.plain_fixes = plain.finish(false);
-  geometry.plain_fixes->GetPointData()->AddArray(plain_knot);
-  geometry.plain_fixes->GetPointData()->AddArray(plain_speed);
-  geometry.flagged_used = flagged.finish(false);
-  geometry.excluded = excluded.finish(false);
+  FixMarkerSets markers = buildFixMarkerSets(table, seconds_per_unit, origin, plain_stride);
+  geometry.plain_fixes = markers.plain;
+  geometry.flagged_used = markers.flagged_used;
+  geometry.excluded = markers.excluded;
   geometry.has_bounds = !raw_ids.empty();
   if (geometry.has_bounds) {
     for (int c = 0; c < 3; ++c) {

@@ -68,7 +68,8 @@ vtkSmartPointer<vtkActor> makeLineActor(vtkPolyData* lines, double width_px,
 
 std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry& geometry,
                                        const std::vector<std::size_t>& family_counts,
-                                       const std::vector<LegendEntry>& path_legend) {
+                                       const SceneOptions& options) {
+  const std::vector<LegendEntry>& path_legend = options.path_legend;
   std::vector<LegendEntry> entries;
   if (path_legend.empty()) {
     entries.push_back({LegendGlyph::TimeLine, {0, 0, 0}, "path through used fixes", {}, false});
@@ -77,8 +78,8 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
     entries = path_legend;
   }
   if (geometry.gaps->GetNumberOfCells() > 0) {
-    entries.push_back({LegendGlyph::DashedLine,
-                       {90, 90, 90},
+    entries.push_back({options.show_gaps ? LegendGlyph::DashedLine : LegendGlyph::ThinLine,
+                       {115, 117, 128},
                        "gap over " + formatDuration(table.summary.gap_threshold_s),
                        {},
                        false});
@@ -120,12 +121,18 @@ double chooseFlaggedMarkerRadius_m(double marker_radius_m, double diagonal_m) {
 
 struct TrackScene::Parts {
   vtkSmartPointer<vtkRenderer> renderer;
+  const QcTable* table = nullptr;
   std::vector<vtkSmartPointer<vtkProp>> props;
   std::shared_ptr<const TrackScenePrep> prepared;
   SceneMetrics metrics;
   SceneLegend legend;
   vtkSmartPointer<vtkActor> plain_markers;
-  std::vector<std::pair<vtkActor*, double>> markers;  // every marker actor, its built radius
+  std::vector<std::pair<vtkActor*, double>> markers;    // every marker actor, its built radius
+  std::vector<vtkSmartPointer<vtkActor>> far_markers;   // plain, flagged, excluded: all fixes
+  std::vector<vtkSmartPointer<vtkActor>> near_markers;  // the same kinds, near the view
+  double plain_factor = 1.0;                            // setPlainMarkerScale's
+  bool plain_by_time = true;
+  std::array<double, 3> plain_rgb{0.35, 0.35, 0.38};
   vtkSmartPointer<vtkPoints> halo_points;
   vtkSmartPointer<vtkPolyData> halo_data;
   vtkSmartPointer<vtkActor> halo;
@@ -147,17 +154,81 @@ bool TrackScene::empty() const {
 const SceneMetrics& TrackScene::metrics() const {
   return parts_->metrics;
 }
-vtkActor* TrackScene::plainMarkers() const {
-  return parts_->plain_markers;
+namespace {
+
+void stylePlainMarkers(vtkActor* actor, bool by_time, const std::array<double, 3>& rgb) {
+  actor->GetMapper()->SetScalarVisibility(by_time);
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+}
+
+}  // namespace
+
+void TrackScene::setPlainMarkerStyle(bool by_time, const std::array<double, 3>& rgb) {
+  Parts& p = *parts_;
+  p.plain_by_time = by_time;
+  p.plain_rgb = rgb;
+  if (p.plain_markers) stylePlainMarkers(p.plain_markers, by_time, rgb);
+  if (!p.near_markers.empty()) stylePlainMarkers(p.near_markers[0], by_time, rgb);
 }
 
 void TrackScene::setPlainMarkerScale(double factor) {
   Parts& p = *parts_;
   if (!p.plain_markers) return;
-  p.plain_markers->SetVisibility(factor > 0.0);
-  auto* mapper = vtkPointGaussianMapper::SafeDownCast(p.plain_markers->GetMapper());
+  p.plain_factor = factor;
+  const bool near = !p.near_markers.empty();
   const double radius_m = p.metrics.marker_radius_m * factor;
-  if (factor > 0.0 && mapper->GetScaleFactor() != radius_m) mapper->SetScaleFactor(radius_m);
+  for (vtkActor* actor : {p.plain_markers.Get(), near ? p.near_markers[0].Get() : nullptr}) {
+    if (!actor) continue;
+    actor->SetVisibility(factor > 0.0 && (actor == p.plain_markers) != near);
+    auto* mapper = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper());
+    if (factor > 0.0 && mapper->GetScaleFactor() != radius_m) mapper->SetScaleFactor(radius_m);
+  }
+}
+
+void TrackScene::showNearFixes(const std::vector<std::size_t>& fixes, const glm::dvec3& anchor) {
+  Parts& p = *parts_;
+  if (!p.renderer || !p.table) return;
+  hideNearFixes();
+  const FixMarkerSets sets =
+      buildFixMarkerSets(*p.table, p.metrics.time_axis.seconds_per_unit, anchor, 1, &fixes);
+  const double r = p.metrics.marker_radius_m;
+  const double flagged_r = chooseFlaggedMarkerRadius_m(r, p.metrics.diagonal_m);
+  const double t_end = p.table->summary.duration_s / p.metrics.time_axis.seconds_per_unit;
+  p.near_markers = {
+      makeMarkerActor(sets.plain, MarkerShape::Bead, r, makeTimeColourFunction(0.0, t_end)),
+      makeMarkerActor(sets.flagged_used, MarkerShape::Disc, flagged_r),
+      makeMarkerActor(sets.excluded, MarkerShape::Ring, flagged_r)};
+  stylePlainMarkers(p.near_markers[0], p.plain_by_time, p.plain_rgb);
+  for (std::size_t k = 0; k < p.near_markers.size(); ++k) {
+    vtkActor* actor = p.near_markers[k];
+    actor->SetPosition(anchor.x, anchor.y, anchor.z);
+    p.renderer->AddViewProp(actor);
+    p.markers.push_back({actor, k == 0 ? r : flagged_r});
+  }
+  for (auto& actor : p.far_markers) actor->SetVisibility(false);
+  setPlainMarkerScale(p.plain_factor);
+}
+
+void TrackScene::hideNearFixes() {
+  Parts& p = *parts_;
+  if (p.near_markers.empty()) return;
+  for (auto& actor : p.near_markers) {
+    p.renderer->RemoveViewProp(actor);
+    p.markers.erase(std::remove_if(p.markers.begin(), p.markers.end(),
+                                   [&](const auto& m) { return m.first == actor.Get(); }),
+                    p.markers.end());
+  }
+  p.near_markers.clear();
+  for (std::size_t k = 1; k < p.far_markers.size(); ++k) p.far_markers[k]->SetVisibility(true);
+  setPlainMarkerScale(p.plain_factor);
+}
+
+bool TrackScene::nearFixesShown() const {
+  return !parts_->near_markers.empty();
+}
+
+double TrackScene::floatError_m() const {
+  return 1.2e-7 * 0.5 * parts_->metrics.diagonal_m;
 }
 
 int TrackScene::legendHeightPx() const {
@@ -242,8 +313,12 @@ std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
       options.max_plain_markers > 0 && table.summary.used > options.max_plain_markers
           ? (table.summary.used + options.max_plain_markers - 1) / options.max_plain_markers
           : 1;
-  prep->geometry =
-      buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0, plain_stride);
+  // Everything relative to the centre of the track's box: float rounding then grows with the
+  // distance from there, not from the first fix.
+  const glm::dvec3 centre{0.5 * (extent[0] + extent[1]), 0.5 * (extent[2] + extent[3]),
+                          0.5 * (extent[4] + extent[5])};
+  prep->geometry = buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0,
+                                      plain_stride, centre);
   std::copy(std::begin(extent), std::end(extent), std::begin(m.bounds));
   m.marker_radius_m = chooseMarkerRadius_m(table.summary.median_step_m, m.diagonal_m);
   if (prep->geometry.has_bounds) m.grid_spacing_m = planGrid(m.bounds).spacing_m;
@@ -269,6 +344,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   clear();
   Parts& p = *parts_;
   p.renderer = renderer;
+  p.table = &table;
   p.prepared = prepared;
   setBackground(renderer);
   SceneMetrics& m = p.metrics;
@@ -279,18 +355,22 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   auto colours = makeTimeColourFunction(0.0, t_end);
 
   if (geometry.has_bounds) p.add(makeGridActor(planGrid(m.bounds)));
-  if (options.show_path) p.add(makeLineActor(geometry.raw, 1.0, {0.6, 0.6, 0.62}));
-  p.add(makeLineActor(geometry.gaps, 2.0, {0.35, 0.35, 0.35}));
-  if (options.show_path) p.add(makeLineActor(geometry.path, 2.5, {0, 0, 0}, colours));
+  const glm::dvec3 origin = geometry.origin;
+  auto placed = [&](vtkSmartPointer<vtkActor> actor) {
+    actor->SetPosition(origin.x, origin.y, origin.z);
+    return actor;
+  };
+  if (options.show_path) p.add(placed(makeLineActor(geometry.raw, 1.0, {0.6, 0.6, 0.62})));
+  if (options.show_gaps) p.add(placed(makeLineActor(geometry.gaps, 2.0, {0.35, 0.35, 0.35})));
+  if (options.show_path) p.add(placed(makeLineActor(geometry.path, 2.5, {0, 0, 0}, colours)));
   const double r = m.marker_radius_m;
   const double flagged_r = chooseFlaggedMarkerRadius_m(r, m.diagonal_m);
-  p.plain_markers = makeMarkerActor(geometry.plain_fixes, MarkerShape::Bead, r, colours);
-  p.add(p.plain_markers);
-  p.add(makeMarkerActor(geometry.flagged_used, MarkerShape::Disc, flagged_r));
-  p.add(makeMarkerActor(geometry.excluded, MarkerShape::Ring, flagged_r));
-  p.markers = {{p.plain_markers, r}};
-  p.markers.push_back({vtkActor::SafeDownCast(p.props[p.props.size() - 2]), flagged_r});
-  p.markers.push_back({vtkActor::SafeDownCast(p.props.back()), flagged_r});
+  p.plain_markers = placed(makeMarkerActor(geometry.plain_fixes, MarkerShape::Bead, r, colours));
+  p.far_markers = {p.plain_markers,
+                   placed(makeMarkerActor(geometry.flagged_used, MarkerShape::Disc, flagged_r)),
+                   placed(makeMarkerActor(geometry.excluded, MarkerShape::Ring, flagged_r))};
+  for (auto& actor : p.far_markers) p.add(actor);
+  p.markers = {{p.far_markers[0], r}, {p.far_markers[1], flagged_r}, {p.far_markers[2], flagged_r}};
 
   p.halo_points = vtkSmartPointer<vtkPoints>::New();
   p.halo_data = vtkSmartPointer<vtkPolyData>::New();
@@ -302,7 +382,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
 
   const std::vector<std::size_t>& family_counts = prepared->family_counts;
   if (options.show_legend) {
-    p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options.path_legend));
+    p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options));
     for (const auto& prop : p.legend.props()) p.add(prop);
   }
   if (options.show_time_bar) {
@@ -392,7 +472,10 @@ void TrackScene::highlightFix(std::optional<std::size_t> fix_index) {
   p.halo_points->Reset();
   if (fix_index && p.prepared && *fix_index < p.prepared->positions.size() &&
       std::isfinite(p.prepared->positions[*fix_index][0])) {
-    p.halo_points->InsertNextPoint(p.prepared->positions[*fix_index].data());
+    // The halo stands at its fix and its one point at the actor's origin: exact anywhere.
+    const auto& at = p.prepared->positions[*fix_index];
+    p.halo->SetPosition(at[0], at[1], at[2]);
+    p.halo_points->InsertNextPoint(0.0, 0.0, 0.0);
   }
   p.halo_points->Modified();
   p.halo_data->Modified();

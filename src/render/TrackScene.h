@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include <vtkSmartPointer.h>
 
 #include "core/track/QcTable.h"
@@ -45,6 +47,9 @@ struct SceneOptions {
   // The time-coloured path through the fixes (and the thin line through all fixes). The
   // playback scene turns it off: it draws the swum spline itself, coloured per frame.
   bool show_path = true;
+  // Gaps as straight dashes between the fixes. The playback scene draws the swum spline
+  // across gaps instead (thin and grey), which its legend explains.
+  bool show_gaps = true;
   // Plain (unflagged, used) fix markers beyond this count are thinned to about this many;
   // 0 keeps all. Flagged and excluded fixes are never thinned.
   std::size_t max_plain_markers = 0;
@@ -88,9 +93,16 @@ class TrackScene {
   void highlightFix(std::optional<std::size_t> fix_index);
 
   const SceneMetrics& metrics() const;
-  // The plain fixes' markers (kTimeArray scalars; kKnotArray and kSpeedArray alongside), for a
-  // view that colours them another way. Null before build.
-  vtkActor* plainMarkers() const;
+  // The plain fixes' markers coloured by time (kTimeArray, as the static path), or flat in
+  // `rgb` (0..1), near ones included.
+  void setPlainMarkerStyle(bool by_time, const std::array<double, 3>& rgb);
+  // Close views: markers of just these fixes (table indices), placed relative to `anchor` so
+  // they stay exact far from the track's centre, instead of every fix's.
+  void showNearFixes(const std::vector<std::size_t>& fixes, const glm::dvec3& anchor);
+  void hideNearFixes();
+  bool nearFixesShown() const;
+  // How far float rounding can move the farthest of all markers (the far set), metres.
+  double floatError_m() const;
   // Every marker's radius as built, times `factor`: a close-up view shrinks markers sized for
   // the whole track so they do not hide the animal.
   void setMarkerScale(double factor);

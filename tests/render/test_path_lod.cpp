@@ -82,7 +82,10 @@ TEST(PathLod, SampleIsSampledEightTimesPerSegmentAndCutAtItsTwoGaps) {
   // Three runs of knots: 8 points per segment plus each run's last knot; without the gap cuts
   // it would be 668 * 8 + 1 = 5345.
   EXPECT_EQ(lod.fullPointCount(), (669u - 3u) * 8u + 3u);
-  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 1);
+  // The chunk, and the spline across the two gaps (8 samples and the far knot each), drawn
+  // apart so the shark has a path under it inside a gap too.
+  EXPECT_EQ(renderer->GetActors()->GetNumberOfItems(), 2);
+  EXPECT_EQ(lod.gapPointCount(), 2u * 9u);
   // The coarsest level still has both ends of every run and the two knots after the gaps.
   EXPECT_LT(lod.chunkPointCount(0, PathLod::kLevelCount - 1), 60u);
   lod.clear();
@@ -109,7 +112,7 @@ TEST(PathLod, BigTrackIsChunkedAndCoarseInOverviewButFullWhenZoomedIn) {
   lod.update(view.renderer);
   EXPECT_LT(lod.drawnPointCount(), 50000u);
   EXPECT_GT(lod.drawnPointCount(), 25u * 32u);  // coarser than the coarsest level is impossible
-  EXPECT_EQ(lod.drawnActorCount(), 2u);         // all in view: two groups, of 16 and 9 chunks
+  EXPECT_EQ(lod.drawnActorCount(), 3u);  // all in view: two groups, of 16 and 9 chunks; the gap
   if (haveDisplay()) {
     const test::RgbImage image = view.render(lod, "path_lod_200k_overview.png");
     EXPECT_GT(image.countNear(kFarColour, 10), 5000u);  // marker 0: nearly all far future
