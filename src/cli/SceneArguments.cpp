@@ -4,6 +4,7 @@
 
 #include "render/GltfSharkLoader.h"
 #include "render/Screenshot.h"
+#include "render/ViewDefaults.h"
 
 namespace sharksim::cli {
 
@@ -14,9 +15,10 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
   command.add_option("--size", args.size, "Image size in pixels, WxH (default 1280x720)");
   command
       .add_option("--view", args.view,
-                  "Camera: follow (behind and above the shark, default), orbit (around it), "
-                  "top (map view centred on it) or overview (the whole track)")
-      ->check(CLI::IsMember({"follow", "orbit", "top", "overview"}));
+                  "Camera: auto (default: follow when fixes are at most 20 body lengths apart, "
+                  "else top), follow (behind and above the shark), orbit (around it), top (map "
+                  "view centred on it) or overview (the whole track)")
+      ->check(CLI::IsMember({"auto", "follow", "orbit", "top", "overview"}));
   command
       .add_option("--colour,--color", args.colour,
                   "Path colouring: knots (the thesis's: passed red, ahead white to green, far "
@@ -24,6 +26,9 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
       ->check(CLI::IsMember({"knots", "time", "speed", "qc"}));
   command.add_option("--title", args.title, "Title at the top left (default: file and animal)");
   command.add_flag("--no-legend", args.no_legend, "Leave the legend out");
+  command.add_flag("--true-size", args.true_size,
+                   "Draw the animal at its true size in every view (by default it is enlarged "
+                   "where it would be shorter than 24 px, and the HUD says by how much)");
   command.add_option("--model", args.model_file,
                      "A rigged, skinned glTF 2.0 shark (.glb/.gltf with the 25 bones of "
                      "docs/shark-model.md, e.g. from Blender) instead of the generated model");
@@ -80,7 +85,10 @@ std::unique_ptr<OffscreenPlayback> buildOffscreenPlayback(SceneArguments& args) 
   }
   options.show_legend = !args.no_legend;
   options.colouring = render::pathColouringFromName(args.colour);  // --colour checked the name
-  options.camera = render::cameraModeFromName(args.view);
+  options.camera = args.view == "auto"
+                       ? render::chooseViewDefaults(playback->table, model.body_length_m).mode
+                       : render::cameraModeFromName(args.view);
+  options.true_size = args.true_size;
   playback->scene.build(*playback->sim, playback->table, playback->view->renderer(), options);
   return playback;
 }

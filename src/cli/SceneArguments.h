@@ -17,10 +17,11 @@ struct SceneArguments {
   TrackArguments track;
   ModelArguments model;
   std::string size = "1280x720";
-  std::string view = "follow";
+  std::string view = "auto";
   std::string colour = "knots";
   std::string title;  // default: file name and individual
   bool no_legend = false;
+  bool true_size = false;
   std::string model_file;     // a rigged glTF shark instead of the generated one
   int width = 0, height = 0;  // parsed from size
 };

@@ -120,6 +120,20 @@ std::string formatSpeedReadout(double speed_m_s, double body_length_m, double ta
   return text;
 }
 
+std::string formatGlyphNote(double glyph_factor) {
+  if (!(glyph_factor > 1.0)) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, "shark drawn \u00d7%.0f", glyph_factor);
+  return text;
+}
+
+std::string formatScaleNotes(double grid_spacing_m, double glyph_factor) {
+  std::string text = grid_spacing_m > 0.0 ? "grid " + formatDistance(grid_spacing_m) : "";
+  const std::string glyph = formatGlyphNote(glyph_factor);
+  if (!glyph.empty()) text += (text.empty() ? "" : "    ") + glyph;
+  return text;
+}
+
 HudReadout makeHudReadout(const SimFrame& frame, const QcTable& table, double body_length_m) {
   HudReadout r;
   r.time_kind = table.time_kind;
@@ -152,7 +166,8 @@ void Hud::clear() {
   props_.clear();
   renderer_ = nullptr;
   bar_ = arrow_ = warning_box_ = nullptr;
-  bar_label_ = arrow_label_ = time_text_ = speed_text_ = warning_text_ = nullptr;
+  bar_label_ = arrow_label_ = time_text_ = speed_text_ = warning_text_ = glyph_text_ = nullptr;
+  note_text_ = nullptr;
   bar_m_ = bar_px_ = 0.0;
   north_ = NorthOnScreen{};
   arrow_drawn_deg_ = 1e300;
@@ -173,6 +188,12 @@ void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
     bar_label_ = makeOverlayText("", font, Corner::BottomLeft, 0, 0, TextAnchor::CentreBottom);
     addPlate(bar_label_);
     add(bar_label_);
+    // How much the animal is enlarged goes with the scale: above the bar, at its start.
+    glyph_text_ =
+        makeOverlayText("", font, Corner::BottomLeft, options.scale_bar_x_px,
+                        options.scale_bar_y_px + kBarHeightPx + 26.0, TextAnchor::LeftCentre);
+    addPlate(glyph_text_);
+    add(glyph_text_);
   }
   if (options.show_north_arrow) {
     arrow_ = none.makeActor(options.north_corner);
@@ -228,6 +249,14 @@ void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
         makeOverlayText(warning, warning_font, Corner::TopLeft, kTextLeftPx + 7.0, y - 10.0);
     warning_text_->SetVisibility(false);
     add(warning_text_);
+    OverlayFont note_font;
+    note_font.italic = true;
+    note_font.rgb = {0.3, 0.3, 0.34};
+    note_text_ =
+        makeOverlayText("", note_font, Corner::BottomRight, -12.0, 16.0, TextAnchor::RightBottom);
+    addPlate(note_text_);
+    note_text_->SetVisibility(false);
+    add(note_text_);
   }
 }
 
@@ -249,6 +278,13 @@ void Hud::update(vtkRenderer* renderer, const HudReadout& readout) {
     };
     set_if_changed(time_text_, time);
     set_if_changed(speed_text_, speed);
+    if (glyph_text_) {
+      const std::string notes = formatScaleNotes(readout.grid_spacing_m, readout.glyph_factor);
+      glyph_text_->SetVisibility(!notes.empty());
+      if (!notes.empty()) set_if_changed(glyph_text_, notes);
+    }
+    note_text_->SetVisibility(!readout.note.empty());
+    if (!readout.note.empty()) set_if_changed(note_text_, readout.note);
     warning_box_->SetVisibility(readout.illegal);
     warning_text_->SetVisibility(readout.illegal);
   }

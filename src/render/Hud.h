@@ -71,8 +71,16 @@ struct HudReadout {
   double speed_m_s = 0.0;
   double body_length_m = 0.0;
   double tail_beat_hz = 0.0;
-  bool illegal = false;  // speed above vmax: the path is implausible here
+  bool illegal = false;         // speed above vmax: the path is implausible here
+  double glyph_factor = 1.0;    // the animal is drawn this many times its size
+  double grid_spacing_m = 0.0;  // the grid's cells; 0 without a grid
+  std::string note;             // bottom right, e.g. what the frame leaves out
 };
+
+// "shark drawn x2000" for a factor above 1, else "".
+std::string formatGlyphNote(double glyph_factor);
+// What goes above the scale bar: "grid 2 km", then the glyph note, either may be absent.
+std::string formatScaleNotes(double grid_spacing_m, double glyph_factor);
 
 HudReadout makeHudReadout(const SimFrame& frame, const QcTable& table, double body_length_m);
 
@@ -112,6 +120,8 @@ class Hud {
   vtkSmartPointer<vtkTextActor> speed_text_;
   vtkSmartPointer<vtkActor2D> warning_box_;
   vtkSmartPointer<vtkTextActor> warning_text_;
+  vtkSmartPointer<vtkTextActor> glyph_text_;
+  vtkSmartPointer<vtkTextActor> note_text_;
   double bar_m_ = 0.0;
   double bar_px_ = 0.0;
   NorthOnScreen north_;

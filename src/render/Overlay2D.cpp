@@ -127,6 +127,10 @@ vtkSmartPointer<vtkTextActor> makeOverlayText(const std::string& text, const Ove
       p->SetJustificationToCentered();
       p->SetVerticalJustificationToBottom();
       break;
+    case TextAnchor::RightBottom:
+      p->SetJustificationToRight();
+      p->SetVerticalJustificationToBottom();
+      break;
   }
   actor->GetPositionCoordinate()->SetCoordinateSystemToViewport();
   actor->GetPositionCoordinate()->SetReferenceCoordinate(cornerCoordinate(corner));

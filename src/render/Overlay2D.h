@@ -50,7 +50,7 @@ struct OverlayFont {
   std::array<double, 3> rgb{0.08, 0.08, 0.1};
 };
 
-enum class TextAnchor { LeftCentre, LeftTop, CentreTop, CentreBottom };
+enum class TextAnchor { LeftCentre, LeftTop, CentreTop, CentreBottom, RightBottom };
 
 // A text whose anchor point is at (x, y) pixels from the corner.
 vtkSmartPointer<vtkTextActor> makeOverlayText(const std::string& text, const OverlayFont& font,

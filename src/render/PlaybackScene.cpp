@@ -12,6 +12,7 @@
 #include <vtkCommand.h>
 #include <vtkLightKit.h>
 #include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
@@ -26,10 +27,13 @@
 #include "render/FixMarkers.h"
 #include "render/Hud.h"
 #include "render/PathLod.h"
+#include "render/PositionMark.h"
 #include "render/SharkActor.h"
 #include "render/TrackGeometry.h"
 #include "render/TrackScene.h"
+#include "render/ViewDefaults.h"
 #include "render/ViewDepth.h"
+#include "render/ViewGrid.h"
 
 namespace sharksim::render {
 namespace {
@@ -90,9 +94,11 @@ struct PlaybackScene::Parts {
   double still_bounds[6] = {1, -1, 1, -1, 1, -1};
   std::optional<CameraPose> overview;
   int overview_size[2] = {0, 0};
-  // A ring around the shark when it is drawn too small to see (overview, map views).
-  vtkSmartPointer<vtkPoints> locator_points;
-  vtkSmartPointer<vtkActor> locator;
+  // The current position, marked wherever the animal is drawn small (map, whole-track views).
+  PositionMark mark;
+  CameraTarget target;
+  ViewGrid grid;
+  std::size_t excluded_outside = 0;  // of the whole-track view's frame
   std::unique_ptr<SharkActor> shark;
   CloseUp close_up;
   vtkSmartPointer<vtkLightKit> lights;
@@ -124,8 +130,8 @@ void PlaybackScene::clear() {
   p.speed_bar = nullptr;
   p.hud.clear();
   if (p.renderer && p.shark) p.renderer->RemoveActor(p.shark->actor());
-  if (p.renderer && p.locator) p.renderer->RemoveActor(p.locator);
-  p.locator = nullptr;
+  p.mark.clear();
+  p.grid.clear();
   if (p.renderer && p.lights) p.renderer->RemoveAllLights();
   if (p.renderer && p.before_render_tag) p.renderer->RemoveObserver(p.before_render_tag);
   p.before_render_tag = 0;
@@ -167,6 +173,7 @@ SceneOptions sceneOptions(const PlaybackOptions& options) {
   scene.show_time_bar = options.colouring == PathColouring::Time;
   scene.show_path = false;  // PathLod draws the swum spline, across gaps too
   scene.show_gaps = false;
+  scene.show_grid = false;  // ViewGrid plans one for each view
   scene.max_plain_markers = options.max_plain_markers;
   scene.path_legend = pathLegend(options.colouring);
   return scene;
@@ -247,16 +254,6 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
   applyColouring();
   p.shark = std::make_unique<SharkActor>(sim.mesh());
   renderer->AddActor(p.shark->actor());
-  p.locator_points = vtkSmartPointer<vtkPoints>::New();
-  p.locator_points->InsertNextPoint(0.0, 0.0, 0.0);
-  vtkNew<vtkPolyData> locator_data;
-  locator_data->SetPoints(p.locator_points);
-  vtkNew<vtkCellArray> locator_cell;
-  const vtkIdType id = 0;
-  locator_cell->InsertNextCell(1, &id);
-  locator_data->SetVerts(locator_cell);
-  p.locator = makeMarkerActor(locator_data, MarkerShape::Halo, 1.0);
-  renderer->AddActor(p.locator);
   // Key, fill and back lights: the shark's flanks, belly and fins read as round, not flat.
   p.lights = vtkSmartPointer<vtkLightKit>::New();
   p.lights->SetKeyLightIntensity(0.9);
@@ -273,7 +270,10 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
     p.hud.build(renderer, hud);
   }
   stillPropBounds(renderer, p.shark->actor(), p.still_bounds);
+  p.mark.build(renderer);
+  p.grid.build(renderer);
   p.rig = CameraRig();
+  p.rig.setView(chooseViewDefaults(table, sim.options().body_length_m).view);
   p.rig.setMode(options.camera, renderer->GetActiveCamera());
   p.rig.finishTransition();  // the first view is the mode's own, not a blend from the fit
   p.before_render = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -308,6 +308,10 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
       const CameraPose now = poseOf(camera);
       p.track.resetCamera();
       p.overview = poseOf(camera);
+      // What the frame leaves out, said on screen instead of framed.
+      double m[16];
+      vtkMatrix4x4::DeepCopy(m, camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+      p.excluded_outside = p.track.excludedOutside(m);
       apply(now, camera);
       p.overview_size[0] = size[0];
       p.overview_size[1] = size[1];
@@ -316,12 +320,10 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   }
   if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
     apply(*pose, camera);
-  // The locator stands at the shark with its one point at its own origin: exact anywhere.
-  p.locator->SetPosition(target.root.x, target.root.y, target.root.z);
+  p.target = target;
   p.path->setCurrentMarker(p.frame.state.marker);
   updateView();
-  if (p.options.show_hud)
-    p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
+  if (p.options.show_hud) p.hud.update(p.renderer, hudReadout());
 }
 
 void PlaybackScene::updateViewIfMoved() {
@@ -333,13 +335,13 @@ void PlaybackScene::updateViewIfMoved() {
     return;
   }
   updateView();
-  if (p.options.show_hud)
-    p.hud.update(p.renderer, makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m));
+  if (p.options.show_hud) p.hud.update(p.renderer, hudReadout());
 }
 
 void PlaybackScene::updateView() {
   Parts& p = *parts_;
   vtkCamera* camera = p.renderer->GetActiveCamera();
+  placeAnimal();
   double shark_bounds[6];
   p.shark->worldBounds(shark_bounds);
   TrackBounds still, animal;
@@ -374,15 +376,74 @@ void PlaybackScene::updateView() {
   const double spacing_px = p.table->summary.median_step_m / std::max(m_per_px, 1e-12);
   const double bead_px = std::min(2.5, spacing_px / 3.0);
   p.track.setPlainMarkerScale(bead_px >= 1.0 ? bead_px * m_per_px / std::max(base, 1e-9) : 0.0);
-  // The locator: 14 px across, shown while the shark is shorter than 40 px on screen.
-  const double body_px = p.sim->options().body_length_m / std::max(m_per_px, 1e-12);
-  p.locator->SetVisibility(body_px < 40.0);
-  auto* locator_mapper = vtkPointGaussianMapper::SafeDownCast(p.locator->GetMapper());
-  locator_mapper->SetScaleFactor(7.0 * m_per_px);
   p.path->update(p.renderer);
+  const auto& b = p.track.metrics().bounds;
+  p.grid.show(
+      planViewGrid(view.focal.x, view.focal.y, m_per_px,
+                   std::min(view.radius_m, range.far_m + glm::length(view.focal - view.eye)),
+                   {b[0], b[1], b[2], b[3], b[4], b[5]}));
   p.viewed_camera_mtime = camera->GetMTime();
   p.viewed_size[0] = size[0];
   p.viewed_size[1] = size[1];
+}
+
+HudReadout PlaybackScene::hudReadout() const {
+  const Parts& p = *parts_;
+  HudReadout r = makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m);
+  r.glyph_factor = p.shark->displayScale();
+  r.grid_spacing_m = p.grid.plan().spacing_m;
+  if (p.rig.mode() == CameraMode::Overview && p.excluded_outside > 0) {
+    r.note = std::to_string(p.excluded_outside) + " excluded fix" +
+             (p.excluded_outside == 1 ? "" : "es") + " outside the frame";
+  }
+  return r;
+}
+
+void PlaybackScene::placeAnimal() {
+  Parts& p = *parts_;
+  vtkCamera* camera = p.renderer->GetActiveCamera();
+  const int height_px = std::max(p.renderer->GetSize()[1], 1);
+  const glm::dvec3 root = p.target.root;
+  // The size of a pixel where the animal is: at its depth in perspective.
+  const CameraPose pose = poseOf(camera);
+  const glm::dvec3 forward = glm::normalize(pose.focal - pose.position);
+  const double depth_m = glm::dot(root - pose.position, forward);
+  const double px_m =
+      pose.parallel
+          ? 2.0 * pose.parallel_scale / height_px
+          : 2.0 * std::max(depth_m, 1e-9) *
+                std::tan(0.5 * pose.view_angle_deg * 3.14159265358979323846 / 180.0) / height_px;
+  const double body_px = p.target.body_length_m / px_m;
+  const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px);
+  p.shark->setDisplayScale(factor);
+  // The mark, while the animal as drawn is shorter than this: larger, it marks itself.
+  constexpr double kMarkBelowPx = 80.0;
+  if (!(depth_m > 0.0) || body_px * factor >= kMarkBelowPx) {
+    p.mark.hide();
+    return;
+  }
+  const auto toDisplay = [&](const glm::dvec3& w) {
+    p.renderer->SetWorldPoint(w.x, w.y, w.z, 1.0);
+    p.renderer->WorldToDisplay();
+    double d[3];
+    p.renderer->GetDisplayPoint(d);
+    return glm::dvec2(d[0], d[1]);
+  };
+  const glm::dvec2 at = toDisplay(root);
+  const glm::dvec2 ahead =
+      toDisplay(root + headingDirection(p.target.heading_deg) * p.target.body_length_m) - at;
+  const double heading_deg = std::atan2(-ahead.x, ahead.y) * 180.0 / 3.14159265358979323846;
+  p.mark.show(at.x, at.y, heading_deg, body_px * factor);
+}
+
+void PlaybackScene::setTrueSize(bool true_size) {
+  Parts& p = *parts_;
+  p.options.true_size = true_size;
+  if (p.sim) setTime(p.frame.t_s, 0.0);
+}
+
+bool PlaybackScene::trueSize() const {
+  return parts_->options.true_size;
 }
 
 CameraRig& PlaybackScene::cameraRig() {

@@ -9,6 +9,7 @@
 #include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
 #include "render/CameraRig.h"
+#include "render/Hud.h"
 #include "render/TrackColouring.h"
 
 class vtkRenderer;
@@ -30,6 +31,9 @@ struct PlaybackOptions {
   std::size_t max_plain_markers = 20000;
   CameraMode camera = CameraMode::Follow;
   PathColouring colouring = PathColouring::Knots;
+  // The animal at its true size in every view; else drawn enlarged where it would be shorter
+  // than 24 px (the HUD says by how much), as a map draws a symbol.
+  bool true_size = false;
 };
 
 // The heavy half of build (the track's geometry, the lifted table, the path's levels of
@@ -69,6 +73,8 @@ class PlaybackScene {
   // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
   CameraRig& cameraRig();
   void setCameraMode(CameraMode mode);
+  void setTrueSize(bool true_size);
+  bool trueSize() const;
   // Path (and plain marker) colours; rebuilds the legend.
   void setColouring(PathColouring colouring);
   PathColouring colouring() const;
@@ -82,6 +88,9 @@ class PlaybackScene {
   // What depends on the camera and the view's size, not on the clock.
   void updateView();
   void updateViewIfMoved();
+  // The animal's display scale and the position mark, for the camera as it is.
+  void placeAnimal();
+  HudReadout hudReadout() const;
 
   struct Parts;
   std::unique_ptr<Parts> parts_;

@@ -1,5 +1,7 @@
 #include "render/SharkActor.h"
 
+#include <cmath>
+
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -102,10 +104,39 @@ void SharkActor::update(const SimFrame& frame) {
     fillInterleaved(normals, s.normal_x, s.normal_y, s.normal_z);
     data_->Modified();
   }
+  placed_ = frame.model_to_world;
+  root_ = frame.state.root + glm::dvec3(0.0, 0.0, frame.display_lift_m);
+  place();
+}
+
+void SharkActor::setDisplayScale(double factor) {
+  if (!(factor > 0.0) || !std::isfinite(factor) || factor == display_scale_) return;
+  display_scale_ = factor;
+  place();
+}
+
+void SharkActor::place() {
+  glm::dmat4 m = placed_;
+  if (display_scale_ != 1.0) {
+    // Scale about the root: translate it to the origin, scale, and back.
+    glm::dmat4 about_root(display_scale_);
+    about_root[3] = glm::dvec4((1.0 - display_scale_) * root_, 1.0);
+    m = about_root * placed_;
+  }
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      model_to_world_->SetElement(r, c, frame.model_to_world[c][r]);  // glm: column major
+    for (int c = 0; c < 4; ++c) model_to_world_->SetElement(r, c, m[c][r]);  // glm: column major
   actor_->Modified();
+}
+
+double glyphFactor(double body_px, double min_px) {
+  if (!(body_px > 0.0) || !std::isfinite(body_px)) return 1.0;
+  if (body_px >= min_px) return 1.0;
+  const double need = min_px / body_px;
+  double decade = std::pow(10.0, std::floor(std::log10(need)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (m * decade >= need * (1.0 - 1e-12)) return std::max(2.0, m * decade);
+  }
+  return 10.0 * decade;
 }
 
 void SharkActor::worldBounds(double bounds[6]) const {

@@ -3,6 +3,8 @@
 // the frame's model-to-world matrix. Nothing is allocated per frame.
 #pragma once
 
+#include <glm/mat4x4.hpp>
+
 #include <vtkSmartPointer.h>
 
 #include "core/shark/SharkMesh.h"
@@ -27,6 +29,10 @@ class SharkActor {
   vtkPolyData* polyData() const;
   // New vertex positions and normals from the frame's skinning, and its placement.
   void update(const SimFrame& frame);
+  // Draws the animal `factor` times its size about its root (the path position), as a map
+  // draws a symbol: a 2 m seal on a 1,000 km view is otherwise a fraction of a pixel.
+  void setDisplayScale(double factor);
+  double displayScale() const { return display_scale_; }
   // World bounds after the last update (xmin, xmax, ymin, ymax, zmin, zmax).
   void worldBounds(double bounds[6]) const;
 
@@ -35,6 +41,15 @@ class SharkActor {
   vtkSmartPointer<vtkPolyData> data_;
   vtkSmartPointer<vtkActor> actor_;
   vtkSmartPointer<vtkMatrix4x4> model_to_world_;
+  glm::dmat4 placed_{1.0};  // the frame's model-to-world, before the display scale
+  glm::dvec3 root_{0.0};
+  double display_scale_ = 1.0;
+  void place();
 };
+
+// The enlargement that makes an animal `body_px` long on screen at least `min_px` long: 1 when
+// it already is, else the next of 2, 5, 10, 20, 50... so the factor the HUD states changes
+// seldom and reads at a glance.
+double glyphFactor(double body_px, double min_px = 24.0);
 
 }  // namespace sharksim::render

@@ -320,6 +320,20 @@ std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
   prep->geometry = buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0,
                                       plain_stride, centre);
   std::copy(std::begin(extent), std::end(extent), std::begin(m.bounds));
+  std::copy(std::begin(extent), std::end(extent), std::begin(m.used_bounds));
+  {
+    bool first = true;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const Fix& fix = table.fixes[i];
+      if (!table.used[i] || !hasPosition(fix)) continue;
+      const double xyz[3] = {fix.x_m, fix.y_m, fix.z_m};
+      for (int c = 0; c < 3; ++c) {
+        m.used_bounds[2 * c] = first ? xyz[c] : std::min(m.used_bounds[2 * c], xyz[c]);
+        m.used_bounds[2 * c + 1] = first ? xyz[c] : std::max(m.used_bounds[2 * c + 1], xyz[c]);
+      }
+      first = false;
+    }
+  }
   m.marker_radius_m = chooseMarkerRadius_m(table.summary.median_step_m, m.diagonal_m);
   if (prep->geometry.has_bounds) m.grid_spacing_m = planGrid(m.bounds).spacing_m;
   prep->positions.resize(table.size());
@@ -354,7 +368,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   const double t_end = table.summary.duration_s / m.time_axis.seconds_per_unit;
   auto colours = makeTimeColourFunction(0.0, t_end);
 
-  if (geometry.has_bounds) p.add(makeGridActor(planGrid(m.bounds)));
+  if (geometry.has_bounds && options.show_grid) p.add(makeGridActor(planGrid(m.bounds)));
   const glm::dvec3 origin = geometry.origin;
   auto placed = [&](vtkSmartPointer<vtkActor> actor) {
     actor->SetPosition(origin.x, origin.y, origin.z);
@@ -393,7 +407,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   const std::string subtitle =
       std::to_string(table.size()) + " fixes, " + std::to_string(table.summary.used) + " used, " +
       std::to_string(flagged) + " flagged   |   " + formatDuration(table.summary.duration_s) +
-      "   |   grid " + formatDistance(m.grid_spacing_m);
+      (options.show_grid ? "   |   grid " + formatDistance(m.grid_spacing_m) : std::string());
   if (options.show_title) {
     OverlayFont title_font;
     title_font.size_px = 18;
@@ -410,9 +424,10 @@ void TrackScene::resetCamera() {
   Parts& p = *parts_;
   if (!p.renderer) return;
   double b[6];
-  std::copy(std::begin(p.metrics.bounds), std::end(p.metrics.bounds), b);
+  std::copy(std::begin(p.metrics.used_bounds), std::end(p.metrics.used_bounds), b);
   // A single fix, or a track along one axis, still needs a box to fit.
-  const double pad = 0.05 * p.metrics.diagonal_m;
+  const double used_diagonal = std::hypot(b[1] - b[0], b[3] - b[2], b[5] - b[4]);
+  const double pad = 0.05 * (used_diagonal > 0.0 ? used_diagonal : p.metrics.diagonal_m);
   for (int c = 0; c < 2; ++c) {
     if (b[2 * c + 1] - b[2 * c] < pad) {
       b[2 * c] -= pad;
@@ -448,6 +463,23 @@ void TrackScene::resetCamera() {
   fitCameraToBox(p.renderer, b, below_legend);
   if (left->GetDistance() < camera->GetDistance()) camera->DeepCopy(left);
   p.renderer->ResetCameraClippingRange();
+}
+
+std::size_t TrackScene::excludedOutside(const double m[16]) const {
+  const Parts& p = *parts_;
+  if (!p.table || !p.prepared) return 0;
+  std::size_t outside = 0;
+  for (std::size_t i = 0; i < p.table->size(); ++i) {
+    if (p.table->used[i]) continue;
+    const auto& w = p.prepared->positions[i];
+    if (!std::isfinite(w[0])) continue;
+    // Row-major 4x4 times (x, y, z, 1): clip coordinates; inside when |x|, |y| <= w > 0.
+    double clip[4];
+    for (int r = 0; r < 4; ++r)
+      clip[r] = m[4 * r] * w[0] + m[4 * r + 1] * w[1] + m[4 * r + 2] * w[2] + m[4 * r + 3];
+    outside += !(clip[3] > 0.0 && std::abs(clip[0]) <= clip[3] && std::abs(clip[1]) <= clip[3]);
+  }
+  return outside;
 }
 
 bool TrackScene::focusOnFix(std::size_t fix_index) {

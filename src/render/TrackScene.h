@@ -27,6 +27,9 @@ namespace sharksim::render {
 // Argos track both look right.
 struct SceneMetrics {
   double bounds[6] = {0, 0, 0, 0, 0, 0};  // of the fixes with a position
+  // Of the used fixes (all fixes when none is used): what the whole-track view frames, so one
+  // rejected fix 300 km out does not shrink the track to a corner.
+  double used_bounds[6] = {0, 0, 0, 0, 0, 0};
   double diagonal_m = 0.0;
   double marker_radius_m = 0.0;  // plain used fixes; flagged ones are drawn larger
   double grid_spacing_m = 1.0;
@@ -44,6 +47,9 @@ struct SceneOptions {
   bool show_title = true;
   bool show_legend = true;
   bool show_time_bar = true;
+  // A fixed grid under the whole track, its spacing in the subtitle. The playback scene plans
+  // its own for each view (ViewGrid) and prints its spacing in the HUD.
+  bool show_grid = true;
   // The time-coloured path through the fixes (and the thin line through all fixes). The
   // playback scene turns it off: it draws the swum spline itself, coloured per frame.
   bool show_path = true;
@@ -85,8 +91,11 @@ class TrackScene {
   // No track: the scene's background with one centred line of text (what to do next).
   void showMessage(vtkRenderer* renderer, const std::string& message);
 
-  // Fit the whole track, looking north and down at 60 degrees.
+  // Fit the used fixes, looking north and down at 60 degrees, clear of the title and legend.
   void resetCamera();
+  // Excluded fixes with a position that a camera with this composite projection (VTK's, for
+  // the renderer's aspect) does not show.
+  std::size_t excludedOutside(const double composite_projection[16]) const;
   // Moves the camera focal point (and the camera with it) onto a fix; false without a position.
   bool focusOnFix(std::size_t fix_index);
   // A halo around one fix (the selection in the QC table), or none.

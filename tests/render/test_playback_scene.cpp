@@ -111,7 +111,7 @@ TEST(PlaybackScene, SeekDrawsWhatPlayingDraws) {
   EXPECT_EQ(differing, 0u);
 }
 
-TEST(PlaybackScene, LocatorRingOnlyWhenTheSharkIsTooSmallToSee) {
+TEST(PlaybackScene, PositionMarkOnlyWhenTheSharkIsDrawnSmall) {
   if (!test::haveDisplay()) return;
   const QcTable table = test::loadDataTable("sample_leopard_shark_auv.csv");
   Simulation sim(table, smallShark());
@@ -124,11 +124,12 @@ TEST(PlaybackScene, LocatorRingOnlyWhenTheSharkIsTooSmallToSee) {
   view.render();
   std::vector<std::uint8_t> with_ring;
   view.readRgb(with_ring);
-  // Near the shark's projected position the overview shows the ring's black pixels.
+  // Near the shark's projected position the overview shows the position mark's dark ring (it
+  // frames the enlarged animal, at least 11 px out).
   const auto at = toDisplay(view.renderer(), scene.frame().state.root);
   std::size_t black = 0;
-  for (int dy = -10; dy <= 10; ++dy) {
-    for (int dx = -10; dx <= 10; ++dx) {
+  for (int dy = -30; dy <= 30; ++dy) {
+    for (int dx = -30; dx <= 30; ++dx) {
       const int x = int(at[0]) + dx, y = int(at[1]) + dy;
       if (x < 0 || y < 0 || x >= 640 || y >= 360) continue;
       const std::size_t i = 3 * (std::size_t(y) * 640 + std::size_t(x));
