@@ -40,11 +40,8 @@ void setShapes(vtkActor2D* actor, const OverlayShapes& shapes) {
   vtkPolyDataMapper2D::SafeDownCast(actor->GetMapper())->SetInputData(shapes.makePolyData());
 }
 
-// A pale plate behind changing text keeps it legible where it crosses the track's markers.
 void addPlate(vtkTextActor* text) {
-  vtkTextProperty* p = text->GetTextProperty();
-  p->SetBackgroundColor(kHalo[0] / 255.0, kHalo[1] / 255.0, kHalo[2] / 255.0);
-  p->SetBackgroundOpacity(0.75);
+  addTextPlate(text);
 }
 
 double length(const double v[3]) {
@@ -174,24 +171,41 @@ void Hud::clear() {
   arrow_drawn_reliable_ = true;
 }
 
+double hudTextBlockBottomPx(const HudOptions& options) {
+  const double s = options.scale;
+  double y = -options.text_top_px * s;
+  if (!options.title.empty()) y += 28.0 * s;
+  if (options.show_readout) y += 44.0 * s + 22.0 * s;  // time, speed, the warning tag
+  return y;
+}
+
 void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
   clear();
   renderer_ = renderer;
   options_ = options;
+  const double s = options.scale > 0.0 ? options.scale : 1.0;
+  options_.scale = s;
+  options_.scale_bar_x_px *= s;
+  options_.scale_bar_y_px *= s;
+  options_.scale_bar_max_px *= s;
+  options_.north_x_px *= s;
+  options_.north_y_px *= s;
+  options_.text_top_px *= s;
+  const double text_left_px = kTextLeftPx * s;
   const OverlayShapes none;
 
   if (options.show_scale_bar) {
     bar_ = none.makeActor(Corner::BottomLeft);
     add(bar_);
     OverlayFont font;
-    font.size_px = 13;
+    font.size_px = scaledFontPx(13, s);
     bar_label_ = makeOverlayText("", font, Corner::BottomLeft, 0, 0, TextAnchor::CentreBottom);
     addPlate(bar_label_);
     add(bar_label_);
-    // How much the animal is enlarged goes with the scale: above the bar, at its start.
-    glyph_text_ =
-        makeOverlayText("", font, Corner::BottomLeft, options.scale_bar_x_px,
-                        options.scale_bar_y_px + kBarHeightPx + 26.0, TextAnchor::LeftCentre);
+    // The grid's spacing and how much the animal is enlarged go with the scale: above the bar.
+    glyph_text_ = makeOverlayText("", font, Corner::BottomLeft, options_.scale_bar_x_px,
+                                  options_.scale_bar_y_px + (kBarHeightPx + 32.0) * s,
+                                  TextAnchor::LeftCentre);
     addPlate(glyph_text_);
     add(glyph_text_);
   }
@@ -199,61 +213,64 @@ void Hud::build(vtkRenderer* renderer, const HudOptions& options) {
     arrow_ = none.makeActor(options.north_corner);
     add(arrow_);
     OverlayFont font;
-    font.size_px = 13;
+    font.size_px = scaledFontPx(13, s);
     font.bold = true;
-    arrow_label_ = makeOverlayText("N", font, options.north_corner, options.north_x_px,
-                                   options.north_y_px, TextAnchor::CentreBottom);
+    arrow_label_ = makeOverlayText("N", font, options.north_corner, options_.north_x_px,
+                                   options_.north_y_px, TextAnchor::CentreBottom);
     arrow_label_->GetTextProperty()->SetVerticalJustificationToCentered();
     add(arrow_label_);
     updateNorthArrow();
   }
 
-  double y = options.text_top_px;
+  double y = options_.text_top_px;
   if (!options.title.empty()) {
     OverlayFont font;
-    font.size_px = 18;
+    font.size_px = scaledFontPx(18, s);
     font.bold = true;
     auto title =
-        makeOverlayText(options.title, font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+        makeOverlayText(options.title, font, Corner::TopLeft, text_left_px, y, TextAnchor::LeftTop);
     addPlate(title);
     add(title);
-    y -= 28.0;
+    y -= 28.0 * s;
   }
   if (options.show_readout) {
     OverlayFont time_font;
-    time_font.size_px = 15;
+    time_font.size_px = scaledFontPx(15, s);
     time_font.bold = true;
     time_text_ =
-        makeOverlayText("", time_font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+        makeOverlayText("", time_font, Corner::TopLeft, text_left_px, y, TextAnchor::LeftTop);
     addPlate(time_text_);
     add(time_text_);
-    y -= 22.0;
+    y -= 22.0 * s;
     OverlayFont speed_font;
+    speed_font.size_px = scaledFontPx(13, s);
     speed_text_ =
-        makeOverlayText("", speed_font, Corner::TopLeft, kTextLeftPx, y, TextAnchor::LeftTop);
+        makeOverlayText("", speed_font, Corner::TopLeft, text_left_px, y, TextAnchor::LeftTop);
     addPlate(speed_text_);
     add(speed_text_);
-    y -= 22.0;
+    y -= 22.0 * s;
     // A red tag with white text: visible over the dark path as over the pale background.
     const std::string warning = "implausible speed";
     OverlayFont warning_font;
+    warning_font.size_px = scaledFontPx(13, s);
     warning_font.bold = true;
     warning_font.rgb = {1.0, 1.0, 1.0};
-    const double w = textWidthPx(warning, warning_font) + 14.0;
+    const double w = textWidthPx(warning, warning_font) + 14.0 * s;
     OverlayShapes tag;
-    tag.rect(kTextLeftPx, y - 20.0, kTextLeftPx + w, y, kWarningRed);
+    tag.rect(text_left_px, y - 20.0 * s, text_left_px + w, y, kWarningRed);
     warning_box_ = tag.makeActor(Corner::TopLeft);
     warning_box_->SetVisibility(false);
     add(warning_box_);
-    warning_text_ =
-        makeOverlayText(warning, warning_font, Corner::TopLeft, kTextLeftPx + 7.0, y - 10.0);
+    warning_text_ = makeOverlayText(warning, warning_font, Corner::TopLeft, text_left_px + 7.0 * s,
+                                    y - 10.0 * s);
     warning_text_->SetVisibility(false);
     add(warning_text_);
     OverlayFont note_font;
+    note_font.size_px = scaledFontPx(13, s);
     note_font.italic = true;
     note_font.rgb = {0.3, 0.3, 0.34};
-    note_text_ =
-        makeOverlayText("", note_font, Corner::BottomRight, -12.0, 16.0, TextAnchor::RightBottom);
+    note_text_ = makeOverlayText("", note_font, Corner::BottomRight, -12.0 * s, 16.0 * s,
+                                 TextAnchor::RightBottom);
     addPlate(note_text_);
     note_text_->SetVisibility(false);
     add(note_text_);
@@ -297,19 +314,20 @@ void Hud::updateScaleBar(double metres_per_px) {
   if (bar_m == bar_m_ && std::abs(bar_px - bar_px_) < 0.25) return;
   bar_m_ = bar_m;
   bar_px_ = bar_px;
+  const double s = options_.scale;
   const double x0 = options_.scale_bar_x_px, y0 = options_.scale_bar_y_px;
-  const double x1 = x0 + bar_px, tick_px = 5.0;
+  const double x1 = x0 + bar_px, tick = 5.0 * s, h = kBarHeightPx * s, o = 2.0 * s, t = s;
   OverlayShapes shapes;
   // A pale outline keeps the bar readable where it crosses the dark path.
-  shapes.rect(x0 - 2, y0 - 2, x1 + 2, y0 + kBarHeightPx + 2, kHalo);
-  shapes.rect(x0 - 2, y0 + kBarHeightPx, x0 + 2, y0 + kBarHeightPx + tick_px + 2, kHalo);
-  shapes.rect(x1 - 2, y0 + kBarHeightPx, x1 + 2, y0 + kBarHeightPx + tick_px + 2, kHalo);
-  shapes.rect(x0, y0, x1, y0 + kBarHeightPx, kInk);
-  shapes.rect(x0, y0, x0 + 1, y0 + kBarHeightPx + tick_px, kInk);
-  shapes.rect(x1 - 1, y0, x1, y0 + kBarHeightPx + tick_px, kInk);
+  shapes.rect(x0 - o, y0 - o, x1 + o, y0 + h + o, kHalo);
+  shapes.rect(x0 - o, y0 + h, x0 + o, y0 + h + tick + o, kHalo);
+  shapes.rect(x1 - o, y0 + h, x1 + o, y0 + h + tick + o, kHalo);
+  shapes.rect(x0, y0, x1, y0 + h, kInk);
+  shapes.rect(x0, y0, x0 + t, y0 + h + tick, kInk);
+  shapes.rect(x1 - t, y0, x1, y0 + h + tick, kInk);
   setShapes(bar_, shapes);
   bar_label_->SetInput(formatDistance(bar_m).c_str());
-  bar_label_->GetPositionCoordinate()->SetValue(0.5 * (x0 + x1), y0 + kBarHeightPx + 4.0);
+  bar_label_->GetPositionCoordinate()->SetValue(0.5 * (x0 + x1), y0 + h + 4.0 * s);
 }
 
 void Hud::updateNorthArrow() {
@@ -321,7 +339,7 @@ void Hud::updateNorthArrow() {
   }
   arrow_drawn_deg_ = north_.angle_deg;
   arrow_drawn_reliable_ = reliable;
-  const double cx = options_.north_x_px, cy = options_.north_y_px;
+  const double cx = options_.north_x_px, cy = options_.north_y_px, s = options_.scale;
   const double a = north_.angle_deg * kPi / 180.0;
   // Screen direction of north, and of its left-hand perpendicular.
   const double nx = -std::sin(a), ny = std::cos(a);
@@ -329,15 +347,15 @@ void Hud::updateNorthArrow() {
     return {cx + along_px * nx - left_px * ny, cy + along_px * ny + left_px * nx};
   };
   OverlayShapes shapes;
-  shapes.disc(cx, cy, 20.0, kHalo);
-  shapes.ring(cx, cy, 20.0, 19.0, kRing);
+  shapes.disc(cx, cy, 20.0 * s, kHalo);
+  shapes.ring(cx, cy, 20.0 * s, 19.0 * s, kRing);
   // Two triangles rather than one notched polygon: the 2D mapper only fills convex cells.
-  const auto tip = at(15.0, 0.0), notch = at(-5.0, 0.0);
-  const auto left = at(-12.0, 8.0), right = at(-12.0, -8.0);
+  const auto tip = at(15.0 * s, 0.0), notch = at(-5.0 * s, 0.0);
+  const auto left = at(-12.0 * s, 8.0 * s), right = at(-12.0 * s, -8.0 * s);
   shapes.polygon({tip, left, notch}, reliable ? kInk : kGreyedInk);
   shapes.polygon({tip, notch, right}, reliable ? kArrowShade : kGreyedInk);
   setShapes(arrow_, shapes);
-  const auto label = at(28.0, 0.0);
+  const auto label = at(28.0 * s, 0.0);
   arrow_label_->GetPositionCoordinate()->SetValue(label[0], label[1]);
   const Rgba8& ink = reliable ? kInk : kGreyedInk;
   arrow_label_->GetTextProperty()->SetColor(ink[0] / 255.0, ink[1] / 255.0, ink[2] / 255.0);

@@ -61,7 +61,13 @@ struct HudOptions {
   double north_x_px = -44.0, north_y_px = -44.0;
   // The top of the text block from the top-left corner: lower it below another title.
   double text_top_px = -10.0;
+  // Every size and position above, and the HUD's own, times this (overlayScale()).
+  double scale = 1.0;
 };
+
+// How far the HUD's top-left text block reaches down from the viewport's top, in pixels
+// (title, time, speed and the warning tag), for a camera fit to keep the track clear of it.
+double hudTextBlockBottomPx(const HudOptions& options);
 
 // The per-frame text inputs, as plain values (see makeHudReadout for a simulation frame).
 struct HudReadout {

@@ -1,5 +1,6 @@
 #include "render/Overlay2D.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <vtkActor2D.h>
@@ -139,12 +140,33 @@ vtkSmartPointer<vtkTextActor> makeOverlayText(const std::string& text, const Ove
   return actor;
 }
 
+void addTextPlate(vtkTextActor* text) {
+  vtkTextProperty* p = text->GetTextProperty();
+  p->SetBackgroundColor(245 / 255.0, 246 / 255.0, 248 / 255.0);
+  p->SetBackgroundOpacity(0.9);
+}
+
 int textWidthPx(const std::string& text, const OverlayFont& font) {
   auto property = vtkSmartPointer<vtkTextProperty>::New();
   applyFont(property, font);
   int box[4] = {0, 0, 0, 0};
   vtkTextRenderer::GetInstance()->GetBoundingBox(property, text, box, 72);
   return box[1] - box[0];
+}
+
+double overlayScale(int width_px, int height_px) {
+  const double shorter = std::min(width_px, height_px);
+  if (!(shorter > 0.0)) return 1.0;
+  if (shorter < 480.0) return std::max(0.7, shorter / 480.0);
+  return std::max(1.0, shorter / 720.0);
+}
+
+bool compactOverlay(int width_px, int height_px) {
+  return std::min(width_px, height_px) < 480 || width_px < 800;
+}
+
+int scaledFontPx(int size_px, double scale) {
+  return std::max(8, static_cast<int>(std::lround(size_px * scale)));
 }
 
 double niceStep(double range, int max_steps) {

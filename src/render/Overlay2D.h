@@ -57,8 +57,21 @@ vtkSmartPointer<vtkTextActor> makeOverlayText(const std::string& text, const Ove
                                               Corner corner, double x_px, double y_px,
                                               TextAnchor anchor = TextAnchor::LeftCentre);
 
+// A pale, nearly opaque plate behind a text: legible wherever it crosses the track, and no
+// path line shows through it.
+void addTextPlate(vtkTextActor* text);
+
 // Width of a text in pixels as the text actor will draw it (72 dpi, VTK's default).
 int textWidthPx(const std::string& text, const OverlayFont& font);
+
+// How much to enlarge text and overlays for an output of this many pixels: 1 from 480 to 720
+// pixels on the shorter side (the window, a 1280x720 video), growing beyond with the size (a
+// 3840x2160 screenshot gets 3), and shrinking below to 0.7 (a 640x360 video gets 0.75).
+double overlayScale(int width_px, int height_px);
+// A small output, where only the essentials of the legend and the HUD are drawn.
+bool compactOverlay(int width_px, int height_px);
+// A font size at a scale, in whole pixels, never under 8.
+int scaledFontPx(int size_px, double scale);
 
 // The smallest of 1, 2, 5 x 10^k that divides `range` into at most `max_steps` steps; 1 for an
 // empty or non-finite range.

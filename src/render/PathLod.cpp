@@ -95,6 +95,13 @@ struct PathLod::Impl {
   std::unique_ptr<Piece> gaps;             // the spline across gaps, thin and grey
   std::unique_ptr<Piece> near, near_gaps;  // the path near the view, exactly
   bool near_shown = false;
+  double line_scale = 1.0;
+  void applyLineWidths() {
+    forEachPiece([&](Piece& p) {
+      const double w = isGapPiece(p) ? options.gap_line_width_px : options.line_width_px;
+      p.actor->GetProperty()->SetLineWidth(static_cast<float>(w * line_scale));
+    });
+  }
 
   // Samples of knots [first, last] into `s`; segments into a gap go to `gap_samples` instead.
   void sampleChunk(const KnotData& knots, std::size_t n, std::size_t first, std::size_t last,
@@ -112,7 +119,6 @@ struct PathLod::Impl {
   void paintGaps(Piece& p) const {
     p.mapper->ScalarVisibilityOff();
     p.actor->GetProperty()->SetColor(0.45, 0.46, 0.5);
-    p.actor->GetProperty()->SetLineWidth(static_cast<float>(options.gap_line_width_px));
   }
   void repaint() {
     forEachPiece([&](Piece& p) {
@@ -305,6 +311,7 @@ void PathLod::showNear(const Simulation& sim, const QcTable& table, const Nearby
   replace(d.near, path, d.options.line_width_px);
   replace(d.near_gaps, gaps, d.options.gap_line_width_px);
   if (d.near_gaps) d.paintGaps(*d.near_gaps);
+  d.applyLineWidths();
   d.near_shown = true;
   d.repaint();
 }
@@ -315,6 +322,11 @@ void PathLod::hideNear() {
 
 bool PathLod::nearShown() const {
   return impl_->near_shown;
+}
+
+void PathLod::setLineScale(double scale) {
+  impl_->line_scale = scale > 0.0 ? scale : 1.0;
+  impl_->applyLineWidths();
 }
 
 void PathLod::setColouring(PathColouring colouring) {

@@ -58,6 +58,8 @@ class PathLod {
   void clear();  // removes the actors from the renderer
 
   void setColouring(PathColouring colouring);
+  // Line widths times `scale` (the overlay scale: a 4K screenshot's path is not a hairline).
+  void setLineScale(double scale);
   // Knots mode: where the shark is (knot index + progress, Path::marker).
   void setCurrentMarker(double marker);
   // Levels of detail for the renderer's camera and size; call before each Render.

@@ -26,6 +26,7 @@
 #include "render/CloseUp.h"
 #include "render/FixMarkers.h"
 #include "render/Hud.h"
+#include "render/Overlay2D.h"
 #include "render/PathLod.h"
 #include "render/PositionMark.h"
 #include "render/SharkActor.h"
@@ -99,6 +100,8 @@ struct PlaybackScene::Parts {
   CameraTarget target;
   ViewGrid grid;
   std::size_t excluded_outside = 0;  // of the whole-track view's frame
+  double overlay_scale = 1.0;        // of text and overlays, from the view's size
+  bool compact = false;
   std::unique_ptr<SharkActor> shark;
   CloseUp close_up;
   vtkSmartPointer<vtkLightKit> lights;
@@ -181,11 +184,41 @@ SceneOptions sceneOptions(const PlaybackOptions& options) {
 
 }  // namespace
 
-void PlaybackScene::buildTrack() {
+void PlaybackScene::buildOverlays() {
   Parts& p = *parts_;
-  const SceneOptions scene = sceneOptions(p.options);
+  const int* size = p.renderer->GetSize();
+  const bool sized = size[0] > 0 && size[1] > 0;
+  p.overlay_scale = sized ? overlayScale(size[0], size[1]) : 1.0;
+  p.compact = sized && compactOverlay(size[0], size[1]);
+  const double s = p.overlay_scale;
+  HudOptions hud;
+  hud.scale = s;
+  hud.text_top_px = p.options.title.empty() ? -10.0 : p.compact ? -34.0 : -58.0;
+  if (p.options.colouring == PathColouring::Time) hud.scale_bar_y_px = 70.0;  // over the time bar
+  SceneOptions scene = sceneOptions(p.options);
+  scene.overlay_scale = s;
+  scene.compact = p.compact;
+  if (p.options.show_hud) {
+    scene.reserved_top_px = hudTextBlockBottomPx(hud);
+    scene.reserved_bottom_px = (hud.scale_bar_y_px + 50.0) * s;  // the bar, its label, notes
+  }
+  // The track's fit moves the camera; the view keeps its own.
+  vtkNew<vtkCamera> camera;
+  camera->DeepCopy(p.renderer->GetActiveCamera());
   p.track.build(p.sim->liftsDisplay() ? p.prep->display_table : *p.table, p.renderer,
                 p.options.title, scene, p.prep->track);
+  p.renderer->GetActiveCamera()->DeepCopy(camera);
+  p.path->hideNear();  // the close-up's fixes went with the old markers: it starts again
+  p.close_up.reset();
+  p.overview.reset();
+  if (p.options.show_hud) {
+    const int legend_h = p.options.show_legend ? p.track.legendHeightPx() : 0;
+    hud.north_y_px = legend_h > 0 ? -(legend_h / s + 16.0 + 40.0) : -44.0;
+    p.hud.build(p.renderer, hud);
+  }
+  p.mark.build(p.renderer, s);
+  p.path->setLineScale(s);
+  applyColouring();
 }
 
 void PlaybackScene::applyColouring() {
@@ -206,12 +239,7 @@ void PlaybackScene::setColouring(PathColouring colouring) {
   Parts& p = *parts_;
   if (!p.sim || colouring == p.options.colouring) return;
   p.options.colouring = colouring;
-  vtkNew<vtkCamera> camera;
-  camera->DeepCopy(p.renderer->GetActiveCamera());
-  buildTrack();  // the legend explains the new colours
-  p.overview.reset();
-  p.renderer->GetActiveCamera()->DeepCopy(camera);
-  applyColouring();
+  buildOverlays();  // the legend explains the new colours
   setTime(p.frame.t_s, 0.0);
 }
 
@@ -248,10 +276,9 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
   p.renderer = renderer;
   p.options = options;
   p.prep = prepared ? std::move(prepared) : preparePlaybackScene(sim, table, options);
-  buildTrack();
   p.path = p.prep->path.get();
   p.path->attach(renderer);
-  applyColouring();
+  buildOverlays();
   p.shark = std::make_unique<SharkActor>(sim.mesh());
   renderer->AddActor(p.shark->actor());
   // Key, fill and back lights: the shark's flanks, belly and fins read as round, not flat.
@@ -261,16 +288,7 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
 
   std::copy(std::begin(p.track.metrics().bounds), std::end(p.track.metrics().bounds),
             p.bounds.begin());
-  if (options.show_hud) {
-    HudOptions hud;
-    hud.text_top_px = options.title.empty() ? -10.0 : -58.0;
-    if (options.colouring == PathColouring::Time) hud.scale_bar_y_px = 70.0;  // over the time bar
-    const int legend_h = options.show_legend ? p.track.legendHeightPx() : 0;
-    hud.north_y_px = legend_h > 0 ? -(legend_h + 16.0 + 40.0) : -44.0;
-    p.hud.build(renderer, hud);
-  }
   stillPropBounds(renderer, p.shark->actor(), p.still_bounds);
-  p.mark.build(renderer);
   p.grid.build(renderer);
   p.rig = CameraRig();
   p.rig.setView(chooseViewDefaults(table, sim.options().body_length_m).view);
@@ -341,6 +359,15 @@ void PlaybackScene::updateViewIfMoved() {
 void PlaybackScene::updateView() {
   Parts& p = *parts_;
   vtkCamera* camera = p.renderer->GetActiveCamera();
+  {
+    // Text and overlays scale with the output: rebuilt when a resize changes their scale.
+    const int* size = p.renderer->GetSize();
+    if (size[0] > 0 && size[1] > 0 &&
+        (overlayScale(size[0], size[1]) != p.overlay_scale ||
+         compactOverlay(size[0], size[1]) != p.compact)) {
+      buildOverlays();
+    }
+  }
   placeAnimal();
   double shark_bounds[6];
   p.shark->worldBounds(shark_bounds);
@@ -370,11 +397,12 @@ void PlaybackScene::updateView() {
   // Markers about 4 px across at the shark, never larger than the overview's.
   const double m_per_px = metresPerPixel(camera, p.renderer->GetSize()[1]);
   const double base = p.track.metrics().marker_radius_m;
-  p.track.setMarkerScale(std::min(1.0, 2.5 * m_per_px / std::max(base, 1e-9)));
+  const double ui = p.overlay_scale;
+  p.track.setMarkerScale(std::min(1.0, 2.5 * ui * m_per_px / std::max(base, 1e-9)));
   // Plain fixes are beads of at most 2.5 px, a third of their spacing on screen; where they
   // would crowd into a solid line (under 1 px) they are hidden and the path shows instead.
   const double spacing_px = p.table->summary.median_step_m / std::max(m_per_px, 1e-12);
-  const double bead_px = std::min(2.5, spacing_px / 3.0);
+  const double bead_px = std::min(2.5 * ui, spacing_px / 3.0);
   p.track.setPlainMarkerScale(bead_px >= 1.0 ? bead_px * m_per_px / std::max(base, 1e-9) : 0.0);
   p.path->update(p.renderer);
   const auto& b = p.track.metrics().bounds;
@@ -414,11 +442,11 @@ void PlaybackScene::placeAnimal() {
           : 2.0 * std::max(depth_m, 1e-9) *
                 std::tan(0.5 * pose.view_angle_deg * 3.14159265358979323846 / 180.0) / height_px;
   const double body_px = p.target.body_length_m / px_m;
-  const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px);
+  const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px, 24.0 * p.overlay_scale);
   p.shark->setDisplayScale(factor);
   // The mark, while the animal as drawn is shorter than this: larger, it marks itself.
-  constexpr double kMarkBelowPx = 80.0;
-  if (!(depth_m > 0.0) || body_px * factor >= kMarkBelowPx) {
+  const double mark_below_px = 80.0 * p.overlay_scale;
+  if (!(depth_m > 0.0) || body_px * factor >= mark_below_px) {
     p.mark.hide();
     return;
   }

@@ -83,7 +83,9 @@ class PlaybackScene {
   const CloseUp& closeUp() const;
 
  private:
-  void buildTrack();
+  // The track's markers, legend and title, the HUD and the position mark, at the overlay
+  // scale of the renderer's size.
+  void buildOverlays();
   void applyColouring();
   // What depends on the camera and the view's size, not on the clock.
   void updateView();

@@ -1,6 +1,7 @@
 #include "render/SceneLegend.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <vtkActor2D.h>
 #include <vtkTextActor.h>
@@ -21,24 +22,24 @@ Rgba8 opaque(const Rgb8& c) {
 }
 
 void drawGlyph(OverlayShapes& shapes, const LegendEntry& entry, double x0, double cy,
-               double marker_r) {
-  const double x1 = x0 + kGlyphWidthPx, cx = 0.5 * (x0 + x1);
+               double marker_r, double s) {
+  const double x1 = x0 + kGlyphWidthPx * s, cx = 0.5 * (x0 + x1);
   const Rgba8 outline{30, 30, 30, 255};
   switch (entry.glyph) {
     case LegendGlyph::TimeLine:
       for (int k = 0; k < 7; ++k) {
         const double a = x0 + k * (x1 - x0) / 7.0, b = x0 + (k + 1) * (x1 - x0) / 7.0;
-        shapes.rect(a, cy - 1.5, b, cy + 1.5, opaque(timeColour((k + 0.5) / 7.0)));
+        shapes.rect(a, cy - 1.5 * s, b, cy + 1.5 * s, opaque(timeColour((k + 0.5) / 7.0)));
       }
       break;
     case LegendGlyph::DashedLine:
       for (int k = 0; k < 4; ++k) {
-        const double a = x0 + k * 7.5;
-        shapes.rect(a, cy - 1.0, a + 4.0, cy + 1.0, opaque(entry.colour));
+        const double a = x0 + k * 7.5 * s;
+        shapes.rect(a, cy - s, a + 4.0 * s, cy + s, opaque(entry.colour));
       }
       break;
     case LegendGlyph::ThinLine:
-      shapes.rect(x0, cy - 0.6, x1, cy + 0.6, opaque(entry.colour));
+      shapes.rect(x0, cy - 0.6 * s, x1, cy + 0.6 * s, opaque(entry.colour));
       break;
     case LegendGlyph::TimeDisc: {
       const Rgb8 c = timeColour(0.5);
@@ -70,29 +71,35 @@ OverlayFont fontFor(const LegendEntry& entry, int font_px) {
 
 }  // namespace
 
-SceneLegend::SceneLegend(std::vector<LegendEntry> entries, int font_px)
+SceneLegend::SceneLegend(std::vector<LegendEntry> entries, int font_px, double scale)
     : entries_(std::move(entries)) {
-  row_height_px_ = font_px + 8;
+  const double s = scale > 0.0 ? scale : 1.0;
+  font_px = scaledFontPx(font_px, s);
+  margin_px_ = static_cast<int>(std::lround(kMarginPx * s));
+  padding_px_ = static_cast<int>(std::lround(kPaddingPx * s));
+  const int glyph_width_px = static_cast<int>(std::lround(kGlyphWidthPx * s));
+  const int glyph_gap_px = static_cast<int>(std::lround(kGlyphGapPx * s));
+  row_height_px_ = font_px + static_cast<int>(std::lround(8 * s));
   int text_width = 0;
   for (const auto& entry : entries_) {
     text_width = std::max(text_width, textWidthPx(entry.text, fontFor(entry, font_px)));
   }
   const bool any_glyph = std::any_of(entries_.begin(), entries_.end(),
                                      [](const auto& e) { return e.glyph != LegendGlyph::None; });
-  const int text_x = kPaddingPx + (any_glyph ? kGlyphWidthPx + kGlyphGapPx : 0);
-  width_px_ = text_x + text_width + kPaddingPx;
-  height_px_ = 2 * kPaddingPx + static_cast<int>(entries_.size()) * row_height_px_;
+  const int text_x = padding_px_ + (any_glyph ? glyph_width_px + glyph_gap_px : 0);
+  width_px_ = text_x + text_width + padding_px_;
+  height_px_ = 2 * padding_px_ + static_cast<int>(entries_.size()) * row_height_px_;
 
   // The box's top-left corner, relative to the viewport's top-right corner.
-  const double left = -kMarginPx - width_px_, top = -kMarginPx;
+  const double left = -margin_px_ - width_px_, top = -margin_px_;
   OverlayShapes shapes;
   shapes.rect(left - 1, top - height_px_ - 1, left + width_px_ + 1, top + 1, {150, 155, 165, 255});
   shapes.rect(left, top - height_px_, left + width_px_, top, {255, 255, 255, 255});
   const double marker_r = 0.42 * font_px;
   std::vector<vtkSmartPointer<vtkProp>> texts;
   for (std::size_t k = 0; k < entries_.size(); ++k) {
-    const double cy = top - kPaddingPx - (k + 0.5) * row_height_px_;
-    drawGlyph(shapes, entries_[k], left + kPaddingPx, cy, marker_r);
+    const double cy = top - padding_px_ - (k + 0.5) * row_height_px_;
+    drawGlyph(shapes, entries_[k], left + padding_px_, cy, marker_r, s);
     texts.push_back(makeOverlayText(entries_[k].text, fontFor(entries_[k], font_px),
                                     Corner::TopRight, left + text_x, cy));
   }
@@ -102,8 +109,8 @@ SceneLegend::SceneLegend(std::vector<LegendEntry> entries, int font_px)
 
 const LegendEntry* SceneLegend::entryAt(int x_px, int y_px, int viewport_width_px,
                                         int viewport_height_px) const {
-  const int right = viewport_width_px - kMarginPx, left = right - width_px_;
-  const int top = viewport_height_px - kMarginPx - kPaddingPx;
+  const int right = viewport_width_px - margin_px_, left = right - width_px_;
+  const int top = viewport_height_px - margin_px_ - padding_px_;
   if (x_px < left || x_px > right || row_height_px_ <= 0 || y_px > top) return nullptr;
   const int row = (top - y_px) / row_height_px_;
   if (row >= static_cast<int>(entries_.size())) return nullptr;

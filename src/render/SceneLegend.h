@@ -30,7 +30,8 @@ struct LegendEntry {
 class SceneLegend {
  public:
   SceneLegend() = default;
-  explicit SceneLegend(std::vector<LegendEntry> entries, int font_px = 13);
+  // Every size times `scale` (overlayScale()).
+  explicit SceneLegend(std::vector<LegendEntry> entries, int font_px = 13, double scale = 1.0);
 
   // Everything to add to a renderer, in drawing order (box, glyphs, text).
   const std::vector<vtkSmartPointer<vtkProp>>& props() const { return props_; }
@@ -46,6 +47,7 @@ class SceneLegend {
   std::vector<LegendEntry> entries_;
   std::vector<vtkSmartPointer<vtkProp>> props_;
   int row_height_px_ = 0;
+  int margin_px_ = 10, padding_px_ = 8;
   int width_px_ = 0;
   int height_px_ = 0;
 };

@@ -11,7 +11,8 @@
 namespace sharksim::render {
 namespace {
 
-constexpr double kLeftPx = 14, kBottomPx = 26;  // the bar's lower-left corner
+// At an overlay scale of 1: the bar's lower-left corner and its size.
+constexpr double kLeftPx = 14, kBottomPx = 26;
 constexpr double kWidthPx = 260, kHeightPx = 12;
 constexpr int kSlices = 64;
 
@@ -25,31 +26,33 @@ std::string tickLabel(double value, double step) {
 
 }  // namespace
 
-std::vector<vtkSmartPointer<vtkProp>> makeTimeBar(const TimeAxis& axis, double end) {
+std::vector<vtkSmartPointer<vtkProp>> makeTimeBar(const TimeAxis& axis, double end, double scale) {
   if (!(end > 0.0)) end = 1.0;
+  const double left = kLeftPx * scale, bottom = kBottomPx * scale;
+  const double width = kWidthPx * scale, height = kHeightPx * scale;
   OverlayShapes shapes;
   const Rgba8 frame{60, 60, 70, 255};
-  shapes.rect(kLeftPx - 1, kBottomPx - 1, kLeftPx + kWidthPx + 1, kBottomPx + kHeightPx + 1, frame);
+  shapes.rect(left - 1, bottom - 1, left + width + 1, bottom + height + 1, frame);
   for (int k = 0; k < kSlices; ++k) {
     const Rgb8 c = timeColour((k + 0.5) / kSlices);
-    const double x0 = kLeftPx + kWidthPx * k / kSlices, x1 = kLeftPx + kWidthPx * (k + 1) / kSlices;
-    shapes.rect(x0, kBottomPx, x1, kBottomPx + kHeightPx, {c[0], c[1], c[2], 255});
+    const double x0 = left + width * k / kSlices, x1 = left + width * (k + 1) / kSlices;
+    shapes.rect(x0, bottom, x1, bottom + height, {c[0], c[1], c[2], 255});
   }
   std::vector<vtkSmartPointer<vtkProp>> props;
   OverlayFont label_font;
-  label_font.size_px = 12;
+  label_font.size_px = scaledFontPx(12, scale);
   const double step = niceStep(end, 5);
   for (int k = 0; k * step <= end * (1.0 + 1e-9); ++k) {
-    const double x = kLeftPx + kWidthPx * (k * step) / end;
-    shapes.rect(x - 0.5, kBottomPx - 5, x + 0.5, kBottomPx - 1, frame);
+    const double x = left + width * (k * step) / end;
+    shapes.rect(x - 0.5 * scale, bottom - 5 * scale, x + 0.5 * scale, bottom - scale, frame);
     props.push_back(makeOverlayText(tickLabel(k * step, step), label_font, Corner::BottomLeft, x,
-                                    kBottomPx - 6, TextAnchor::CentreTop));
+                                    bottom - 6 * scale, TextAnchor::CentreTop));
   }
   OverlayFont title_font;
-  title_font.size_px = 13;
+  title_font.size_px = scaledFontPx(13, scale);
   props.insert(props.begin(), shapes.makeActor(Corner::BottomLeft));
   props.push_back(makeOverlayText("time since first fix (" + axis.unit + ")", title_font,
-                                  Corner::BottomLeft, kLeftPx, kBottomPx + kHeightPx + 11));
+                                  Corner::BottomLeft, left, bottom + height + 11 * scale));
   return props;
 }
 

@@ -12,6 +12,8 @@ class vtkProp;
 namespace sharksim::render {
 
 // Props of a bar from 0 to `end` (in axis.unit), titled "time since first fix (unit)".
-std::vector<vtkSmartPointer<vtkProp>> makeTimeBar(const TimeAxis& axis, double end);
+// Every size times `scale` (the overlay scale of the output, overlayScale()).
+std::vector<vtkSmartPointer<vtkProp>> makeTimeBar(const TimeAxis& axis, double end,
+                                                  double scale = 1.0);
 
 }  // namespace sharksim::render

@@ -104,6 +104,12 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
     entries.push_back(
         {LegendGlyph::None, {0, 0, 0}, "rings: fixes the path does not use", {}, true});
   }
+  if (options.compact) {
+    // A small picture keeps what it cannot show otherwise: which marker is which flag.
+    entries.erase(std::remove_if(entries.begin(), entries.end(),
+                                 [](const LegendEntry& e) { return !e.family; }),
+                  entries.end());
+  }
   return entries;
 }
 
@@ -126,6 +132,7 @@ struct TrackScene::Parts {
   std::shared_ptr<const TrackScenePrep> prepared;
   SceneMetrics metrics;
   SceneLegend legend;
+  SceneOptions options;
   vtkSmartPointer<vtkActor> plain_markers;
   std::vector<std::pair<vtkActor*, double>> markers;    // every marker actor, its built radius
   std::vector<vtkSmartPointer<vtkActor>> far_markers;   // plain, flagged, excluded: all fixes
@@ -359,6 +366,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   Parts& p = *parts_;
   p.renderer = renderer;
   p.table = &table;
+  p.options = options;
   p.prepared = prepared;
   setBackground(renderer);
   SceneMetrics& m = p.metrics;
@@ -396,11 +404,12 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
 
   const std::vector<std::size_t>& family_counts = prepared->family_counts;
   if (options.show_legend) {
-    p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options));
+    p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options), 13,
+                           options.overlay_scale);
     for (const auto& prop : p.legend.props()) p.add(prop);
   }
   if (options.show_time_bar) {
-    for (const auto& prop : makeTimeBar(m.time_axis, t_end)) p.add(prop);
+    for (const auto& prop : makeTimeBar(m.time_axis, t_end, options.overlay_scale)) p.add(prop);
   }
 
   const std::size_t flagged = prepared->flagged;
@@ -409,13 +418,23 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
       std::to_string(flagged) + " flagged   |   " + formatDuration(table.summary.duration_s) +
       (options.show_grid ? "   |   grid " + formatDistance(m.grid_spacing_m) : std::string());
   if (options.show_title) {
+    const double s = options.overlay_scale;
     OverlayFont title_font;
-    title_font.size_px = 18;
+    title_font.size_px = scaledFontPx(18, s);
     title_font.bold = true;
-    OverlayFont subtitle_font;
-    subtitle_font.rgb = {0.25, 0.25, 0.3};
-    p.add(makeOverlayText(title, title_font, Corner::TopLeft, 12, -10, TextAnchor::LeftTop));
-    p.add(makeOverlayText(subtitle, subtitle_font, Corner::TopLeft, 12, -36, TextAnchor::LeftTop));
+    auto title_text =
+        makeOverlayText(title, title_font, Corner::TopLeft, 12 * s, -10 * s, TextAnchor::LeftTop);
+    addTextPlate(title_text);
+    p.add(title_text);
+    if (!options.compact) {
+      OverlayFont subtitle_font;
+      subtitle_font.size_px = scaledFontPx(13, s);
+      subtitle_font.rgb = {0.25, 0.25, 0.3};
+      auto subtitle_text = makeOverlayText(subtitle, subtitle_font, Corner::TopLeft, 12 * s,
+                                           -36 * s, TextAnchor::LeftTop);
+      addTextPlate(subtitle_text);
+      p.add(subtitle_text);
+    }
   }
   resetCamera();
 }
@@ -445,15 +464,23 @@ void TrackScene::resetCamera() {
   // Markers reach beyond the fixes' centres.
   const double r = chooseFlaggedMarkerRadius_m(p.metrics.marker_radius_m, p.metrics.diagonal_m);
   for (int c = 0; c < 6; ++c) b[c] += (c % 2 ? r : -r);
-  // The title sits above, the time bar below. The legend takes the top-right corner: the track
-  // goes either left of it or below it, whichever lets it be drawn larger.
+  // The title and the HUD's read-outs sit at the top left, the scale bar (and time bar) at the
+  // bottom. The legend takes the top-right corner, the north arrow under it: the track goes
+  // either left of them or below them, whichever lets it be drawn larger.
   const int* size = p.renderer->GetSize();
-  const double legend_w = p.legend.widthPx() > 0 ? p.legend.widthPx() + 16.0 : 0.0;
-  const double legend_h = p.legend.heightPx() > 0 ? p.legend.heightPx() + 16.0 : 0.0;
+  const double s = p.options.overlay_scale;
+  const double legend_w = p.legend.widthPx() > 0 ? p.legend.widthPx() + 16.0 * s : 0.0;
+  const double legend_h = p.legend.heightPx() > 0 ? p.legend.heightPx() + 80.0 * s : 0.0;
   const double w = std::max(size[0], 1), h = std::max(size[1], 1);
-  const ViewBox left_of_legend{-0.95, std::max(-0.5, 0.95 - 2.0 * legend_w / w), -0.72, 0.8};
-  const ViewBox below_legend{-0.95, 0.95, -0.72,
-                             std::max(-0.3, std::min(0.8, 1.0 - 2.0 * legend_h / h))};
+  const double title_px = p.options.show_title ? (p.options.compact ? 34.0 : 56.0) * s : 0.0;
+  const double top_px = std::max(title_px, p.options.reserved_top_px) + 8.0 * s;
+  const double bottom_px =
+      std::max(p.options.reserved_bottom_px, p.options.show_time_bar ? 70.0 * s : 0.0) + 8.0 * s;
+  const double y_lo = std::min(-1.0 + 2.0 * bottom_px / h, -0.2);
+  const double y_top = std::max(1.0 - 2.0 * top_px / h, y_lo + 0.4);
+  const ViewBox left_of_legend{-0.95, std::max(-0.5, 0.95 - 2.0 * legend_w / w), y_lo, y_top};
+  const ViewBox below_legend{-0.95, 0.95, y_lo,
+                             std::max(y_lo + 0.3, std::min(y_top, 1.0 - 2.0 * legend_h / h))};
   vtkNew<vtkCamera> start;
   start->DeepCopy(camera);
   fitCameraToBox(p.renderer, b, left_of_legend);

@@ -61,6 +61,14 @@ struct SceneOptions {
   std::size_t max_plain_markers = 0;
   // Legend rows that explain the path, in place of the time-coloured path's row.
   std::vector<LegendEntry> path_legend;
+  // Text and overlay sizes times this (overlayScale()); a compact scene (a small video) keeps
+  // only the legend's flag rows and leaves the subtitle out.
+  double overlay_scale = 1.0;
+  bool compact = false;
+  // Pixels at the top left (below the title) and at the bottom that other overlays take (the
+  // HUD's read-outs, the scale bar): the whole-track fit keeps the track out of them.
+  double reserved_top_px = 0.0;
+  double reserved_bottom_px = 0.0;
 };
 
 // Flagged fixes stand out: larger than the plain ones, and at least 1/170 of the diagonal.
