@@ -36,6 +36,7 @@
 #include "core/track/QcFlags.h"
 #include "render/PlaybackScene.h"
 #include "render/TrackScene.h"
+#include "render/ViewDefaults.h"
 #include "ui_MainWindow.h"
 
 // Q_INIT_RESOURCE must be called from the global namespace: the resources live in a static
@@ -343,6 +344,10 @@ void MainWindow::showSession(bool series_ready) {
   individual_picker_->setEnabled(session_->file.individuals.size() > 1);
   for (QAction* action : {ui_->actionExportQc, ui_->actionSaveScreenshot, ui_->actionResetView})
     action->setEnabled(true);
+  // A track opens in the view its scale calls for (docs/app.md): the chase camera when fixes
+  // are a body length or two apart, the map when they are far apart. The user's choice holds
+  // until the next file or animal.
+  setCameraMode(render::chooseViewDefaults(session_->table, session_->model.body_length_m).mode);
   showTable(series_ready);
 }
 
@@ -379,6 +384,7 @@ render::PlaybackOptions MainWindow::playbackOptions() const {
   options.title = session_ ? session_->title() : std::string();
   options.colouring = settings_.pathColouring();
   options.camera = settings_.cameraMode();
+  options.true_size = true_size_;
   return options;
 }
 

@@ -138,6 +138,7 @@ class MainWindow : public QMainWindow {
   bool dialogs_enabled_ = true;
   bool loading_ = false;
   bool warmed_up_ = false;
+  bool true_size_ = false;         // View > True size: the animal never drawn enlarged
   QTimer* hover_timer_ = nullptr;  // tool tips over the 3D view
   QPoint hover_pos_;
   QPoint drag_from_;

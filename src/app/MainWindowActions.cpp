@@ -73,6 +73,20 @@ void MainWindow::buildMenus() {
     a->setData(QString::fromLatin1(render::cameraModeName(mode)));
     camera_group_->addAction(a);
   }
+  view->addSeparator();
+  // Off by default: an animal shorter than 32 px is drawn enlarged, as a map symbol, and the
+  // HUD says by how much.
+  QAction* true_size = view->addAction(tr("True &size of the animal"));
+  true_size->setObjectName("actionTrueSize");
+  true_size->setCheckable(true);
+  true_size->setShortcut(QKeySequence("S"));
+  true_size->setStatusTip(tr("Draw the animal at its true size in every view"));
+  connect(true_size, &QAction::toggled, this, [this](bool on) {
+    true_size_ = on;
+    if (scene_->empty()) return;
+    scene_->setTrueSize(on);
+    render();
+  });
   QMenu* playback =
       menuBar()
           ->insertMenu(ui_->menuHelp->menuAction(), new QMenu(tr("&Playback", "menu"), this))

@@ -113,14 +113,23 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
       dragging_ = false;
       if (mode == render::CameraMode::Orbit) return true;
       break;
-    case QEvent::Wheel:
-      if (mode != render::CameraMode::Free && mode != render::CameraMode::Overview) {
-        const double steps = static_cast<QWheelEvent*>(event)->angleDelta().y() / 120.0;
-        scene_->cameraRig().zoomBy(std::pow(1.15, steps));
-        redraw();
-        return true;
+    case QEvent::Wheel: {
+      auto* wheel = static_cast<QWheelEvent*>(event);
+      const double factor = std::pow(1.15, wheel->angleDelta().y() / 120.0);
+      if (mode == render::CameraMode::Free || mode == render::CameraMode::Overview) {
+        // The camera is the user's: zoom on the pointer, as a map does (VTK's own wheel
+        // zooms on the view's centre). VTK counts device pixels from the bottom-left.
+        if (mode != render::CameraMode::Free) setCameraMode(render::CameraMode::Free);
+        const double ratio = ui_->trackView->devicePixelRatioF();
+        const QPointF at = wheel->position();
+        scene_->zoomAt(at.x() * ratio, (ui_->trackView->height() - at.y()) * ratio, factor);
+      } else {
+        // Follow, orbit and map views stay centred on the animal.
+        scene_->cameraRig().zoomBy(factor);
       }
-      break;
+      redraw();
+      return true;
+    }
     case QEvent::Resize:
       // The render window learns its new size after this event: draw again once it has.
       QTimer::singleShot(0, this, [this] {

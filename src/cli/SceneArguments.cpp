@@ -28,7 +28,7 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
   command.add_flag("--no-legend", args.no_legend, "Leave the legend out");
   command.add_flag("--true-size", args.true_size,
                    "Draw the animal at its true size in every view (by default it is enlarged "
-                   "where it would be shorter than 24 px, and the HUD says by how much)");
+                   "where it would be shorter than 32 px, and the HUD says by how much)");
   command.add_option("--model", args.model_file,
                      "A rigged, skinned glTF 2.0 shark (.glb/.gltf with the 25 bones of "
                      "docs/shark-model.md, e.g. from Blender) instead of the generated model");

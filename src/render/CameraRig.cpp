@@ -207,6 +207,40 @@ void apply(const CameraPose& pose, vtkCamera* camera) {
   camera->SetParallelScale(pose.parallel_scale);
 }
 
+CameraPose zoomTowards(const CameraPose& pose, double aspect, double x_ndc, double y_ndc,
+                       double factor, double plane_z_m) {
+  if (!(factor > 0.0) || !std::isfinite(factor)) return pose;
+  const glm::dvec3 offset = pose.focal - pose.position;
+  const double distance = glm::length(offset);
+  if (!(distance > 0.0)) return pose;
+  const glm::dvec3 forward = offset / distance;
+  const glm::dvec3 right = glm::normalize(glm::cross(forward, pose.view_up));
+  const glm::dvec3 up = glm::cross(right, forward);
+  CameraPose out = pose;
+  if (pose.parallel) {
+    // The point under the pointer on the focal plane stays; the view's height shrinks.
+    const glm::dvec3 at = pose.focal + right * (x_ndc * pose.parallel_scale * aspect) +
+                          up * (y_ndc * pose.parallel_scale);
+    const glm::dvec3 shift = (at - pose.focal) * (1.0 - 1.0 / factor);
+    out.focal += shift;
+    out.position += shift;
+    out.parallel_scale = pose.parallel_scale / factor;
+    return out;
+  }
+  const double t = halfAngleTan(pose.view_angle_deg);
+  const glm::dvec3 ray = glm::normalize(forward + right * (x_ndc * t * aspect) + up * (y_ndc * t));
+  glm::dvec3 at = pose.position + ray * (distance / std::max(glm::dot(ray, forward), 1e-6));
+  if (std::abs(ray.z) > 1e-9) {
+    const double along = (plane_z_m - pose.position.z) / ray.z;
+    if (along > 0.0) at = pose.position + ray * along;
+  }
+  // Every point moves towards `at` by the same factor: `at` stays where it is on screen.
+  out.position = at + (pose.position - at) / factor;
+  out.focal = at + (pose.focal - at) / factor;
+  out.parallel_scale = pose.parallel_scale / factor;
+  return out;
+}
+
 void CameraRig::setMode(CameraMode mode, const CameraPose& current) {
   if (mode == mode_) return;
   mode_ = mode;

@@ -87,6 +87,13 @@ CameraPose blendPoses(const CameraPose& from, const CameraPose& to, double s);
 CameraPose poseOf(vtkCamera* camera);
 void apply(const CameraPose& pose, vtkCamera* camera);
 
+// The camera moved `factor` times closer (> 1) to the point of the plane z = `plane_z_m` under
+// viewport pixel (x, y) (origin bottom-left), which stays under the pointer: zooming on the
+// pointer, as map tools do. Where the ray misses the plane (looking above the horizon) the
+// point is at the focal distance instead.
+CameraPose zoomTowards(const CameraPose& pose, double aspect, double x_ndc, double y_ndc,
+                       double factor, double plane_z_m);
+
 class CameraRig {
  public:
   explicit CameraRig(const CameraRigSettings& settings = {}) : settings_(settings) {}

@@ -442,7 +442,7 @@ void PlaybackScene::placeAnimal() {
           : 2.0 * std::max(depth_m, 1e-9) *
                 std::tan(0.5 * pose.view_angle_deg * 3.14159265358979323846 / 180.0) / height_px;
   const double body_px = p.target.body_length_m / px_m;
-  const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px, 24.0 * p.overlay_scale);
+  const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px, 32.0 * p.overlay_scale);
   p.shark->setDisplayScale(factor);
   // The mark, while the animal as drawn is shorter than this: larger, it marks itself.
   const double mark_below_px = 80.0 * p.overlay_scale;
@@ -462,6 +462,20 @@ void PlaybackScene::placeAnimal() {
       toDisplay(root + headingDirection(p.target.heading_deg) * p.target.body_length_m) - at;
   const double heading_deg = std::atan2(-ahead.x, ahead.y) * 180.0 / 3.14159265358979323846;
   p.mark.show(at.x, at.y, heading_deg, body_px * factor);
+}
+
+void PlaybackScene::zoomAt(double x_px, double y_px, double factor) {
+  Parts& p = *parts_;
+  if (!p.sim) return;
+  vtkCamera* camera = p.renderer->GetActiveCamera();
+  p.rig.setMode(CameraMode::Free, camera);
+  const int* size = p.renderer->GetSize();
+  if (size[0] <= 0 || size[1] <= 0) return;
+  const double x_ndc = 2.0 * x_px / size[0] - 1.0, y_ndc = 2.0 * y_px / size[1] - 1.0;
+  const auto& b = p.track.metrics().bounds;
+  apply(zoomTowards(poseOf(camera), double(size[0]) / size[1], x_ndc, y_ndc, factor,
+                    0.5 * (b[4] + b[5])),
+        camera);
 }
 
 void PlaybackScene::setTrueSize(bool true_size) {

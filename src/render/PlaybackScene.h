@@ -32,7 +32,7 @@ struct PlaybackOptions {
   CameraMode camera = CameraMode::Follow;
   PathColouring colouring = PathColouring::Knots;
   // The animal at its true size in every view; else drawn enlarged where it would be shorter
-  // than 24 px (the HUD says by how much), as a map draws a symbol.
+  // than 32 px (the HUD says by how much), as a map draws a symbol.
   bool true_size = false;
 };
 
@@ -73,6 +73,9 @@ class PlaybackScene {
   // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
   CameraRig& cameraRig();
   void setCameraMode(CameraMode mode);
+  // The free camera moved `factor` times closer to what is under viewport pixel (x, y) (origin
+  // bottom-left) on the track's plane, which stays under the pointer. Switches to Free.
+  void zoomAt(double x_px, double y_px, double factor);
   void setTrueSize(bool true_size);
   bool trueSize() const;
   // Path (and plain marker) colours; rebuilds the legend.

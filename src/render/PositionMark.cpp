@@ -17,7 +17,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const Rgba8 kInk{25, 28, 35, 255};
 const Rgba8 kHalo{255, 255, 255, 255};
-const Rgba8 kCentre{230, 40, 40, 255};
 
 }  // namespace
 
@@ -67,7 +66,6 @@ void PositionMark::show(double x_px, double y_px, double heading_deg, double ani
   shapes.polygon({at(r + 7.0 * s, 0.0), at(r, 4.0 * s), at(r, -4.0 * s)}, kInk);
   shapes.ring(0.0, 0.0, r + 2.0 * s, r - 3.5 * s, kHalo);
   shapes.ring(0.0, 0.0, r, r - 2.0 * s, kInk);
-  shapes.disc(0.0, 0.0, 2.0 * s, kCentre);
   vtkPolyDataMapper2D::SafeDownCast(actor_->GetMapper())->SetInputData(shapes.makePolyData());
 }
 

@@ -50,6 +50,6 @@ class SharkActor {
 // The enlargement that makes an animal `body_px` long on screen at least `min_px` long: 1 when
 // it already is, else the next of 2, 5, 10, 20, 50... so the factor the HUD states changes
 // seldom and reads at a glance.
-double glyphFactor(double body_px, double min_px = 24.0);
+double glyphFactor(double body_px, double min_px = 32.0);
 
 }  // namespace sharksim::render

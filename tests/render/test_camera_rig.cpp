@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
@@ -255,6 +256,58 @@ TEST(ViewNames, RoundTripAndUnknownNamesFallBackToTheDefaults) {
     EXPECT_EQ(pathColouringFromName(pathColouringName(c)), c);
   EXPECT_STREQ(pathColouringName(PathColouring::Qc), "qc");
   EXPECT_EQ(pathColouringFromName("rainbow"), PathColouring::Knots);
+}
+
+}  // namespace
+}  // namespace sharksim::render
+
+namespace sharksim::render {
+namespace {
+
+// Zooming on the pointer: the point of the track's plane under it stays under it, and the
+// camera comes `factor` times closer to it.
+TEST(CameraRig, ZoomTowardsKeepsThePointUnderThePointer) {
+  vtkNew<vtkCamera> camera;
+  CameraPose pose;
+  pose.position = {1000.0, -4000.0, 3000.0};
+  pose.focal = {1000.0, 0.0, 0.0};
+  pose.view_up = {0.0, 0.0, 1.0};
+  const double aspect = 16.0 / 9.0;
+  apply(pose, camera);
+  pose = poseOf(camera);  // orthogonalised view-up
+  const double x_ndc = 0.6, y_ndc = -0.3;
+  vtkMatrix4x4* before = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  // The plane point under the pointer, found by marching along its ray.
+  auto ndcOf = [&](vtkMatrix4x4* m, const glm::dvec3& p) {
+    const double in[4] = {p.x, p.y, p.z, 1.0};
+    double out[4];
+    m->MultiplyPoint(in, out);
+    return glm::dvec2(out[0] / out[3], out[1] / out[3]);
+  };
+  const CameraPose zoomed = zoomTowards(pose, aspect, x_ndc, y_ndc, 2.0, 0.0);
+  // Recover the fixed point: it is on the plane z = 0 and its NDC were (0.6, -0.3).
+  vtkNew<vtkCamera> after_camera;
+  apply(zoomed, after_camera);
+  vtkMatrix4x4* after = after_camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  // Search the plane point with those NDC before the zoom.
+  // Newton's method on the plane, with a numerical Jacobian.
+  glm::dvec3 at{1000.0, 0.0, 0.0};
+  for (int it = 0; it < 30; ++it) {
+    const glm::dvec2 e = ndcOf(before, at) - glm::dvec2(x_ndc, y_ndc);
+    const double h = 1.0;
+    const glm::dvec2 dx = (ndcOf(before, at + glm::dvec3(h, 0, 0)) - ndcOf(before, at)) / h;
+    const glm::dvec2 dy = (ndcOf(before, at + glm::dvec3(0, h, 0)) - ndcOf(before, at)) / h;
+    const double det = dx.x * dy.y - dy.x * dx.y;
+    at.x -= (e.x * dy.y - dy.x * e.y) / det;
+    at.y -= (dx.x * e.y - e.x * dx.y) / det;
+  }
+  ASSERT_LT(glm::length(ndcOf(before, at) - glm::dvec2(x_ndc, y_ndc)), 1e-6);
+  EXPECT_LT(glm::length(ndcOf(after, at) - glm::dvec2(x_ndc, y_ndc)), 1e-6);
+  EXPECT_NEAR(glm::length(zoomed.position - at), 0.5 * glm::length(pose.position - at), 1e-6);
+  // The view direction is kept.
+  EXPECT_LT(glm::length(glm::normalize(zoomed.focal - zoomed.position) -
+                        glm::normalize(pose.focal - pose.position)),
+            1e-9);
 }
 
 }  // namespace
