@@ -6,6 +6,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <cmath>
+#include <vector>
 
 namespace sharksim {
 namespace {
@@ -69,6 +70,7 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
     double z_unused;
     tangent.Forward(f.lat_deg, f.lon_deg, 0.0, f.x_m, f.y_m, z_unused);
     max_distance_m = std::max(max_distance_m, std::hypot(f.x_m, f.y_m));
+    if (f.lon_deg > 180.0) frame.longitudes_0_360 = true;
   }
   if (max_distance_m <= options.local_frame_limit_m) return frame;
 
@@ -77,18 +79,44 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   frame.projection = GeoProjection::AzimuthalEquidistant;
   frame.centre = trackCentre(fixes);
   const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
-  double x0, y0, azi, rk;
+  double azi, rk;
   projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, frame.origin.lat_deg,
-                     frame.origin.lon_deg, x0, y0, azi, rk);
+                     frame.origin.lon_deg, frame.shift_x_m, frame.shift_y_m, azi, rk);
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     Fix& f = fixes[i];
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, f.lat_deg, f.lon_deg, f.x_m,
                        f.y_m, azi, rk);
-    f.x_m -= x0;
-    f.y_m -= y0;
+    f.x_m -= frame.shift_x_m;
+    f.y_m -= frame.shift_y_m;
   }
   return frame;
+}
+
+LonLat lonLatOf(const GeoFrame& frame, double x_m, double y_m) {
+  LonLat p;
+  if (frame.projection == GeoProjection::LocalCartesian) {
+    // Forward dropped the tangent plane's z (the surface falls away below the plane), so the
+    // point is where the plane's vertical through (x, y) meets the ellipsoid: Newton on z until
+    // Reverse puts it at height 0. dh/dz is the z part of the point's own up vector in the
+    // plane's frame (M[8]); within 20 km it is 1 - 5e-6, and two or three steps reach a
+    // micrometre (1e-11 degrees).
+    const GeographicLib::LocalCartesian tangent(frame.origin.lat_deg, frame.origin.lon_deg, 0.0);
+    std::vector<double> rotation(9);
+    double z_m = 0.0, h_m = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      tangent.Reverse(x_m, y_m, z_m, p.lat_deg, p.lon_deg, h_m, rotation);
+      if (std::fabs(h_m) < 1e-6) break;
+      z_m -= h_m / rotation[8];
+    }
+  } else {
+    const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
+    double azi, rk;
+    projection.Reverse(frame.centre.lat_deg, frame.centre.lon_deg, x_m + frame.shift_x_m,
+                       y_m + frame.shift_y_m, p.lat_deg, p.lon_deg, azi, rk);
+  }
+  if (frame.longitudes_0_360 && p.lon_deg < 0.0) p.lon_deg += 360.0;
+  return p;
 }
 
 }  // namespace sharksim

@@ -27,11 +27,27 @@ struct GeoFrame {
   GeoProjection projection = GeoProjection::LocalCartesian;
   GeoOrigin origin;  // x = y = 0 here
   GeoOrigin centre;  // projection centre (== origin for LocalCartesian)
+  // AzimuthalEquidistant: the origin's projected position, subtracted from every fix.
+  double shift_x_m = 0.0;
+  double shift_y_m = 0.0;
+  // Some fix had a longitude above 180: the input counts 0..360, and lonLatOf answers the same
+  // way, so a track across the antimeridian keeps the continuous longitudes it came with.
+  bool longitudes_0_360 = false;
+};
+
+struct LonLat {
+  double lon_deg = 0.0;
+  double lat_deg = 0.0;
 };
 
 // Fills x_m, y_m of every valid geographic fix (z_m is left as read: -depth or 0).
 // `fixes` must be in time order for the default origin to be the first fix.
 GeoFrame geoReference(FixVector& fixes, const GeoOptions& options);
+
+// The inverse of geoReference in `frame`: local x, y (on the surface; z is depth, not height)
+// back to WGS84 lon/lat by GeographicLib's Reverse of the same projection. Longitudes in
+// [-180, 180], or [0, 360) when the frame says so.
+LonLat lonLatOf(const GeoFrame& frame, double x_m, double y_m);
 
 // Geodesic distance on WGS84 between two valid geographic fixes, metres (horizontal only).
 double geodesicDistance_m(const Fix& a, const Fix& b);

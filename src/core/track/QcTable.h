@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/track/GeoReference.h"
 #include "core/track/QcOptions.h"
 #include "core/track/Track.h"
 
@@ -33,6 +34,9 @@ class QcTable {
   std::string individual;
   CoordinateKind coordinates = CoordinateKind::LocalMetres;
   TimeKind time_kind = TimeKind::Seconds;
+  // How geo-referencing made x, y from lon/lat (geographic input only): exports turn path
+  // positions back into lon/lat with it (lonLatOf).
+  GeoFrame geo_frame;
   QcOptions options;
   QcSummary summary;
   // One entry per fix, time order (stable: equal times keep file order). Fix::row names the line.

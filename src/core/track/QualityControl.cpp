@@ -103,7 +103,7 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
   double qc_ms = elapsedMs(qc_start);
 
   const auto geo_start = Clock::now();
-  if (kind == CoordinateKind::Geographic) geoReference(fixes, geo);
+  if (kind == CoordinateKind::Geographic) table.geo_frame = geoReference(fixes, geo);
   const double georef_ms = elapsedMs(geo_start);
 
   qc_start = Clock::now();
