@@ -12,7 +12,7 @@ namespace {
 
 struct KinematicsArguments {
   TrackArguments track;
-  double dt_s = 0.1;
+  std::optional<double> dt_s;  // default: defaultKinematicsStep_s
   std::optional<double> from_s, to_s;
   bool at_fixes = false;
   ModelArguments model;
@@ -29,7 +29,11 @@ Runner addKinematicsCommand(CLI::App& app) {
                          "vertical state and illegal speeds, per time step or at each used fix");
   addTrackArguments(*command, args->track);
   addQcArguments(*command, args->track);
-  command->add_option("--dt", args->dt_s, "Time step, s (default 0.1)")->check(CLI::PositiveNumber);
+  command
+      ->add_option("--dt", args->dt_s,
+                   "Time step, s (default: a tenth of the median fix interval, rounded down to "
+                   "1, 2 or 5 x 10^k s, raised so the range has at most 1,000,000 rows)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--from", args->from_s,
                       "First time, s since the individual's first fix (default: first used fix)");
   command->add_option("--to", args->to_s, "Last time, s (default: last used fix)");
@@ -51,10 +55,21 @@ Runner addKinematicsCommand(CLI::App& app) {
     const double to = args->to_s.value_or(path.endTime_s());
     if (!(to >= from)) throw UsageError("--to must not be before --from");
     std::vector<double> times;
-    try {
-      times = args->at_fixes ? knotTimes(sim, table, from, to) : regularTimes(from, to, args->dt_s);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
+    if (args->at_fixes) {
+      times = knotTimes(sim, table, from, to);
+    } else {
+      const double dt_s =
+          args->dt_s.value_or(defaultKinematicsStep_s(table.summary.median_interval_s, from, to));
+      try {
+        times = regularTimes(from, to, dt_s);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+      // A chosen step is news to a script's log; stdout may be the table itself.
+      if (!args->dt_s) {
+        std::cerr << "kinematics: default --dt " << dt_s << " s (median fix interval "
+                  << table.summary.median_interval_s << " s), rows: " << times.size() << "\n";
+      }
     }
     if (args->out.empty()) {
       writeKinematicsCsv(std::cout, sim, times);

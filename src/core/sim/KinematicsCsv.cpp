@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "core/shark/LocomotionColumns.h"
@@ -58,27 +57,6 @@ void writeKinematicsCsv(std::ostream& out, const Simulation& sim,
     line += '\n';
     out << line;
   }
-}
-
-std::vector<double> regularTimes(double from_s, double to_s, double dt_s) {
-  if (!(dt_s > 0.0) || !(to_s >= from_s)) throw std::invalid_argument("bad time range or step");
-  const auto steps = static_cast<std::size_t>(std::floor((to_s - from_s) / dt_s + 1e-9));
-  if (steps > 50'000'000)
-    throw std::invalid_argument("--dt is too small for this time range (over 5e7 rows)");
-  std::vector<double> times;
-  times.reserve(steps + 1);
-  for (std::size_t k = 0; k <= steps; ++k) times.push_back(from_s + static_cast<double>(k) * dt_s);
-  return times;
-}
-
-std::vector<double> knotTimes(const Simulation& sim, const QcTable& table, double from_s,
-                              double to_s) {
-  std::vector<double> times;
-  for (std::uint32_t row : sim.path().knotRows()) {
-    const double t = table.t_s(row);
-    if (t >= from_s && t <= to_s) times.push_back(t);
-  }
-  return times;
 }
 
 }  // namespace sharksim
