@@ -5,7 +5,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/sim/KinematicsCsv.h"
 #include "core/util/AtomicFile.h"
 #include "render/OffscreenView.h"
 #include "render/VideoEncoder.h"
@@ -74,12 +73,20 @@ bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange
   return true;
 }
 
-void exportKinematicsCsv(const TrackSession& session, double dt_s, const std::string& csv_path) {
+double defaultKinematicsStep_s(const TrackSession& session) {
+  return session.sim ? sharksim::defaultKinematicsStep_s(*session.sim, session.table) : 0.0;
+}
+
+bool exportKinematicsCsv(const TrackSession& session, double dt_s, const std::string& csv_path,
+                         const KinematicsProgress& progress) {
   if (!session.sim) throw std::runtime_error("no fix is used: there is no path to sample");
   const Simulation& sim = *session.sim;
+  const std::vector<double> times = regularTimes(sim.startTime_s(), sim.endTime_s(), dt_s);
   AtomicFile output(csv_path, session.path);
-  writeKinematicsCsv(output.stream(), sim, regularTimes(sim.startTime_s(), sim.endTime_s(), dt_s));
+  if (!writeKinematicsCsv(output.stream(), sim, session.table, times, progress))
+    return false;  // the AtomicFile removes its temporary file
   output.commit();
+  return true;
 }
 
 }  // namespace sharksim::app

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "TrackSession.h"
+#include "core/sim/KinematicsCsv.h"
 #include "render/PlaybackScene.h"
 
 namespace sharksim::app {
@@ -35,7 +36,14 @@ bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange
                  const std::function<bool(std::size_t, std::size_t)>& progress);
 std::size_t videoFrameCount(const VideoRange& range);
 
-// Every dt_s over the path's time range, as `sharksim-cli kinematics --dt`.
-void exportKinematicsCsv(const TrackSession& session, double dt_s, const std::string& csv_path);
+// The step offered for the kinematics table: the command line's default
+// (defaultKinematicsStep_s over the path's time range); 0 when there is no path.
+double defaultKinematicsStep_s(const TrackSession& session);
+// Every dt_s over the path's time range, as `sharksim-cli kinematics --dt`. `progress` as
+// writeKinematicsCsv's: when it says stop, nothing is written and this returns false. Throws
+// on failure (nothing is left behind either). Reads the session only, so it may run on a worker
+// while the window waits.
+bool exportKinematicsCsv(const TrackSession& session, double dt_s, const std::string& csv_path,
+                         const KinematicsProgress& progress = {});
 
 }  // namespace sharksim::app

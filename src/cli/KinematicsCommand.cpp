@@ -72,11 +72,11 @@ Runner addKinematicsCommand(CLI::App& app) {
       }
     }
     if (args->out.empty()) {
-      writeKinematicsCsv(std::cout, sim, times);
+      writeKinematicsCsv(std::cout, sim, table, times);
       return kExitOk;
     }
     AtomicFile output(args->out, args->track.file);
-    writeKinematicsCsv(output.stream(), sim, times);
+    writeKinematicsCsv(output.stream(), sim, table, times);
     output.commit();
     return kExitOk;
   };

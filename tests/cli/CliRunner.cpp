@@ -23,6 +23,22 @@ void writeFile(const std::string& path, const std::string& text) {
   out << text;
 }
 
+std::string dataFile(const std::string& name) {
+  return std::string(SHARKSIM_DATA_DIR) + "/" + name;
+}
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
 std::string makeTempDir() {
   std::string pattern =
       (std::filesystem::temp_directory_path() / "sharksim-cli-test-XXXXXX").string();

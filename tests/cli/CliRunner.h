@@ -21,4 +21,9 @@ std::string makeTempDir();
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
 
+// A bundled file of data/.
+std::string dataFile(const std::string& name);
+// Lines split at every comma: the CLI's CSVs quote nothing but the individual's id.
+std::vector<std::vector<std::string>> csvRows(const std::string& text);
+
 }  // namespace sharksim::testing

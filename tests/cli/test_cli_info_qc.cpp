@@ -10,10 +10,6 @@
 namespace sharksim::testing {
 namespace {
 
-std::string dataFile(const std::string& name) {
-  return std::string(SHARKSIM_DATA_DIR) + "/" + name;
-}
-
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);

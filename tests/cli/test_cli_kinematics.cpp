@@ -9,22 +9,6 @@
 namespace sharksim::testing {
 namespace {
 
-std::string dataFile(const std::string& name) {
-  return std::string(SHARKSIM_DATA_DIR) + "/" + name;
-}
-
-std::vector<std::vector<std::string>> csvRows(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 TEST(CliKinematics, RegularStepsWithTheDocumentedColumns) {
   const CliResult r = runCli({"kinematics", dataFile("sample_leopard_shark_auv.csv"), "--dt", "0.5",
                               "--from", "10", "--to", "20"});

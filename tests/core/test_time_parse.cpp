@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/track/TimeParse.h"
 
 namespace sharksim {
@@ -57,6 +59,16 @@ TEST(TimeParse, FormatRoundTrip) {
   for (double t : {0.0, 951782400.0, 1330473600.5, 4102444800.0}) {
     EXPECT_DOUBLE_EQ(*parseUtcDateTime(formatUtcDateTime(t)), t);
   }
+}
+
+TEST(TimeParse, MillisecondsOnRequestForAColumnOfOneFormat) {
+  EXPECT_EQ(formatUtcDateTime(1308264910.0, true), "2011-06-16T22:55:10.000Z");
+  EXPECT_EQ(formatUtcDateTime(1308264910.25, true), "2011-06-16T22:55:10.250Z");
+  EXPECT_FALSE(hasMilliseconds(1308264910.0));
+  EXPECT_FALSE(hasMilliseconds(1308264910.0004));  // rounds to the whole second
+  EXPECT_TRUE(hasMilliseconds(1308264910.25));
+  EXPECT_TRUE(hasMilliseconds(-0.5));
+  EXPECT_FALSE(hasMilliseconds(std::nan("")));
 }
 
 }  // namespace

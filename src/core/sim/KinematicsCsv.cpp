@@ -5,9 +5,15 @@
 #include <string>
 
 #include "core/shark/LocomotionColumns.h"
+#include "core/track/GeoReference.h"
+#include "core/track/TimeParse.h"
 
 namespace sharksim {
 namespace {
+
+// Rows between progress calls: about 30 ms of work, so Cancel answers at once and the calls cost
+// nothing.
+constexpr std::size_t kProgressRows = 4096;
 
 void appendFixed(std::string& line, double value, int decimals) {
   value += 0.0;  // no "-0.0000" in the output
@@ -18,24 +24,54 @@ void appendFixed(std::string& line, double value, int decimals) {
   line.append(buffer, r.ptr);
 }
 
+bool hasTimestamps(const QcTable& table) {
+  return table.time_kind == TimeKind::UtcDateTime;
+}
+
+bool hasLonLat(const QcTable& table) {
+  return table.coordinates == CoordinateKind::Geographic;
+}
+
+// One format for the whole column: milliseconds on every row as soon as one row needs them.
+bool timestampsNeedMilliseconds(const QcTable& table, const std::vector<double>& times) {
+  for (double t : times) {
+    if (hasMilliseconds(table.summary.start_time_s + t)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
-void writeKinematicsCsv(std::ostream& out, const Simulation& sim,
-                        const std::vector<double>& times) {
+std::string kinematicsCsvHeader(const QcTable& table) {
+  std::string header =
+      "t_s,marker,x_m,y_m,z_m,speed_m_s,speed_bl_s,heading_deg,turn_deg,vertical,illegal," +
+      locomotionColumnsHeader();
+  if (hasTimestamps(table)) header += ",timestamp";
+  if (hasLonLat(table)) header += ",lon,lat";
+  return header;
+}
+
+bool writeKinematicsCsv(std::ostream& out, const Simulation& sim, const QcTable& table,
+                        const std::vector<double>& times, const KinematicsProgress& progress) {
   const Path& path = sim.path();
   const PathAnalysisOptions& options = sim.analysisOptions();
   const Locomotion& locomotion = sim.locomotion();
   const PhaseTable& phases = sim.phases();
-  out << "t_s,marker,x_m,y_m,z_m,speed_m_s,speed_bl_s,heading_deg,turn_deg,vertical,illegal,"
-      << locomotionColumnsHeader() << "\n";
+  const bool timestamps = hasTimestamps(table), lon_lat = hasLonLat(table);
+  const bool milliseconds = timestamps && timestampsNeedMilliseconds(table, times);
+  out << kinematicsCsvHeader(table) << "\n";
   TimeCurve::Cursor cursor;
   std::string line;
-  for (double t : times) {
+  for (std::size_t row = 0; row < times.size(); ++row) {
+    if (progress && row % kProgressRows == 0 && !progress(row, times.size())) return false;
+    const double t = times[row];
     const PathState s = analysePath(path, t, options, &cursor);
     line.clear();
     appendFixed(line, t, 3);
     line += ',';
     appendFixed(line, s.marker, 6);
+    // The path's own position: the display's lift (Simulation::displayLiftAt_m) is for drawing
+    // only and never reaches a file.
     for (double v : {s.root.x, s.root.y, s.root.z}) {
       line += ',';
       appendFixed(line, v, 4);
@@ -54,9 +90,23 @@ void writeKinematicsCsv(std::ostream& out, const Simulation& sim,
     const SharkPose pose = locomotion.poseAt(s, phases.phase_rad(t),
                                              smoothedInputs(path, t, locomotion.options(), cursor));
     appendLocomotionColumns(line, pose);
+    if (timestamps) {
+      line += ',';
+      line += formatUtcDateTime(table.summary.start_time_s + t, milliseconds);
+    }
+    if (lon_lat) {
+      // 7 decimals (1 cm), as the QC CSV writes the fixes' own lon/lat.
+      const LonLat p = lonLatOf(table.geo_frame, s.root.x, s.root.y);
+      line += ',';
+      appendFixed(line, p.lon_deg, 7);
+      line += ',';
+      appendFixed(line, p.lat_deg, 7);
+    }
     line += '\n';
     out << line;
   }
+  if (progress && !progress(times.size(), times.size())) return false;
+  return true;
 }
 
 }  // namespace sharksim

@@ -111,7 +111,11 @@ std::optional<double> parseUtcDateTime(std::string_view s) {
   return whole + fraction;
 }
 
-std::string formatUtcDateTime(double epoch_s) {
+bool hasMilliseconds(double epoch_s) {
+  return std::isfinite(epoch_s) && std::llround(epoch_s * 1000.0) % 1000 != 0;
+}
+
+std::string formatUtcDateTime(double epoch_s, bool always_milliseconds) {
   if (!std::isfinite(epoch_s)) return "";
   // Round to milliseconds first so 59.9996 s becomes the next minute, not "59.1000".
   const long long total_ms = std::llround(epoch_s * 1000.0);
@@ -140,7 +144,7 @@ std::string formatUtcDateTime(double epoch_s) {
   char buffer[48];
   const int hh = static_cast<int>(rem / 3600), mm = static_cast<int>(rem % 3600 / 60),
             ss = static_cast<int>(rem % 60);
-  if (ms == 0) {
+  if (ms == 0 && !always_milliseconds) {
     std::snprintf(buffer, sizeof buffer, "%04lld-%02u-%02uT%02d:%02d:%02dZ", y, m, d, hh, mm, ss);
   } else {
     std::snprintf(buffer, sizeof buffer, "%04lld-%02u-%02uT%02d:%02d:%02d.%03lldZ", y, m, d, hh, mm,

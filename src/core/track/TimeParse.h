@@ -13,8 +13,13 @@ namespace sharksim {
 // "+hh:mm", "+hhmm" or "+hh" (a time without a zone is UTC, as in Movebank).
 std::optional<double> parseUtcDateTime(std::string_view text);
 
-// "2011-06-16T22:55:10Z"; milliseconds ("...10.250Z") when the time is not whole seconds.
-std::string formatUtcDateTime(double epoch_s);
+// "2011-06-16T22:55:10Z"; milliseconds ("...10.250Z") when the time is not whole seconds, or
+// always with `always_milliseconds` ("...10.000Z"): a column must keep one format, since pandas
+// 2 refuses a mixture unless told format="ISO8601".
+std::string formatUtcDateTime(double epoch_s, bool always_milliseconds = false);
+// True when epoch_s is not a whole second once rounded to milliseconds, as formatUtcDateTime
+// rounds it.
+bool hasMilliseconds(double epoch_s);
 
 // Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
 long long daysFromCivil(long long year, unsigned month, unsigned day);
