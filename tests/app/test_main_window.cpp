@@ -29,9 +29,9 @@
 #include <QTest>
 #include <QtCharts/QChartView>
 
-#include "GlSetup.h"
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
+#include "MainWindowTest.h"
 #include "PlaybackBar.h"
 #include "QcTableModel.h"
 #include "core/sim/TrackLoader.h"
@@ -43,44 +43,11 @@
 namespace sharksim::app {
 namespace {
 
-const QString kDataDir = QStringLiteral(SHARKSIM_DATA_DIR);
-const QString kSample = kDataDir + "/sample_leopard_shark_auv.csv";
-const QString kSeals = kDataDir + "/bearded_seal_argos_alaska.csv";
-
-QString outputPath(const QString& name) {
-  QDir().mkpath(SHARKSIM_APP_TEST_OUTPUT_DIR);
-  return QString(SHARKSIM_APP_TEST_OUTPUT_DIR) + "/" + name;
-}
-
 std::size_t flaggedFixes(const QcTable& table) {
   std::size_t n = 0;
   for (const Fix& fix : table.fixes) n += fix.flags != 0;
   return n;
 }
-
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-class MainWindowTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (qApp == nullptr) {
-      FAIL() << "no X display (DISPLAY is not set): run as "
-                "xvfb-run -a -s \"-screen 0 1920x1080x24\" ctest";
-    }
-    window_ = std::make_unique<MainWindow>();
-    window_->setDialogsEnabled(false);
-    window_->resize(1280, 800);
-    window_->show();
-    QApplication::processEvents();
-  }
-
-  void TearDown() override { window_.reset(); }
-
-  std::unique_ptr<MainWindow> window_;
-};
 
 TEST_F(MainWindowTest, OpeningTheSampleListsItsFlaggedFixes) {
   ASSERT_TRUE(window_->openFile(kSample)) << window_->lastError().toStdString();
@@ -332,21 +299,3 @@ TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
 
 }  // namespace
 }  // namespace sharksim::app
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  std::unique_ptr<QApplication> app;
-  std::unique_ptr<QTemporaryDir> settings;
-  const char* display = std::getenv("DISPLAY");
-  if (display != nullptr && *display != '\0') {
-    sharksim::app::setUpOpenGl();
-    app = std::make_unique<QApplication>(argc, argv);
-    // Settings (the recent-files list) go to a throw-away folder, never the user's.
-    settings = std::make_unique<QTemporaryDir>();
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings->path());
-    QApplication::setOrganizationName("SharkSimTests");
-    QApplication::setApplicationName("sharksim_app_tests");
-  }
-  return RUN_ALL_TESTS();
-}
