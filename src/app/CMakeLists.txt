@@ -15,6 +15,7 @@ add_library(sharksim_app STATIC
   Exports.cpp
   GlSetup.cpp
   KinematicsPlots.cpp
+  KinematicsStepDialog.cpp
   BackgroundTask.h
   MainWindow.cpp
   MainWindowActions.cpp

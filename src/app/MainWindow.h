@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <optional>
 
 #include "AppSettings.h"
 #include "core/track/QcTable.h"
@@ -57,7 +58,9 @@ class MainWindow : public QMainWindow {
   bool setFixUsed(std::size_t fix_index, bool used);
   // Exports: the same files as sharksim-cli qc / kinematics / render.
   bool exportQcCsv(const QString& path);
-  bool exportKinematicsCsv(const QString& path, double dt_s = 0.1);
+  // Every dt_s (default: the command line's default step for the track) on a worker thread,
+  // behind a progress dialog with Cancel; false when cancelled (nothing is written) or failed.
+  bool exportKinematicsCsv(const QString& path, std::optional<double> dt_s = std::nullopt);
   // The playback scene at the current time, offscreen; an empty size means the view's size.
   bool saveScreenshot(const QString& path, QSize size = QSize());
   bool exportVideo(const QString& path, double from_s, double to_s, double fps, double speed,

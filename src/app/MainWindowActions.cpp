@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QItemSelectionModel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QSortFilterProxyModel>
@@ -20,6 +21,7 @@
 #include "DialogInput.h"
 #include "Exports.h"
 #include "KinematicsPlots.h"
+#include "KinematicsStepDialog.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
 #include "QcTableModel.h"
@@ -100,9 +102,10 @@ void MainWindow::buildMenus() {
     file->insertAction(before, a);
     return a;
   };
-  QAction* kinematics = exportAction(tr("Export &kinematics as CSV..."),
-                                     tr("Path state and locomotion every 0.1 s, the same file as "
-                                        "sharksim-cli kinematics"));
+  QAction* kinematics =
+      exportAction(tr("Export &kinematics as CSV..."),
+                   tr("Path state and locomotion at a time step you choose (offered: a tenth of "
+                      "the median fix interval), the same file as sharksim-cli kinematics"));
   QAction* video =
       exportAction(tr("Export &video..."), tr("MP4 (ffmpeg) or OGV of the playback, at any size"));
   QAction* plots = exportAction(tr("Export &plots..."), tr("The kinematics plots as PNG or SVG"));
@@ -111,12 +114,17 @@ void MainWindow::buildMenus() {
       exportAction(tr("P&references..."), tr("Body length, QC preset and vmax, harmonics, spline"));
   file->insertSeparator(before);
   connect(kinematics, &QAction::triggered, this, [this] {
-    if (!session_) return;
+    if (!session_ || !session_->sim) return;
+    KinematicsStepDialog dialog(session_->sim->startTime_s(), session_->sim->endTime_s(),
+                                session_->table.summary.median_interval_s,
+                                app::defaultKinematicsStep_s(*session_), this);
+    if (dialog.exec() != QDialog::Accepted || !dialog.step_s()) return;
     const QString path = QFileDialog::getSaveFileName(this, tr("Export kinematics"),
                                                       baseName(session_->path) + "_kinematics.csv",
                                                       tr("CSV files (*.csv)"));
-    if (!path.isEmpty() && exportKinematicsCsv(path))
-      statusBar()->showMessage(tr("Wrote %1").arg(path));
+    if (!path.isEmpty() && exportKinematicsCsv(path, dialog.step_s()))
+      statusBar()->showMessage(
+          tr("Wrote %1 (%2 rows)").arg(path, QLocale().toString(qulonglong(dialog.rows()))));
   });
   connect(video, &QAction::triggered, this, [this] {
     if (!session_ || !session_->sim) return;

@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QItemSelectionModel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QProgressDialog>
@@ -20,6 +21,7 @@
 #include <QWheelEvent>
 
 #include "AboutText.h"
+#include "BackgroundTask.h"
 #include "DialogInput.h"
 #include "Exports.h"
 #include "KinematicsPlots.h"
@@ -29,6 +31,7 @@
 #include "RecentFiles.h"
 #include "SettingsDialog.h"
 #include "TrackSession.h"
+#include "core/sim/KinematicsTimes.h"
 #include "core/track/QcCsv.h"
 #include "core/util/AtomicFile.h"
 #include "render/PlaybackScene.h"
@@ -52,15 +55,55 @@ bool MainWindow::exportQcCsv(const QString& path) {
   return true;
 }
 
-bool MainWindow::exportKinematicsCsv(const QString& path, double dt_s) {
-  if (!session_) return false;
-  try {
-    app::exportKinematicsCsv(*session_, dt_s, path.toStdString());
-  } catch (const std::exception& e) {
-    reportError(tr("Export kinematics"), QString::fromStdString(e.what()));
+bool MainWindow::exportKinematicsCsv(const QString& path, std::optional<double> dt_s) {
+  if (!session_ || loading_) return false;
+  if (!session_->sim) {
+    reportError(tr("Export kinematics"), tr("no fix is used: there is no path to sample"));
     return false;
   }
-  return true;
+  const double step_s = dt_s.value_or(app::defaultKinematicsStep_s(*session_));
+  const std::size_t rows =
+      regularRowCount(session_->sim->startTime_s(), session_->sim->endTime_s(), step_s);
+  if (rows == 0 || rows > kMaxKinematicsRows) {
+    // In the window's words: the core's message names the command line's --dt.
+    reportError(tr("Export kinematics"),
+                tr("a time step of %1 s gives %2 rows; choose a step with at most 50 million")
+                    .arg(QString::number(step_s, 'g', 12))
+                    .arg(QLocale().toString(static_cast<qulonglong>(rows))));
+    return false;
+  }
+  struct Outcome {
+    bool written = false;
+    QString error;
+  };
+  // The worker reads the session where it is; nothing may replace it until the worker is done,
+  // which runCancellable waits for even after a Cancel.
+  loading_ = true;
+  const TrackSession* session = session_.get();
+  const std::string file = path.toStdString();
+  const std::shared_ptr<Outcome> outcome = runCancellable<Outcome>(
+      this, tr("Export kinematics"),
+      tr("Writing %1 rows to %2 ...")
+          .arg(QLocale().toString(static_cast<qulonglong>(rows)), QFileInfo(path).fileName()),
+      [session, step_s, file](TaskProgress& progress) {
+        auto outcome = std::make_shared<Outcome>();
+        try {
+          outcome->written = app::exportKinematicsCsv(
+              *session, step_s, file, [&progress](std::size_t done, std::size_t total) {
+                return progress.report(done, total);
+              });
+        } catch (const std::exception& e) {
+          outcome->error = QString::fromStdString(e.what());
+        }
+        return outcome;
+      });
+  loading_ = false;
+  if (!outcome->error.isEmpty()) {
+    reportError(tr("Export kinematics"), outcome->error);
+    return false;
+  }
+  if (!outcome->written) statusBar()->showMessage(tr("Export cancelled; nothing was written"));
+  return outcome->written;
 }
 
 bool MainWindow::saveScreenshot(const QString& path, QSize size) {
