@@ -99,8 +99,9 @@ struct PlaybackScene::Parts {
   PositionMark mark;
   CameraTarget target;
   ViewGrid grid;
-  std::size_t excluded_outside = 0;  // of the whole-track view's frame
-  double overlay_scale = 1.0;        // of text and overlays, from the view's size
+  std::size_t excluded_outside = 0;                // of the whole-track view's frame
+  std::optional<std::array<double, 2>> animal_px;  // where placeAnimal put the root
+  double overlay_scale = 1.0;                      // of text and overlays, from the view's size
   bool compact = false;
   std::unique_ptr<SharkActor> shark;
   CloseUp close_up;
@@ -445,11 +446,6 @@ void PlaybackScene::placeAnimal() {
   const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px, 32.0 * p.overlay_scale);
   p.shark->setDisplayScale(factor);
   // The mark, while the animal as drawn is shorter than this: larger, it marks itself.
-  const double mark_below_px = 80.0 * p.overlay_scale;
-  if (!(depth_m > 0.0) || body_px * factor >= mark_below_px) {
-    p.mark.hide();
-    return;
-  }
   const auto toDisplay = [&](const glm::dvec3& w) {
     p.renderer->SetWorldPoint(w.x, w.y, w.z, 1.0);
     p.renderer->WorldToDisplay();
@@ -457,6 +453,16 @@ void PlaybackScene::placeAnimal() {
     p.renderer->GetDisplayPoint(d);
     return glm::dvec2(d[0], d[1]);
   };
+  p.animal_px.reset();
+  if (depth_m > 0.0) {
+    const glm::dvec2 on_screen = toDisplay(root);
+    p.animal_px = std::array<double, 2>{on_screen.x, on_screen.y};
+  }
+  const double mark_below_px = 80.0 * p.overlay_scale;
+  if (!(depth_m > 0.0) || body_px * factor >= mark_below_px) {
+    p.mark.hide();
+    return;
+  }
   const glm::dvec2 at = toDisplay(root);
   const glm::dvec2 ahead =
       toDisplay(root + headingDirection(p.target.heading_deg) * p.target.body_length_m) - at;
@@ -486,6 +492,14 @@ void PlaybackScene::setTrueSize(bool true_size) {
 
 bool PlaybackScene::trueSize() const {
   return parts_->options.true_size;
+}
+
+std::optional<std::array<double, 2>> PlaybackScene::animalOnScreen() const {
+  return parts_->animal_px;
+}
+
+double PlaybackScene::animalDisplayScale() const {
+  return parts_->shark ? parts_->shark->displayScale() : 1.0;
 }
 
 CameraRig& PlaybackScene::cameraRig() {

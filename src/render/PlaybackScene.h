@@ -3,7 +3,9 @@
 // desktop window, screenshots, videos and the frame benchmark draw this same scene.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/sim/Simulation.h"
@@ -78,6 +80,10 @@ class PlaybackScene {
   void zoomAt(double x_px, double y_px, double factor);
   void setTrueSize(bool true_size);
   bool trueSize() const;
+  // Where the animal's root was drawn in the last frame, viewport pixels from the bottom-left
+  // (nullopt behind the camera), and how many times its size it was drawn.
+  std::optional<std::array<double, 2>> animalOnScreen() const;
+  double animalDisplayScale() const;
   // Path (and plain marker) colours; rebuilds the legend.
   void setColouring(PathColouring colouring);
   PathColouring colouring() const;

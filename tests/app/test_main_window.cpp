@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <QVTKOpenGLStereoWidget.h>
+#include <vtkActor.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkCamera.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
@@ -38,6 +40,7 @@
 #include "core/track/QcFlags.h"
 #include "render/FlagStyle.h"
 #include "render/PlaybackScene.h"
+#include "render/SharkActor.h"
 #include "render/TrackScene.h"
 
 namespace sharksim::app {
@@ -295,6 +298,58 @@ TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
   ASSERT_GE(recent.size(), 2);
   EXPECT_EQ(recent[0], QFileInfo(kSeals).absoluteFilePath());
   EXPECT_EQ(recent[1], QFileInfo(kSample).absoluteFilePath());
+}
+
+}  // namespace
+}  // namespace sharksim::app
+
+namespace sharksim::app {
+namespace {
+
+// Real data in the window: the seal file opens in the map view (its fixes are hundreds of
+// body lengths apart), and the animal is in the 3D view's grab where the scene put it.
+TEST_F(MainWindowTest, TheSealFileShowsTheAnimalInTheView) {
+  ASSERT_TRUE(window_->openFile(kSeals, "EB2011_3001"));
+  QApplication::processEvents();
+  render::PlaybackScene* scene = window_->scene();
+  ASSERT_NE(scene, nullptr);
+  EXPECT_EQ(scene->cameraRig().mode(), render::CameraMode::Top);
+  EXPECT_GT(scene->animalDisplayScale(), 1.0);  // drawn as a symbol at this scale
+  const auto at = scene->animalOnScreen();
+  ASSERT_TRUE(at.has_value());
+  // The embedded window draws when Qt asks it to: render, then let the event loop run.
+  const auto redraw = [&] {
+    window_->trackView()->renderWindow()->Render();
+    QTest::qWait(200);
+  };
+  redraw();
+  const QImage with = window_->grabWindow().convertToFormat(QImage::Format_RGB32);
+  vtkActor* shark = scene->shark()->actor();
+  shark->SetVisibility(false);
+  redraw();
+  const QImage without = window_->grabWindow().convertToFormat(QImage::Format_RGB32);
+  shark->SetVisibility(true);
+  ASSERT_EQ(with.size(), without.size());
+  int changed = 0;
+  double sx = 0.0, sy = 0.0;
+  for (int y = 0; y < with.height(); ++y) {
+    for (int x = 0; x < with.width(); ++x) {
+      if (with.pixel(x, y) == without.pixel(x, y)) continue;
+      ++changed;
+      sx += x;
+      sy += y;
+    }
+  }
+  ASSERT_GT(changed, 30) << "the animal is not in the view";
+  // Where the scene says it drew the root: window pixels, y down, from the view's corner.
+  const double ratio = window_->devicePixelRatioF();
+  const QWidget* view = window_->findChild<QWidget*>("trackView");
+  ASSERT_NE(view, nullptr);
+  const QPoint corner = view->mapTo(window_.get(), QPoint(0, 0)) * ratio;
+  const double expect_x = corner.x() + (*at)[0];
+  const double expect_y = corner.y() + view->height() * ratio - (*at)[1];
+  EXPECT_LT(std::hypot(sx / changed - expect_x, sy / changed - expect_y),
+            std::max(15.0, 1.5 * std::sqrt(double(changed))));
 }
 
 }  // namespace
