@@ -14,6 +14,7 @@
 #include "BenchTracks.h"
 #include "core/sim/TrackLoader.h"
 #include "core/track/QcFlags.h"
+#include "render/CloseUp.h"
 #include "render/OffscreenView.h"
 #include "render/PlaybackScene.h"
 
@@ -50,13 +51,9 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
-void BM_PlaybackFrame(benchmark::State& state, render::CameraMode mode) {
-  if (!std::getenv("DISPLAY")) {
-    state.SkipWithError("no DISPLAY: run under xvfb-run");
-    return;
-  }
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const QcTable table = benchTable(n);
+// The frames of `table` played from 37 % in, `clock_dt_s` of clock per frame.
+void playFrames(benchmark::State& state, const QcTable& table, render::CameraMode mode,
+                double clock_dt_s) {
   Simulation sim(table);
   render::OffscreenView view(1280, 720);
   render::PlaybackScene scene;
@@ -65,20 +62,43 @@ void BM_PlaybackFrame(benchmark::State& state, render::CameraMode mode) {
   options.title = "benchmark";
   scene.build(sim, table, view.renderer(), options);
   view.render();
-  const double dt = 1.0 / 30.0;
+  const double wall_dt = 1.0 / 30.0;
   double t = sim.startTime_s() + 0.37 * (sim.endTime_s() - sim.startTime_s());
   std::vector<double> frame_ms;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    scene.setTime(t, dt);
+    scene.setTime(std::min(t, sim.endTime_s()), wall_dt);
     view.render();
     frame_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    t += dt;
+    t += clock_dt_s;
   }
   state.counters["median_ms"] = percentile(frame_ms, 0.5);
   state.counters["p95_ms"] = percentile(frame_ms, 0.95);
   state.counters["fixes"] = static_cast<double>(table.size());
+  state.counters["close_ups"] = static_cast<double>(scene.closeUp().rebuilds());
+}
+
+void BM_PlaybackFrame(benchmark::State& state, render::CameraMode mode) {
+  if (!std::getenv("DISPLAY")) {
+    state.SkipWithError("no DISPLAY: run under xvfb-run");
+    return;
+  }
+  playFrames(state, benchTable(static_cast<std::size_t>(state.range(0))), mode, 1.0 / 30.0);
+}
+
+// A real Argos track in the view it opens in (the map), played at x`state.range(0)`: the
+// close-up of the path near the animal is resampled as it moves (counter close_ups).
+void BM_SealFrame(benchmark::State& state, render::CameraMode mode) {
+  if (!std::getenv("DISPLAY")) {
+    state.SkipWithError("no DISPLAY: run under xvfb-run");
+    return;
+  }
+  const AnalysisOptions options;
+  TrackFile file =
+      loadTrackFile(std::string(SHARKSIM_DATA_DIR) + "/bearded_seal_argos_alaska.csv", options);
+  const QcTable table = takeAndAnalyseIndividual(file, 0, options);
+  playFrames(state, table, mode, static_cast<double>(state.range(0)) / 30.0);
 }
 
 BENCHMARK_CAPTURE(BM_PlaybackFrame, follow, render::CameraMode::Follow)
@@ -91,6 +111,26 @@ BENCHMARK_CAPTURE(BM_PlaybackFrame, overview, render::CameraMode::Overview)
     ->Arg(5)
     ->Arg(18900)
     ->Arg(1000000)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlaybackFrame, top, render::CameraMode::Top)
+    ->Arg(5)
+    ->Arg(1000000)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PlaybackFrame, orbit, render::CameraMode::Orbit)
+    ->Arg(5)
+    ->Arg(1000000)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SealFrame, top, render::CameraMode::Top)
+    ->Arg(1)
+    ->Arg(1000)
+    ->Arg(100000)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SealFrame, follow, render::CameraMode::Follow)
+    ->Arg(1000)
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond);
 
