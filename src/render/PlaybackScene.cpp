@@ -498,6 +498,14 @@ std::optional<std::array<double, 2>> PlaybackScene::animalOnScreen() const {
   return parts_->animal_px;
 }
 
+const Hud& PlaybackScene::hud() const {
+  return parts_->hud;
+}
+
+double PlaybackScene::gridSpacing_m() const {
+  return parts_->grid.plan().spacing_m;
+}
+
 double PlaybackScene::animalDisplayScale() const {
   return parts_->shark ? parts_->shark->displayScale() : 1.0;
 }

@@ -84,6 +84,9 @@ class PlaybackScene {
   // (nullopt behind the camera), and how many times its size it was drawn.
   std::optional<std::array<double, 2>> animalOnScreen() const;
   double animalDisplayScale() const;
+  // What the last frame's HUD showed, and the grid's spacing (0 without a grid).
+  const Hud& hud() const;
+  double gridSpacing_m() const;
   // Path (and plain marker) colours; rebuilds the legend.
   void setColouring(PathColouring colouring);
   PathColouring colouring() const;
