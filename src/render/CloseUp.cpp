@@ -77,11 +77,20 @@ bool CloseUp::update(const View& view, const Simulation& sim, const QcTable& tab
   if (still_good) return true;
   // Room to move: half as far again as the view reaches.
   const double radius_m = 1.5 * view.radius_m;
+  // A dense track near here was refused: counting again every frame would cost a pass over
+  // the index (0.3 ms for a million fixes) to learn the same.
+  if (refused_radius_m_ > 0.0 && glm::length(view.focal - refused_centre_) < 0.25 * radius_m &&
+      radius_m > 0.5 * refused_radius_m_ && radius_m < 2.0 * refused_radius_m_) {
+    return hide();
+  }
   if (index.segments.countCandidates(view.focal, radius_m) +
           index.fixes.countCandidates(view.focal, radius_m) >
       options.max_items) {
+    refused_centre_ = view.focal;
+    refused_radius_m_ = radius_m;
     return hide();
   }
+  refused_radius_m_ = 0.0;
   NearbyCurveRequest request;
   request.centre = view.focal;
   request.radius_m = radius_m;

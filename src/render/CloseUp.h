@@ -61,7 +61,10 @@ class CloseUp {
   bool update(const View& view, const Simulation& sim, const QcTable& table,
               const CloseUpIndex& index, double far_error_m, PathLod& path, TrackScene& fixes,
               const CloseUpOptions& options = {});
-  void reset() { shown_ = false; }
+  void reset() {
+    shown_ = false;
+    refused_radius_m_ = 0.0;
+  }
   bool shown() const { return shown_; }
   // What the shown close-up was made for.
   const glm::dvec3& centre() const { return centre_; }
@@ -74,6 +77,8 @@ class CloseUp {
   double radius_m_ = 0.0;
   double metres_per_px_ = 0.0;
   std::size_t rebuilds_ = 0;
+  glm::dvec3 refused_centre_{0.0};  // where a close-up was last refused as too dense
+  double refused_radius_m_ = 0.0;
 };
 
 }  // namespace sharksim::render
