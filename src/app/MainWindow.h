@@ -63,7 +63,8 @@ class MainWindow : public QMainWindow {
   bool exportVideo(const QString& path, double from_s, double to_s, double fps, double speed,
                    QSize size);
   bool exportPlots(const QString& path);  // .png or .svg
-  // The whole window as on screen, 3D view included (a plain grab() leaves the view blank).
+  // The whole window as on screen, 3D view included (a plain grab() leaves the view blank): the
+  // view's current frame, drawn and read back from VTK at the call, so it never lags a load.
   QImage grabWindow();
 
   // Off in tests and batch screenshots: errors go to lastError() and errorOccurred() only.
@@ -102,6 +103,8 @@ class MainWindow : public QMainWindow {
   // OpenGL context exists): llvmpipe compiles every shader of the scene on its first use (70 ms
   // for the sample), which would otherwise fall into the first file's load.
   void warmUpRenderer();
+  // The 3D view's current frame from VTK's framebuffer; null before the view has a context.
+  QImage renderedView();
   void setUpTrackViewInput();
   void showTrackViewToolTip();
   void buildMenus();

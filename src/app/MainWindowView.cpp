@@ -3,8 +3,11 @@
 // QVTKOpenGLNativeWidget, whose every frame Qt composes with the whole window in software
 // (measured in docs/performance.md). The price is that mouse, drop and hover events reach the
 // embedded window, not the widget, so they are filtered here; and a grab of the main window
-// leaves the view blank, so grabWindow() draws the view's own framebuffer into it.
+// leaves the view blank, so grabWindow() draws the view's frame, read back from VTK, into it.
 #include <QVTKOpenGLStereoWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkUnsignedCharArray.h>
 #include <QDragEnterEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -12,6 +15,7 @@
 #include <QToolTip>
 #include <QWheelEvent>
 #include <cmath>
+#include <cstring>
 
 #include "MainWindow.h"
 #include "PlaybackBar.h"
@@ -51,9 +55,29 @@ void MainWindow::showTrackViewToolTip() {
                      QRect(hover_pos_ - QPoint(6, 6), QSize(12, 12)));
 }
 
+QImage MainWindow::renderedView() {
+  // Drawn now and read back from VTK's own framebuffer. The embedded window's framebuffer
+  // (grabFramebuffer) holds what Qt last painted, and Qt paints VTK's new frame only on a
+  // deferred update request (a 5 ms timer): a grab straight after a load read the placeholder.
+  if (!render_window_->GetReadyForRendering()) return QImage();  // never shown: no context yet
+  render();
+  const int* size = render_window_->GetSize();
+  const int w = size[0], h = size[1];
+  if (w <= 0 || h <= 0) return QImage();
+  vtkNew<vtkUnsignedCharArray> rgb;
+  if (render_window_->GetPixelData(0, 0, w - 1, h - 1, /*front=*/1, rgb, 0) != VTK_OK)
+    return QImage();
+  QImage image(w, h, QImage::Format_RGB888);
+  const unsigned char* pixels = rgb->GetPointer(0);
+  for (int y = 0; y < h; ++y)  // OpenGL's rows go bottom up
+    std::memcpy(image.scanLine(h - 1 - y), pixels + static_cast<std::size_t>(y) * w * 3,
+                static_cast<std::size_t>(w) * 3);
+  return image;
+}
+
 QImage MainWindow::grabWindow() {
   QImage image = grab().toImage();
-  const QImage view = ui_->trackView->grabFramebuffer();
+  const QImage view = renderedView();
   if (image.isNull() || view.isNull()) return image;
   QPainter painter(&image);
   painter.drawImage(QRect(ui_->trackView->mapTo(this, QPoint(0, 0)), ui_->trackView->size()), view);

@@ -125,13 +125,22 @@ int main(int argc, char** argv) {
 
   const QString file = files.isEmpty() ? QString() : files.first();
   const QString individual = parser.value(options.individual);
-  // Once the view has drawn its first frame and compiled its shaders (or after 2 s, if it is
-  // never exposed), so the view has its size, the camera fits it and the load does not stall.
+  // Once the view has drawn its first frame and compiled its shaders, so the view has its size,
+  // the camera fits it and the load does not stall. A plain open goes ahead after 2 s if the view
+  // is never exposed (the track is drawn when it is); a screenshot needs the view's OpenGL
+  // context, so it waits for it and fails if it never comes.
+  const int wait_ms = screenshot.isEmpty() ? 2000 : 60000;
   bool started = false;
   auto open_file = [&] {
     if (started) return;
     started = true;
     if (file.isEmpty()) return;
+    if (!screenshot.isEmpty() && !window.rendererIsReady()) {
+      std::cerr << "sharksim: error: the 3D view did not draw within " << wait_ms / 1000
+                << " s; no screenshot\n";
+      QApplication::exit(kExitInternal);
+      return;
+    }
     const bool opened = window.openFile(file, individual);
     if (opened && parser.isSet(options.time))
       window.playbackBar()->seek(parser.value(options.time).toDouble());
@@ -141,8 +150,8 @@ int main(int argc, char** argv) {
       QApplication::exit(kExitBadInput);
       return;
     }
-    // Twice: layout settles the view's size, then the deferred camera fit renders.
-    QApplication::processEvents();
+    // The widgets (plots, table) lay themselves out on posted events; the 3D view needs no
+    // waiting: grabWindow draws its current frame and reads it back from VTK.
     QApplication::processEvents();
     if (!saveWindowPng(window, screenshot)) {
       std::cerr << "sharksim: error: " << screenshot.toStdString() << ": cannot write\n";
@@ -153,6 +162,6 @@ int main(int argc, char** argv) {
   };
   QObject::connect(&window, &sharksim::app::MainWindow::rendererReady, &window,
                    [&] { QTimer::singleShot(0, &window, open_file); });
-  QTimer::singleShot(window.rendererIsReady() ? 0 : 2000, &window, open_file);
+  QTimer::singleShot(window.rendererIsReady() ? 0 : wait_ms, &window, open_file);
   return QApplication::exec();
 }

@@ -6,10 +6,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 Interacti
 add_executable(sharksim_app_tests test_main_window.cpp)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 target_link_libraries(sharksim_app_tests PRIVATE sharksim_app Qt5::Test GTest::gtest)
-add_dependencies(sharksim_app_tests sharksim-cli)
+add_dependencies(sharksim_app_tests sharksim-cli sharksim)
 target_compile_definitions(sharksim_app_tests PRIVATE
   SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>"
+  SHARKSIM_APP="$<TARGET_FILE:sharksim>"
   SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SHARKSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   SHARKSIM_APP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 vtk_module_autoinit(TARGETS sharksim_app_tests MODULES ${VTK_LIBRARIES})
 gtest_discover_tests(sharksim_app_tests DISCOVERY_TIMEOUT 60

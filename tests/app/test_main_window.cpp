@@ -21,6 +21,7 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QToolTip>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -46,6 +47,7 @@ namespace {
 const QString kDataDir = QStringLiteral(SHARKSIM_DATA_DIR);
 const QString kSample = kDataDir + "/sample_leopard_shark_auv.csv";
 const QString kSeals = kDataDir + "/bearded_seal_argos_alaska.csv";
+const QString kMatDir = QStringLiteral(SHARKSIM_TEST_DATA_DIR) + "/mat";
 
 QString outputPath(const QString& name) {
   QDir().mkpath(SHARKSIM_APP_TEST_OUTPUT_DIR);
@@ -319,6 +321,80 @@ TEST_F(MainWindowTest, ScreenshotsHaveTheRequestedSize) {
   EXPECT_EQ(QImage(path).size(), QSize(800, 500));
   EXPECT_FALSE(window_->saveScreenshot("/no/such/dir/view.png", QSize(800, 500)));
   EXPECT_TRUE(window_->lastError().contains("/no/such/dir/view.png"));
+}
+
+// The part of a grab of the window that is the 3D view.
+QImage viewPart(MainWindow& window, const QImage& grab) {
+  QWidget* view = window.trackView();
+  const double ratio = window.devicePixelRatioF();
+  const QRect rect(view->mapTo(&window, QPoint(0, 0)) * ratio, view->size() * ratio);
+  return grab.copy(rect).convertToFormat(QImage::Format_RGB32);
+}
+
+int distinctColours(const QImage& image) {
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
+    for (int x = 0; x < image.width(); ++x) colours.insert(line[x]);
+  }
+  return colours.size();
+}
+
+// sharksim FILE --screenshot showed the "open a file" placeholder in some runs: it grabbed the
+// window right after the load, before Qt had repainted the view. A grab straight after a load,
+// with no event processed in between, must show the loaded track.
+TEST_F(MainWindowTest, AGrabRightAfterALoadShowsTheTrackNotThePlaceholder) {
+  QElapsedTimer waited;
+  waited.start();
+  while (!window_->rendererIsReady() && waited.elapsed() < 20000) QTest::qWait(20);
+  ASSERT_TRUE(window_->rendererIsReady());
+  QTest::qWait(200);  // every repaint of the placeholder is done
+  const QImage placeholder = viewPart(*window_, window_->grabWindow());
+  const int placeholder_colours = distinctColours(placeholder);
+  for (const char* name : {"scipy_struct_v5.mat", "scipy_matrix_v5.mat"}) {
+    ASSERT_TRUE(window_->openFile(kMatDir + "/" + name)) << window_->lastError().toStdString();
+    const QImage view = viewPart(*window_, window_->grabWindow());
+    ASSERT_EQ(view.size(), placeholder.size());
+    int differing = 0;
+    for (int y = 0; y < view.height(); ++y) {
+      for (int x = 0; x < view.width(); ++x)
+        differing += view.pixel(x, y) != placeholder.pixel(x, y);
+    }
+    view.save(outputPath(QString("grab_after_load_%1.png").arg(name)));
+    EXPECT_GT(differing, view.width() * view.height() / 20)
+        << name << ": the grab is the placeholder";
+    EXPECT_GT(distinctColours(view), 2 * placeholder_colours) << name;
+  }
+}
+
+// The command line's screenshot, run as users run it and several times over (the race showed
+// in 2 of 10 runs): in every picture the 3D view shows the track, not the placeholder.
+TEST_F(MainWindowTest, CommandLineScreenshotsOfAMatFileShowTheTrack) {
+  // The same window at the same size lays the view out where the program's does.
+  window_->resize(1024, 700);
+  QApplication::processEvents();
+  QElapsedTimer waited;
+  waited.start();
+  while (!window_->rendererIsReady() && waited.elapsed() < 20000) QTest::qWait(20);
+  const int placeholder_colours = distinctColours(viewPart(*window_, window_->grabWindow()));
+  QTemporaryDir dir;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("XDG_CONFIG_HOME", dir.path());  // the program's settings, not the user's
+  for (int run = 0; run < 6; ++run) {
+    const QString png = dir.filePath(QString("shot%1.png").arg(run));
+    QProcess app;
+    app.setProcessEnvironment(env);
+    app.start(SHARKSIM_APP,
+              {kMatDir + "/scipy_matrix_v5.mat", "--screenshot", png, "--window-size", "1024x700"});
+    ASSERT_TRUE(app.waitForFinished(90000)) << "run " << run;
+    ASSERT_EQ(app.exitCode(), 0) << app.readAllStandardError().toStdString();
+    const QImage shot = QImage(png);
+    ASSERT_EQ(shot.size(), window_->size() * window_->devicePixelRatioF()) << "run " << run;
+    const int colours = distinctColours(viewPart(*window_, shot));
+    EXPECT_GT(colours, 3 * placeholder_colours) << "run " << run << ": the placeholder";
+    std::printf("run %d: %d colours in the view (placeholder %d)\n", run, colours,
+                placeholder_colours);
+  }
 }
 
 TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
