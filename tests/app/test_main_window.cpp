@@ -1,5 +1,4 @@
-// Smoke tests of the main window: open, errors, individuals, export, screenshots, selection.
-#include <gtest/gtest.h>
+// Smoke tests of the main window: open, errors, individuals, export, selection, recent files.
 
 #include <QVTKOpenGLStereoWidget.h>
 #include <vtkCamera.h>
@@ -30,11 +29,11 @@
 #include <QTest>
 #include <QtCharts/QChartView>
 
-#include "GlSetup.h"
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
 #include "QcTableModel.h"
+#include "WindowTestSupport.h"
 #include "core/sim/TrackLoader.h"
 #include "core/track/QcFlags.h"
 #include "render/FlagStyle.h"
@@ -44,45 +43,7 @@
 namespace sharksim::app {
 namespace {
 
-const QString kDataDir = QStringLiteral(SHARKSIM_DATA_DIR);
-const QString kSample = kDataDir + "/sample_leopard_shark_auv.csv";
-const QString kSeals = kDataDir + "/bearded_seal_argos_alaska.csv";
-const QString kMatDir = QStringLiteral(SHARKSIM_TEST_DATA_DIR) + "/mat";
-
-QString outputPath(const QString& name) {
-  QDir().mkpath(SHARKSIM_APP_TEST_OUTPUT_DIR);
-  return QString(SHARKSIM_APP_TEST_OUTPUT_DIR) + "/" + name;
-}
-
-std::size_t flaggedFixes(const QcTable& table) {
-  std::size_t n = 0;
-  for (const Fix& fix : table.fixes) n += fix.flags != 0;
-  return n;
-}
-
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-class MainWindowTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (qApp == nullptr) {
-      FAIL() << "no X display (DISPLAY is not set): run as "
-                "xvfb-run -a -s \"-screen 0 1920x1080x24\" ctest";
-    }
-    window_ = std::make_unique<MainWindow>();
-    window_->setDialogsEnabled(false);
-    window_->resize(1280, 800);
-    window_->show();
-    QApplication::processEvents();
-  }
-
-  void TearDown() override { window_.reset(); }
-
-  std::unique_ptr<MainWindow> window_;
-};
+using namespace window_test;
 
 TEST_F(MainWindowTest, OpeningTheSampleListsItsFlaggedFixes) {
   ASSERT_TRUE(window_->openFile(kSample)) << window_->lastError().toStdString();
@@ -289,114 +250,6 @@ TEST_F(MainWindowTest, SmokeOpenPlaySeekSelectToggleExport) {
   EXPECT_GT(passed_red, 30) << "the path already swum (red) is missing from " << path.toStdString();
 }
 
-TEST_F(MainWindowTest, TheGrabbedWindowShowsTheTrackAndItsFlags) {
-  ASSERT_TRUE(window_->openFile(kSample));
-  QApplication::processEvents();
-  const QString path = outputPath("window_grab.png");
-  ASSERT_TRUE(window_->grabWindow().save(path, "PNG"));
-  const QImage image = QImage(path).convertToFormat(QImage::Format_RGB32);
-  ASSERT_FALSE(image.isNull());
-  EXPECT_EQ(image.size(), window_->size() * window_->devicePixelRatioF());
-  QSet<QRgb> colours;
-  int speed_pixels = 0;
-  const auto& speed = render::flagFamilyStyle(render::FlagFamily::Speed).colour;
-  for (int y = 0; y < image.height(); ++y) {
-    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
-    for (int x = 0; x < image.width(); ++x) {
-      colours.insert(line[x]);
-      speed_pixels += std::abs(qRed(line[x]) - speed[0]) <= 6 &&
-                      std::abs(qGreen(line[x]) - speed[1]) <= 6 &&
-                      std::abs(qBlue(line[x]) - speed[2]) <= 6;
-    }
-  }
-  EXPECT_GT(colours.size(), 1000);
-  EXPECT_GE(speed_pixels, 20) << "the 3D view's speed outliers are missing from the grab";
-}
-
-TEST_F(MainWindowTest, ScreenshotsHaveTheRequestedSize) {
-  EXPECT_FALSE(window_->saveScreenshot(outputPath("nothing.png")));  // nothing loaded yet
-  ASSERT_TRUE(window_->openFile(kSample));
-  const QString path = outputPath("screenshot_800x500.png");
-  ASSERT_TRUE(window_->saveScreenshot(path, QSize(800, 500))) << window_->lastError().toStdString();
-  EXPECT_EQ(QImage(path).size(), QSize(800, 500));
-  EXPECT_FALSE(window_->saveScreenshot("/no/such/dir/view.png", QSize(800, 500)));
-  EXPECT_TRUE(window_->lastError().contains("/no/such/dir/view.png"));
-}
-
-// The part of a grab of the window that is the 3D view.
-QImage viewPart(MainWindow& window, const QImage& grab) {
-  QWidget* view = window.trackView();
-  const double ratio = window.devicePixelRatioF();
-  const QRect rect(view->mapTo(&window, QPoint(0, 0)) * ratio, view->size() * ratio);
-  return grab.copy(rect).convertToFormat(QImage::Format_RGB32);
-}
-
-int distinctColours(const QImage& image) {
-  QSet<QRgb> colours;
-  for (int y = 0; y < image.height(); ++y) {
-    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
-    for (int x = 0; x < image.width(); ++x) colours.insert(line[x]);
-  }
-  return colours.size();
-}
-
-// sharksim FILE --screenshot showed the "open a file" placeholder in some runs: it grabbed the
-// window right after the load, before Qt had repainted the view. A grab straight after a load,
-// with no event processed in between, must show the loaded track.
-TEST_F(MainWindowTest, AGrabRightAfterALoadShowsTheTrackNotThePlaceholder) {
-  QElapsedTimer waited;
-  waited.start();
-  while (!window_->rendererIsReady() && waited.elapsed() < 20000) QTest::qWait(20);
-  ASSERT_TRUE(window_->rendererIsReady());
-  QTest::qWait(200);  // every repaint of the placeholder is done
-  const QImage placeholder = viewPart(*window_, window_->grabWindow());
-  const int placeholder_colours = distinctColours(placeholder);
-  for (const char* name : {"scipy_struct_v5.mat", "scipy_matrix_v5.mat"}) {
-    ASSERT_TRUE(window_->openFile(kMatDir + "/" + name)) << window_->lastError().toStdString();
-    const QImage view = viewPart(*window_, window_->grabWindow());
-    ASSERT_EQ(view.size(), placeholder.size());
-    int differing = 0;
-    for (int y = 0; y < view.height(); ++y) {
-      for (int x = 0; x < view.width(); ++x)
-        differing += view.pixel(x, y) != placeholder.pixel(x, y);
-    }
-    view.save(outputPath(QString("grab_after_load_%1.png").arg(name)));
-    EXPECT_GT(differing, view.width() * view.height() / 20)
-        << name << ": the grab is the placeholder";
-    EXPECT_GT(distinctColours(view), 2 * placeholder_colours) << name;
-  }
-}
-
-// The command line's screenshot, run as users run it and several times over (the race showed
-// in 2 of 10 runs): in every picture the 3D view shows the track, not the placeholder.
-TEST_F(MainWindowTest, CommandLineScreenshotsOfAMatFileShowTheTrack) {
-  // The same window at the same size lays the view out where the program's does.
-  window_->resize(1024, 700);
-  QApplication::processEvents();
-  QElapsedTimer waited;
-  waited.start();
-  while (!window_->rendererIsReady() && waited.elapsed() < 20000) QTest::qWait(20);
-  const int placeholder_colours = distinctColours(viewPart(*window_, window_->grabWindow()));
-  QTemporaryDir dir;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("XDG_CONFIG_HOME", dir.path());  // the program's settings, not the user's
-  for (int run = 0; run < 6; ++run) {
-    const QString png = dir.filePath(QString("shot%1.png").arg(run));
-    QProcess app;
-    app.setProcessEnvironment(env);
-    app.start(SHARKSIM_APP,
-              {kMatDir + "/scipy_matrix_v5.mat", "--screenshot", png, "--window-size", "1024x700"});
-    ASSERT_TRUE(app.waitForFinished(90000)) << "run " << run;
-    ASSERT_EQ(app.exitCode(), 0) << app.readAllStandardError().toStdString();
-    const QImage shot = QImage(png);
-    ASSERT_EQ(shot.size(), window_->size() * window_->devicePixelRatioF()) << "run " << run;
-    const int colours = distinctColours(viewPart(*window_, shot));
-    EXPECT_GT(colours, 3 * placeholder_colours) << "run " << run << ": the placeholder";
-    std::printf("run %d: %d colours in the view (placeholder %d)\n", run, colours,
-                placeholder_colours);
-  }
-}
-
 TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
   ASSERT_TRUE(window_->openFile(kSample));
   ASSERT_TRUE(window_->openFile(kSeals));
@@ -405,24 +258,5 @@ TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
   EXPECT_EQ(recent[0], QFileInfo(kSeals).absoluteFilePath());
   EXPECT_EQ(recent[1], QFileInfo(kSample).absoluteFilePath());
 }
-
 }  // namespace
 }  // namespace sharksim::app
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  std::unique_ptr<QApplication> app;
-  std::unique_ptr<QTemporaryDir> settings;
-  const char* display = std::getenv("DISPLAY");
-  if (display != nullptr && *display != '\0') {
-    sharksim::app::setUpOpenGl();
-    app = std::make_unique<QApplication>(argc, argv);
-    // Settings (the recent-files list) go to a throw-away folder, never the user's.
-    settings = std::make_unique<QTemporaryDir>();
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings->path());
-    QApplication::setOrganizationName("SharkSimTests");
-    QApplication::setApplicationName("sharksim_app_tests");
-  }
-  return RUN_ALL_TESTS();
-}
