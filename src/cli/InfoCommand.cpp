@@ -10,6 +10,7 @@
 #include "CommonOptions.h"
 #include "core/path/Path.h"
 #include "core/track/QcCsv.h"
+#include "core/util/TimeText.h"
 
 namespace sharksim::cli {
 namespace {
@@ -42,22 +43,6 @@ nlohmann::json individualJson(const QcTable& table) {
   return j;
 }
 
-// "34.9 min", "290.1 days": a duration a person reads at a glance.
-std::string humanDuration(double seconds) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(1);
-  if (seconds < 120) {
-    out << seconds << " s";
-  } else if (seconds < 7200) {
-    out << seconds / 60 << " min";
-  } else if (seconds < 172800) {
-    out << seconds / 3600 << " h";
-  } else {
-    out << seconds / 86400 << " days";
-  }
-  return out.str();
-}
-
 void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
   std::cout << file.path << ": " << file.format << ", "
             << (file.coordinates == CoordinateKind::Geographic ? "lon/lat" : "local metres")
@@ -70,7 +55,7 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
               << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes << " fixes, "
               << s.used << " used\n"
               << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
-              << formatTrackTime(s.end_time_s, t.time_kind) << " (" << humanDuration(s.duration_s)
+              << formatTrackTime(s.end_time_s, t.time_kind) << " (" << formatSpan(s.duration_s)
               << ")\n"
               << "  raw length " << std::fixed << std::setprecision(1) << s.raw_length_m
               << " m, median interval " << std::setprecision(2) << s.median_interval_s

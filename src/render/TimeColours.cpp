@@ -6,6 +6,8 @@
 
 #include <vtkColorTransferFunction.h>
 
+#include "core/util/TimeText.h"
+
 namespace sharksim::render {
 namespace {
 
@@ -36,10 +38,8 @@ std::array<double, 3> viridis(double v) {
 }  // namespace
 
 TimeAxis chooseTimeAxis(double duration_s) {
-  if (duration_s < 600.0) return {"s", 1.0};
-  if (duration_s < 3.0 * 3600.0) return {"min", 60.0};
-  if (duration_s < 3.0 * 86400.0) return {"h", 3600.0};
-  return {"days", 86400.0};
+  const SpanUnit unit = chooseSpanUnit(duration_s);  // the plots' and the bar's unit alike
+  return {unit.name, unit.seconds};
 }
 
 Rgb8 timeColour(double fraction) {

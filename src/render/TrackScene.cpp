@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include <vtkActor.h>
@@ -19,6 +18,7 @@
 #include <vtkTextProperty.h>
 
 #include "core/track/QcFlags.h"
+#include "core/util/TimeText.h"
 #include "render/CameraFit.h"
 #include "render/FixMarkers.h"
 #include "render/GridPlane.h"
@@ -33,17 +33,6 @@ namespace {
 constexpr double kViewElevationDeg = 60.0;  // above the horizon, looking north
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string formatNumber(double value, int significant) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*g", significant, value);
-  return text;
-}
-
-std::string formatDuration(double seconds) {
-  const TimeAxis axis = chooseTimeAxis(seconds);
-  return formatNumber(seconds / axis.seconds_per_unit, 3) + " " + axis.unit;
-}
 
 vtkSmartPointer<vtkActor> makeLineActor(vtkPolyData* lines, double width_px,
                                         const std::array<double, 3>& rgb,
@@ -79,7 +68,7 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
   if (geometry.gaps->GetNumberOfCells() > 0) {
     entries.push_back({LegendGlyph::DashedLine,
                        {90, 90, 90},
-                       "gap over " + formatDuration(table.summary.gap_threshold_s),
+                       "gap over " + formatSpan(table.summary.gap_threshold_s),
                        {},
                        false});
   }
@@ -312,7 +301,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   const std::size_t flagged = prepared->flagged;
   const std::string subtitle =
       std::to_string(table.size()) + " fixes, " + std::to_string(table.summary.used) + " used, " +
-      std::to_string(flagged) + " flagged   |   " + formatDuration(table.summary.duration_s) +
+      std::to_string(flagged) + " flagged   |   " + formatSpan(table.summary.duration_s) +
       "   |   grid " + formatDistance(m.grid_spacing_m);
   if (options.show_title) {
     OverlayFont title_font;

@@ -111,6 +111,20 @@ std::optional<double> parseUtcDateTime(std::string_view s) {
   return whole + fraction;
 }
 
+CivilDate civilFromDays(long long days) {
+  const long long z = days + 719468;
+  const long long era = (z >= 0 ? z : z - 146096) / 146097;
+  const unsigned doe = static_cast<unsigned>(z - era * 146097);
+  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
+  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+  const unsigned mp = (5 * doy + 2) / 153;
+  CivilDate date;
+  date.day = doy - (153 * mp + 2) / 5 + 1;
+  date.month = mp < 10 ? mp + 3 : mp - 9;
+  date.year = static_cast<long long>(yoe) + era * 400 + (date.month <= 2);
+  return date;
+}
+
 std::string formatUtcDateTime(double epoch_s) {
   if (!std::isfinite(epoch_s)) return "";
   // Round to milliseconds first so 59.9996 s becomes the next minute, not "59.1000".
@@ -127,16 +141,9 @@ std::string formatUtcDateTime(double epoch_s) {
     rem += 86400;
     days -= 1;
   }
-  // civil_from_days (H. Hinnant)
-  const long long z = days + 719468;
-  const long long era = (z >= 0 ? z : z - 146096) / 146097;
-  const unsigned doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  const unsigned d = doy - (153 * mp + 2) / 5 + 1;
-  const unsigned m = mp < 10 ? mp + 3 : mp - 9;
-  const long long y = static_cast<long long>(yoe) + era * 400 + (m <= 2);
+  const CivilDate date = civilFromDays(days);
+  const long long y = date.year;
+  const unsigned m = date.month, d = date.day;
   char buffer[48];
   const int hh = static_cast<int>(rem / 3600), mm = static_cast<int>(rem % 3600 / 60),
             ss = static_cast<int>(rem % 60);

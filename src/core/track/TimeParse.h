@@ -19,4 +19,11 @@ std::string formatUtcDateTime(double epoch_s);
 // Days since 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
 long long daysFromCivil(long long year, unsigned month, unsigned day);
 
+struct CivilDate {
+  long long year = 1970;
+  unsigned month = 1, day = 1;  // 1-12, 1-31
+};
+// The inverse (H. Hinnant's civil_from_days): the date of a day count since 1970-01-01.
+CivilDate civilFromDays(long long days);
+
 }  // namespace sharksim
