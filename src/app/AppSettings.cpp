@@ -3,6 +3,8 @@
 #include <QSettings>
 #include <QStringList>
 
+#include "core/sim/PlaybackClock.h"
+
 namespace sharksim::app {
 namespace {
 
@@ -29,7 +31,8 @@ AppSettings AppSettings::load() {
   s.camera =
       member(settings, "view/camera", {"follow", "orbit", "top", "overview", "free"}, s.camera);
   const double rate = settings.value("playback/rate", 1.0).toDouble();
-  if (rate >= 0.25 && rate <= 1000.0) s.playback_rate = rate;
+  if (rate >= PlaybackClock::kMinRate && rate <= 1e12) s.playback_rate = rate;
+  s.playback_fit = settings.value("playback/fit", false).toBool();
   return s;
 }
 
@@ -43,6 +46,7 @@ void AppSettings::save() const {
   settings.setValue("view/colouring", colouring);
   settings.setValue("view/camera", camera);
   settings.setValue("playback/rate", playback_rate);
+  settings.setValue("playback/fit", playback_fit);
 }
 
 AnalysisOptions AppSettings::analysis() const {

@@ -20,7 +20,8 @@ struct AppSettings {
   QString spline = "centripetal";
   QString colouring = "knots";  // knots, time, speed, qc
   QString camera = "follow";    // follow, orbit, top, overview, free
-  double playback_rate = 1.0;
+  double playback_rate = 1.0;   // the rate the user last picked (long tracks may open at fit)
+  bool playback_fit = false;    // the user picked fit: every track opens at fit
 
   static AppSettings load();  // from QSettings, defaults where absent or invalid
   void save() const;

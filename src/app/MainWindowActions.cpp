@@ -174,8 +174,10 @@ void MainWindow::connectActions() {
   connect(individual_picker_, qOverload<int>(&QComboBox::activated), this,
           [this](int index) { selectIndividual(index); });
   connect(playback_, &PlaybackBar::timeChanged, this, &MainWindow::showTime);
-  connect(playback_, &PlaybackBar::rateChanged, this,
-          [this](double rate) { settings_.playback_rate = rate; });
+  connect(playback_, &PlaybackBar::rateChosen, this, [this](double rate, bool fit) {
+    settings_.playback_rate = rate;
+    settings_.playback_fit = fit;
+  });
   connect(plots_, &KinematicsPlots::seekRequested, playback_, &PlaybackBar::seek);
   connect(colouring_group_, &QActionGroup::triggered, this, [this](QAction* a) {
     settings_.colouring = a->data().toString();

@@ -113,7 +113,71 @@ TEST(PlaybackClock, RateLadderFromQuarterToThousand) {
   clock.slower();
   EXPECT_DOUBLE_EQ(clock.rate(), 2.0);
   clock.setRate(1e6);
-  EXPECT_DOUBLE_EQ(clock.rate(), 1000.0);
+  EXPECT_DOUBLE_EQ(clock.rate(), 1000.0);  // a 1 s track plays in 10 s at x0.1: x1000 is enough
+}
+
+constexpr double kSealTrack_s = 290.0 * 86400.0;              // 2.5e7 s
+constexpr double kAlbatrossTrack_s = 3.0 * 365.25 * 86400.0;  // 9.5e7 s
+
+TEST(PlaybackClock, TheLadderReachesARateThatPlaysTheTrackInTenSeconds) {
+  const std::vector<double> seal = PlaybackClock::rateLadder(kSealTrack_s);
+  EXPECT_DOUBLE_EQ(seal.back(), 5e6);                     // 5.0 s of play
+  EXPECT_GT(kSealTrack_s / seal[seal.size() - 2], 10.0);  // x2,000,000: 12.5 s, not enough
+  EXPECT_EQ(seal.size(), 23u);                            // 0.25, 0.5, then 1-2-5 from 1 to 5e6
+  EXPECT_DOUBLE_EQ(PlaybackClock::rateLadder(kAlbatrossTrack_s).back(), 1e7);  // 9.5 s
+  EXPECT_DOUBLE_EQ(PlaybackClock::rateLadder(2096.7).back(), 1000.0);  // the sample, as before
+  EXPECT_DOUBLE_EQ(PlaybackClock::rateLadder(1e7).back(), 1e6);        // exactly 10 s
+  PlaybackClock clock(0.0, kSealTrack_s);
+  clock.setRate(1e9);
+  EXPECT_DOUBLE_EQ(clock.rate(), 5e6);
+  clock.slower();
+  EXPECT_DOUBLE_EQ(clock.rate(), 2e6);
+  clock.play();
+  EXPECT_DOUBLE_EQ(clock.advance(10.0), 2e7);  // 10 wall seconds at x2,000,000
+  clock.faster();
+  EXPECT_DOUBLE_EQ(clock.advance(2.0), kSealTrack_s);  // 1e7 more would pass the end
+  EXPECT_FALSE(clock.playing());
+}
+
+TEST(PlaybackClock, FitPlaysTheWholeTrackInAMinute) {
+  PlaybackClock clock(1000.0, 1000.0 + kSealTrack_s);
+  clock.setFit();
+  EXPECT_TRUE(clock.fitting());
+  EXPECT_DOUBLE_EQ(clock.rate(), kSealTrack_s / 60.0);  // x417,600
+  clock.play();
+  EXPECT_DOUBLE_EQ(clock.advance(15.0), 1000.0 + kSealTrack_s / 4.0);
+  EXPECT_DOUBLE_EQ(clock.advance(30.0), 1000.0 + kSealTrack_s * 0.75);
+  EXPECT_TRUE(clock.playing());
+  EXPECT_DOUBLE_EQ(clock.advance(15.0), 1000.0 + kSealTrack_s);
+  EXPECT_FALSE(clock.playing());
+  // A new range keeps fitting it.
+  clock.setRange(0.0, 600.0);
+  EXPECT_DOUBLE_EQ(clock.rate(), 10.0);
+  clock.setRange(0.0, 3.0);
+  EXPECT_DOUBLE_EQ(clock.rate(), 0.25);  // never slower than the ladder's bottom
+  // From fit, faster and slower step to the ladder's neighbours of the fit rate, and stop
+  // fitting.
+  clock.setRange(0.0, kSealTrack_s);
+  clock.faster();
+  EXPECT_FALSE(clock.fitting());
+  EXPECT_DOUBLE_EQ(clock.rate(), 5e5);
+  clock.setFit();
+  clock.slower();
+  EXPECT_DOUBLE_EQ(clock.rate(), 2e5);
+  clock.setFit();
+  clock.setRate(20.0);
+  EXPECT_FALSE(clock.fitting());
+  EXPECT_DOUBLE_EQ(clock.rate(), 20.0);
+}
+
+TEST(PlaybackClock, LongTracksOpenAtFit) {
+  EXPECT_TRUE(PlaybackClock::opensAtFit(kSealTrack_s, 1.0));
+  EXPECT_TRUE(PlaybackClock::opensAtFit(kSealTrack_s, 1000.0));  // still 290 min
+  EXPECT_FALSE(PlaybackClock::opensAtFit(kSealTrack_s, 1e4));    // 42 min: the user's choice
+  EXPECT_FALSE(PlaybackClock::opensAtFit(2096.7, 1.0));          // the sample keeps x1
+  EXPECT_FALSE(PlaybackClock::opensAtFit(2096.7, 0.25));         // and a slower choice too
+  EXPECT_TRUE(PlaybackClock::opensAtFit(7200.0, 1.0));           // a 2-hour track
+  EXPECT_FALSE(PlaybackClock::opensAtFit(7200.0, 2.0));
 }
 
 }  // namespace

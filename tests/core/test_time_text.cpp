@@ -84,6 +84,7 @@ TEST(TimeText, Rates) {
   EXPECT_EQ(formatRate(0.25), "x0.25");
   EXPECT_EQ(formatRate(1.0), "x1");
   EXPECT_EQ(formatRate(500.0), "x500");
+  EXPECT_EQ(formatRate(34.945), "x34.9");  // the sample's fit
   EXPECT_EQ(formatRate(1000.0), "x1,000");
   EXPECT_EQ(formatRate(20000.0), "x20,000");
   EXPECT_EQ(formatRate(417600.0), "x418,000");

@@ -88,7 +88,7 @@ DateDetail dateDetailForSpan(double span_s) {
 
 std::string formatRate(double rate) {
   if (!std::isfinite(rate)) return "";
-  if (rate < 1000.0) return printed("x%g", rate);
+  if (rate < 1000.0) return printed("x%.3g", rate);
   // Three significant digits, then thousands separators.
   const double magnitude = std::pow(10.0, std::floor(std::log10(rate)) - 2.0);
   const long long rounded = std::llround(std::round(rate / magnitude) * magnitude);

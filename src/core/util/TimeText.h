@@ -33,8 +33,8 @@ std::string formatUtcDate(double epoch_s, DateDetail detail);
 // (the AUV's), minutes on longer ones, where seconds would only flicker.
 DateDetail dateDetailForSpan(double span_s);
 
-// A playback rate: "x0.25", "x1", "x500", "x20,000", "x5,000,000"; above 1000, three
-// significant digits ("x418,000" for x417,600).
+// A playback rate to three significant digits: "x0.25", "x1", "x34.9", "x500", "x20,000",
+// "x418,000" (for x417,600), "x5,000,000".
 std::string formatRate(double rate);
 
 }  // namespace sharksim
