@@ -62,6 +62,7 @@ bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange
   render::VideoEncoder encoder(video_path, options);
   std::vector<std::uint8_t> rgb;
   const double wall_dt = 1.0 / range.fps;
+  scene.setPlaybackRate(range.speed);  // a fast video's tail beat is drawn slowed too
   for (std::size_t k = 0; k < frames; ++k) {
     const double t = std::min(range.to_s, range.from_s + double(k) * range.speed * wall_dt);
     scene.setTime(t, k == 0 ? 0.0 : wall_dt);

@@ -390,6 +390,7 @@ render::PlaybackOptions MainWindow::playbackOptions() const {
 
 void MainWindow::showTime(double t_s, double wall_dt_s) {
   if (!session_ || !session_->sim || scene_->empty()) return;
+  scene_->setPlaybackRate(playback_->clock().rate());  // for the tail beat it draws
   scene_->setTime(t_s, wall_dt_s);
   plots_->setCursorTime(t_s);
   render();

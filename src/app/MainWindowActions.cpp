@@ -178,6 +178,10 @@ void MainWindow::connectActions() {
     settings_.playback_rate = rate;
     settings_.playback_fit = fit;
   });
+  // The tail beat and its read-out depend on the rate: redraw a paused view.
+  connect(playback_, &PlaybackBar::rateChanged, this, [this] {
+    if (!playback_->clock().playing()) showTime(playback_->clock().time_s(), 0.0);
+  });
   connect(plots_, &KinematicsPlots::seekRequested, playback_, &PlaybackBar::seek);
   connect(colouring_group_, &QActionGroup::triggered, this, [this](QAction* a) {
     settings_.colouring = a->data().toString();

@@ -106,6 +106,7 @@ Runner addVideoCommand(CLI::App& app) {
     ProgressBar progress(frames);
     std::vector<std::uint8_t> rgb;
     const double wall_dt = 1.0 / args->fps;
+    playback->scene.setPlaybackRate(speed);  // a fast video's tail beat is drawn slowed too
     for (std::size_t k = 0; k < frames; ++k) {
       const double t = std::min(to, from + static_cast<double>(k) * speed * wall_dt);
       playback->scene.setTime(t, k == 0 ? 0.0 : wall_dt);

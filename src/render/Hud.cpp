@@ -109,7 +109,8 @@ std::string formatHudTime(TimeKind kind, double time_s) {
   return text;
 }
 
-std::string formatSpeedReadout(double speed_m_s, double body_length_m, double tail_beat_hz) {
+std::string formatSpeedReadout(double speed_m_s, double body_length_m, double tail_beat_hz,
+                               bool tail_beat_slowed) {
   char text[128];
   if (body_length_m > 0.0) {
     std::snprintf(text, sizeof text, "%.2f m/s  (%.2f L/s)  tail beat %.1f Hz", speed_m_s,
@@ -117,7 +118,7 @@ std::string formatSpeedReadout(double speed_m_s, double body_length_m, double ta
   } else {
     std::snprintf(text, sizeof text, "%.2f m/s  tail beat %.1f Hz", speed_m_s, tail_beat_hz);
   }
-  return text;
+  return tail_beat_slowed ? std::string(text) + " (shown slowed)" : std::string(text);
 }
 
 HudReadout makeHudReadout(const SimFrame& frame, const QcTable& table, double body_length_m) {
@@ -128,6 +129,7 @@ HudReadout makeHudReadout(const SimFrame& frame, const QcTable& table, double bo
   r.speed_m_s = frame.state.speed_m_s;
   r.body_length_m = body_length_m;
   r.tail_beat_hz = frame.tail_beat_hz;
+  r.tail_beat_slowed = frame.shown_phase_scale < 1.0;
   r.illegal = frame.state.illegal;
   return r;
 }
@@ -240,8 +242,8 @@ void Hud::update(vtkRenderer* renderer, const HudReadout& readout) {
   if (arrow_) updateNorthArrow();
   if (time_text_) {
     const std::string time = formatHudTime(readout.time_kind, readout.start_time_s + readout.t_s);
-    const std::string speed =
-        formatSpeedReadout(readout.speed_m_s, readout.body_length_m, readout.tail_beat_hz);
+    const std::string speed = formatSpeedReadout(readout.speed_m_s, readout.body_length_m,
+                                                 readout.tail_beat_hz, readout.tail_beat_slowed);
     // Setting the same text again would re-rasterise it every frame.
     const auto set_if_changed = [](vtkTextActor* actor, const std::string& text) {
       const char* shown = actor->GetInput();

@@ -45,8 +45,11 @@ NorthOnScreen northOnScreen(vtkCamera* camera);
 // date-time data, "t = 123.4 s" for data in plain seconds. `time_s` is in the data's own base.
 std::string formatHudTime(TimeKind kind, double time_s);
 
-// "0.62 m/s  (0.62 L/s)  tail beat 0.9 Hz"; the L/s part only with a positive body length.
-std::string formatSpeedReadout(double speed_m_s, double body_length_m, double tail_beat_hz);
+// "0.62 m/s  (0.62 L/s)  tail beat 0.9 Hz"; the L/s part only with a positive body length, and
+// "tail beat 1.0 Hz (shown slowed)" when the drawn beat is slower than the playback rate's
+// (BeatDisplay.h): the number is always the true frequency.
+std::string formatSpeedReadout(double speed_m_s, double body_length_m, double tail_beat_hz,
+                               bool tail_beat_slowed = false);
 
 struct HudOptions {
   std::string title;  // top-left, for exported figures; "" = none
@@ -71,7 +74,8 @@ struct HudReadout {
   double speed_m_s = 0.0;
   double body_length_m = 0.0;
   double tail_beat_hz = 0.0;
-  bool illegal = false;  // speed above vmax: the path is implausible here
+  bool tail_beat_slowed = false;  // drawn slower than the playback rate would beat it
+  bool illegal = false;           // speed above vmax: the path is implausible here
 };
 
 HudReadout makeHudReadout(const SimFrame& frame, const QcTable& table, double body_length_m);

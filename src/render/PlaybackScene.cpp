@@ -90,6 +90,7 @@ struct PlaybackScene::Parts {
   std::unique_ptr<SharkActor> shark;
   vtkSmartPointer<vtkLightKit> lights;
   SimFrame frame;
+  double playback_rate = 1.0;
 };
 
 PlaybackScene::PlaybackScene() : parts_(std::make_unique<Parts>()) {}
@@ -262,7 +263,7 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
 void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   Parts& p = *parts_;
   if (!p.sim) return;
-  p.frame = p.sim->frameAt(t_s);
+  p.frame = p.sim->frameAt(t_s, FrameDisplay{p.playback_rate});
   p.shark->update(p.frame);
   const CameraTarget target{p.frame.state.root + glm::dvec3(0.0, 0.0, p.frame.display_lift_m),
                             p.frame.state.heading_deg, p.sim->options().body_length_m};
@@ -338,6 +339,10 @@ void PlaybackScene::setCameraMode(CameraMode mode) {
     p.rig.setMode(mode, p.renderer->GetActiveCamera());
   else
     p.rig.setMode(mode, CameraPose{});
+}
+
+void PlaybackScene::setPlaybackRate(double rate) {
+  parts_->playback_rate = rate;
 }
 
 const SimFrame& PlaybackScene::frame() const {

@@ -59,6 +59,9 @@ class PlaybackScene {
   // real time since the last call, for camera smoothing; 0 is a seek: the camera jumps to its
   // target without smoothing or blending.
   void setTime(double t_s, double wall_dt_s = 0.0);
+  // Clock seconds per wall second, for the tail beat drawn at the next setTime (capped on
+  // screen when fast: core/sim/BeatDisplay.h). 1, real time, until set.
+  void setPlaybackRate(double rate);
   const SimFrame& frame() const;
 
   TrackScene& track();

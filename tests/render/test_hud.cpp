@@ -101,6 +101,9 @@ TEST(HudText, SpeedInMetresAndBodyLengths) {
   EXPECT_EQ(formatSpeedReadout(0.62, 1.0, 0.9), "0.62 m/s  (0.62 L/s)  tail beat 0.9 Hz");
   EXPECT_EQ(formatSpeedReadout(1.24, 2.0, 1.25), "1.24 m/s  (0.62 L/s)  tail beat 1.2 Hz");
   EXPECT_EQ(formatSpeedReadout(0.5, 0.0, 0.8), "0.50 m/s  tail beat 0.8 Hz");
+  // Played too fast for the screen: the true frequency, and a note that the tail is slowed.
+  EXPECT_EQ(formatSpeedReadout(0.62, 1.0, 1.04, true),
+            "0.62 m/s  (0.62 L/s)  tail beat 1.0 Hz (shown slowed)");
 }
 
 // The window's pixels as written to a PNG, so that they can be looked at afterwards.

@@ -13,6 +13,7 @@
 
 #include "RenderTestSupport.h"
 #include "core/path/DisplayOffset.h"
+#include "render/Hud.h"
 #include "render/OffscreenView.h"
 #include "render/PlaybackScene.h"
 #include "render/SharkActor.h"
@@ -185,6 +186,26 @@ TEST(PlaybackScene, DataWithoutDepthAreLiftedForDisplayOnly) {
   scene.setTime(0.5 * (sim.startTime_s() + sim.endTime_s()));
   EXPECT_NEAR(scene.frame().model_to_world[3][2] - scene.frame().state.root.z,
               displayLift_m(scene.frame().state.marker), 0.05);
+}
+
+// Played at x1000, the scene draws the tail beat slowed (a 1 m shark beats at most 1.2 Hz:
+// 1200 Hz on screen) and its read-out says so; back at x1 the beat is the true one.
+TEST(PlaybackScene, FastPlaybackDrawsTheTailBeatSlowedAndSaysSo) {
+  if (!test::haveDisplay()) return;
+  const QcTable table = test::loadDataTable("sample_leopard_shark_auv.csv");
+  Simulation sim(table, smallShark());
+  OffscreenView view(320, 240);
+  PlaybackScene scene;
+  scene.build(sim, table, view.renderer());
+  scene.setPlaybackRate(1000.0);
+  scene.setTime(300.0, 1.0 / 60.0);
+  EXPECT_DOUBLE_EQ(scene.frame().shown_phase_scale, kShownTailBeatCap_hz / 1200.0);
+  EXPECT_DOUBLE_EQ(scene.frame().tail_beat_hz, sim.phases().frequency_hz(300.0));
+  EXPECT_TRUE(makeHudReadout(scene.frame(), table, 1.0).tail_beat_slowed);
+  scene.setPlaybackRate(1.0);
+  scene.setTime(300.0);
+  EXPECT_DOUBLE_EQ(scene.frame().shown_phase_scale, 1.0);
+  EXPECT_FALSE(makeHudReadout(scene.frame(), table, 1.0).tail_beat_slowed);
 }
 
 }  // namespace

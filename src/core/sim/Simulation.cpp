@@ -74,10 +74,19 @@ PathState Simulation::stateAt(double t_s) const {
   return analysePath(path_, t_s, analysis_, &cursor);
 }
 
-const SimFrame& Simulation::frameAt(double t_s) {
+const SimFrame& Simulation::frameAt(double t_s, const FrameDisplay& display) {
   frame_.t_s = t_s;
   frame_.state = analysePath(path_, t_s, analysis_, &cursor_);
-  frame_.pose = queue_->poseAt(t_s);
+  const double f_max_hz = tailBeatRange(locomotion_.sizeClass()).f_max_hz;
+  frame_.shown_phase_scale = shownPhaseScale(display.playback_rate, f_max_hz);
+  if (frame_.shown_phase_scale < 1.0 && std::isfinite(t_s)) {
+    // Amplitude, pitch, fins and turn stay the true ones at t; only the beat's phase slows.
+    const SmoothedInputs inputs = smoothedInputs(path_, t_s, locomotion_.options(), cursor_);
+    frame_.pose =
+        locomotion_.poseAt(frame_.state, frame_.shown_phase_scale * phases_.phase_rad(t_s), inputs);
+  } else {
+    frame_.pose = queue_->poseAt(t_s);
+  }
   frame_.tail_beat_hz = phases_.frequency_hz(t_s);
   frame_.display_lift_m = displayLiftAt_m(frame_.state.marker);
   glm::dmat4 model_to_world = sharkModelToWorld(skeleton_, frame_.state);

@@ -16,6 +16,7 @@
 #include "core/shark/SharkMesh.h"
 #include "core/shark/Skeleton.h"
 #include "core/shark/SkinWeights.h"
+#include "core/sim/BeatDisplay.h"
 
 namespace sharksim {
 
@@ -39,7 +40,10 @@ struct SimFrame {
   double t_s = 0.0;
   PathState state;  // root, heading, speed, climb, vertical, illegal
   SharkPose pose;
-  double tail_beat_hz = 0.0;
+  double tail_beat_hz = 0.0;  // the true one, whatever the drawn beat (BeatDisplay.h)
+  // The drawn tail-beat phase over the true one: 1 at real speed, below 1 when the playback
+  // rate would beat the tail faster than the screen can show.
+  double shown_phase_scale = 1.0;
   double display_lift_m = 0.0;  // added to z of everything drawn at this marker
   glm::dmat4 model_to_world{1.0};
   const SkinnedVertices* skinned = nullptr;  // owned by the Simulation, valid until next frame
@@ -63,8 +67,11 @@ class Simulation {
   double endTime_s() const { return path_.endTime_s(); }
 
   // Stateless in t except for the keyframe queue, which makes playing forward cheap and
-  // gives exactly the same frame as a seek (KeyframeQueue).
-  const SimFrame& frameAt(double t_s);
+  // gives exactly the same frame as a seek (KeyframeQueue). At a playback rate that would beat
+  // the tail faster than kShownTailBeatCap_hz on screen, the pose is posed directly at t with
+  // the phase scaled by shownPhaseScale (no keyframes: frames are seconds of clock apart):
+  // still a function of t and the rate alone, so seek equals play at the same rate.
+  const SimFrame& frameAt(double t_s, const FrameDisplay& display = {});
   // Path state only (no pose, no skinning): for plots and read-outs at arbitrary times.
   PathState stateAt(double t_s) const;
 
