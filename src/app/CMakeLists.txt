@@ -15,12 +15,14 @@ add_library(sharksim_app STATIC
   Exports.cpp
   GlSetup.cpp
   KinematicsPlots.cpp
+  KinematicsPlotsExport.cpp
   BackgroundTask.h
   MainWindow.cpp
   MainWindowActions.cpp
   MainWindowExports.cpp
   MainWindowView.cpp
   PlaybackBar.cpp
+  PlotTimeAxis.cpp
   QcTableModel.cpp
   RecentFiles.cpp
   SettingsDialog.cpp

@@ -4,17 +4,15 @@
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
-#include <QImage>
+#include <QLabel>
 #include <QMouseEvent>
-#include <QPainter>
-#include <QSaveFile>
-#include <QSvgGenerator>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <QtCharts/QAreaSeries>
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
-#include <QtCharts/QLegendMarker>
+#include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
@@ -31,7 +29,6 @@ namespace {
 // so the two time axes line up pixel for pixel however wide each plot's y labels are.
 constexpr int kRightMargin_px = 20;
 constexpr int kPlainMargin_px = 10;
-constexpr double kTimeTickSpacing_px = 90.0;
 constexpr double kValueTickSpacing_px = 36.0;
 constexpr double kWheelZoomPerNotch = 0.8;
 constexpr double kMinSpan_s = 1.0;
@@ -47,26 +44,16 @@ double niceStep(double span, double count) {
 }
 
 // Value axes round out to whole steps with fixed ticks, so both ends are labelled (Qt's dynamic
-// ticks can drop the last label to rounding); time axes keep their exact range.
-void setTicks(QValueAxis* axis, double lo, double hi, double count, bool round_out) {
+// ticks can drop the last label to rounding).
+void setValueTicks(QValueAxis* axis, double lo, double hi, double count) {
   const double step = niceStep(hi - lo, count);
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
   axis->setLabelFormat(QString("%.%1f").arg(decimals));
-  if (round_out) {
-    lo = std::floor(lo / step + 1e-9) * step;
-    hi = std::max(lo + step, std::ceil(hi / step - 1e-9) * step);
-    axis->setTickType(QValueAxis::TicksFixed);
-    axis->setRange(lo, hi);
-    axis->setTickCount(static_cast<int>(std::lround((hi - lo) / step)) + 1);
-    return;
-  }
-  // Qt Charts makes a label item per tick at once: neither the old range with the new step nor
-  // the new range with the old one may be allowed to ask for thousands of ticks.
-  axis->setTickType(QValueAxis::TicksDynamic);
-  axis->setTickAnchor(0.0);
-  axis->setTickInterval(std::max(step, axis->tickInterval()));
+  lo = std::floor(lo / step + 1e-9) * step;
+  hi = std::max(lo + step, std::ceil(hi / step - 1e-9) * step);
+  axis->setTickType(QValueAxis::TicksFixed);
   axis->setRange(lo, hi);
-  axis->setTickInterval(step);
+  axis->setTickCount(static_cast<int>(std::lround((hi - lo) / step)) + 1);
 }
 
 QVector<QPointF> toPoints(const DecimatedSeries& d, double unit_s) {
@@ -86,26 +73,14 @@ QLineSeries* line(const QString& name, const QColor& colour, double width,
   return series;
 }
 
-void showInLegend(QChart* chart, QAbstractSeries* series, bool shown) {
-  for (QLegendMarker* marker : chart->legend()->markers(series)) marker->setVisible(shown);
+// A legend entry: a coloured glyph drawn like the series (line, dot, dashes, shading) and its name.
+QString legendEntry(const QColor& colour, const QString& glyph, const QString& name) {
+  return QString("<span style=\"color:%1\">%2</span>&nbsp;%3")
+      .arg(colour.name(QColor::HexRgb), glyph, name.toHtmlEscaped());
 }
 
-bool fail(QString* error, const QString& message) {
-  if (error != nullptr) *error = message;
-  return false;
-}
-
-// QSaveFile writes beside the target and renames on commit: the file appears whole or not at all.
-template <typename Write>
-bool saveAtomically(const QString& path, QString* error, Write write) {
-  QSaveFile file(path);
-  if (file.open(QIODevice::WriteOnly) && write(file) && file.commit()) return true;
-  const QString why =
-      file.errorString().isEmpty() ? QObject::tr("cannot encode the drawing") : file.errorString();
-  file.cancelWriting();
-  return fail(error, QObject::tr("cannot write %1: %2").arg(path, why));
-}
-
+const QColor kPathSpeedColour(31, 96, 168), kFixColour(40, 40, 40), kVmaxColour(200, 30, 30);
+const QColor kIllegalColour(230, 60, 60, 70), kIllegalLegendColour(240, 170, 170);
 }  // namespace
 
 KinematicsPlots::Plot KinematicsPlots::makePlot(const QString& y_title, bool time_labels) {
@@ -115,14 +90,21 @@ KinematicsPlots::Plot KinematicsPlots::makePlot(const QString& y_title, bool tim
   plot.chart->setBackgroundRoundness(0);
   plot.chart->layout()->setContentsMargins(0, 0, 0, 0);  // no grey frame between the plots
   plot.chart->setAnimationOptions(QChart::NoAnimation);
-  for (QValueAxis** axis : {&plot.x, &plot.y}) {
-    *axis = new QValueAxis;
-    (*axis)->setGridLineColor(QColor(220, 220, 220));
-    plot.chart->addAxis(*axis, axis == &plot.x ? Qt::AlignBottom : Qt::AlignLeft);
-  }
+  // The view paints the white behind the chart: with a fixed plot area the chart's own background
+  // would keep its first size (see the header).
+  plot.chart->setBackgroundVisible(false);
+  plot.chart->legend()->hide();
+  plot.x = new QCategoryAxis;
+  plot.x->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+  plot.y = new QValueAxis;
+  plot.chart->addAxis(plot.x, Qt::AlignBottom);
+  plot.chart->addAxis(plot.y, Qt::AlignLeft);
+  for (QValueAxis* axis : {static_cast<QValueAxis*>(plot.x), plot.y})
+    axis->setGridLineColor(QColor(220, 220, 220));
   plot.x->setLabelsVisible(time_labels);  // the lowest plot labels the shared time axis
   plot.y->setTitleText(y_title);
   plot.view = new QChartView(plot.chart, this);
+  plot.view->setBackgroundBrush(Qt::white);
   plot.view->setRenderHint(QPainter::Antialiasing);
   plot.view->setFrameShape(QFrame::NoFrame);
   plot.view->setMinimumHeight(120);
@@ -145,56 +127,81 @@ Series* KinematicsPlots::add(const Plot& plot, Series* series) {
 
 KinematicsPlots::KinematicsPlots(QWidget* parent) : QWidget(parent) {
   speed_ = makePlot(tr("speed (m/s)"), false);
-  speed_.chart->legend()->setAlignment(Qt::AlignTop);
   illegal_upper_ = new QLineSeries;
   illegal_ = add(speed_, new QAreaSeries(illegal_upper_));
   illegal_upper_->setParent(illegal_);
   illegal_->setName(tr("faster than vmax"));
-  illegal_->setBrush(QColor(230, 60, 60, 70));
+  illegal_->setBrush(kIllegalColour);
   illegal_->setPen(Qt::NoPen);
-  path_speed_ = add(speed_, line(tr("path speed"), QColor(31, 96, 168), 1.5));
+  path_speed_ = add(speed_, line(tr("path speed"), kPathSpeedColour, 1.5));
   fix_speed_ = add(speed_, new QScatterSeries);
   fix_speed_->setName(tr("speed between fixes"));
   fix_speed_->setMarkerShape(QScatterSeries::MarkerShapeCircle);
   fix_speed_->setMarkerSize(kFixDot_px + 0.5);
-  fix_speed_->setColor(QColor(40, 40, 40));
+  fix_speed_->setColor(kFixColour);
   fix_speed_->setBorderColor(Qt::transparent);
-  vmax_line_ = add(speed_, line("vmax", QColor(200, 30, 30), 1.5, Qt::DashLine));
+  vmax_line_ = add(speed_, line("vmax", kVmaxColour, 1.5, Qt::DashLine));
   const QColor cursor_colour(230, 120, 0);  // the cursors go last, so they are drawn on top
   speed_.cursor = add(speed_, line(QString(), cursor_colour, 2.0));
-  showInLegend(speed_.chart, speed_.cursor, false);
 
   tail_ = makePlot(tr("Hz"), true);  // short: the lower plot is ~110 px tall; the dock names it
-  tail_.chart->legend()->hide();
   tail_.x->setTitleText(timeAxisTitle());
   tail_beat_ = add(tail_, line(tr("tail-beat frequency"), QColor(0, 128, 96), 1.5));
   tail_.cursor = add(tail_, line(QString(), cursor_colour, 2.0));
 
+  // A widget laid out by Qt's widget layouts, so it wraps at any width and follows every change
+  // of its entries (see the header for why not the chart's legend).
+  legend_ = new QLabel(this);
+  legend_->setObjectName("plotsLegend");
+  legend_->setAlignment(Qt::AlignCenter);
+  legend_->setWordWrap(true);
+  legend_->setContentsMargins(6, 3, 6, 0);
+  legend_->setStyleSheet("background: white;");
+  title_label_ = new QLabel(this);
+  title_label_->setObjectName("plotsTitle");
+  title_label_->setAlignment(Qt::AlignCenter);
+  title_label_->setStyleSheet("background: white; font-weight: bold;");
+  title_label_->setContentsMargins(6, 6, 6, 2);
+  title_label_->hide();
+
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
+  layout->addWidget(title_label_);
+  layout->addWidget(legend_);
   layout->addWidget(speed_.view, 3);
   layout->addWidget(tail_.view, 2);
+  updateLegend();
 }
 
-void KinematicsPlots::setSeries(KinematicsSeries series, double vmax_m_s) {
-  adopt(std::make_shared<const KinematicsSeries>(std::move(series)), vmax_m_s);
+void KinematicsPlots::setSeries(KinematicsSeries series, double vmax_m_s, bool dates,
+                                double epoch_start_s) {
+  PlotTimeBase base;
+  base.dates = dates;
+  base.epoch_start_s = epoch_start_s;
+  base.unit = chooseSpanUnit(series.end_s - series.start_s);
+  adopt(std::make_shared<const KinematicsSeries>(std::move(series)), vmax_m_s, base);
   resetZoom();
 }
 
-void KinematicsPlots::adopt(std::shared_ptr<const KinematicsSeries> series, double vmax_m_s) {
+void KinematicsPlots::adopt(std::shared_ptr<const KinematicsSeries> series, double vmax_m_s,
+                            const PlotTimeBase& base) {
   series_ = std::move(series);
   vmax_m_s_ = vmax_m_s;
-  const double duration_s = series_->end_s - series_->start_s;
-  unit_s_ = duration_s <= 1200.0 ? 1.0 : duration_s <= 36000.0 ? 60.0 : 3600.0;
+  time_base_ = base;
   tail_.x->setTitleText(timeAxisTitle());
   vmax_line_->setName(tr("vmax %1 m/s").arg(vmax_m_s, 0, 'g', 3));
-  showInLegend(speed_.chart, illegal_, !series_->illegal.empty());
+  updateLegend();
 }
 
-QString KinematicsPlots::timeAxisTitle() const {
-  const char* unit = unit_s_ == 1.0 ? "s" : unit_s_ == 60.0 ? "min" : "h";
-  return tr("time since first fix (%1)").arg(unit);
+void KinematicsPlots::updateLegend() {
+  QStringList entries;
+  if (series_ && !series_->illegal.empty())
+    entries << legendEntry(kIllegalLegendColour, "&#9608;&#9608;", illegal_->name());
+  entries << legendEntry(kPathSpeedColour, "&#9472;&#9472;", path_speed_->name())
+          << legendEntry(kFixColour, "&#9679;", fix_speed_->name())
+          << legendEntry(kVmaxColour, "&#8211; &#8211;", vmax_line_->name());
+  legend_->setText(entries.join("&nbsp;&nbsp;&nbsp; "));
 }
 
 void KinematicsPlots::resetZoom() {
@@ -248,10 +255,9 @@ void KinematicsPlots::layoutPlotArea(const Plot& plot, bool time_labels) {
   const QSizeF size = plot.chart->size();
   const double labels_px = QFontMetricsF(plot.x->labelsFont()).height();
   const double title_px = QFontMetricsF(plot.x->titleFont()).height();
-  const double legend_px = QFontMetricsF(plot.chart->legend()->font()).height() + 12.0;
   const double left_px =
       title_px + QFontMetricsF(plot.y->labelsFont()).horizontalAdvance("00.00") + 16.0;
-  const double top_px = time_labels ? kPlainMargin_px : legend_px;
+  const double top_px = kPlainMargin_px;
   const double bottom_px = time_labels ? labels_px + title_px + 16.0 : kPlainMargin_px;
   const QRectF area(left_px, top_px, size.width() - left_px - kRightMargin_px,
                     size.height() - top_px - bottom_px);
@@ -262,9 +268,8 @@ void KinematicsPlots::layoutPlotArea(const Plot& plot, bool time_labels) {
 }
 
 void KinematicsPlots::updateTimeAxes() {
-  const double ticks = std::max(2.0, plotWidth_px() / kTimeTickSpacing_px);
-  for (QValueAxis* axis : {speed_.x, tail_.x})
-    setTicks(axis, toAxis(t0_s_), toAxis(t1_s_), ticks, false);
+  for (QCategoryAxis* axis : {speed_.x, tail_.x})
+    setPlotTimeTicks(axis, t0_s_, t1_s_, time_base_, plotWidth_px());
 }
 
 void KinematicsPlots::redecimate() {
@@ -276,22 +281,23 @@ void KinematicsPlots::redecimate() {
   const DecimatedSeries fixes = decimateMinMax(s.fix_t_s, s.fix_speed_m_s, t0_s_, t1_s_,
                                                std::max<std::size_t>(1, buckets / kFixDot_px));
   const DecimatedSeries tail = decimateMinMax(s.grid_t_s, s.tail_beat_hz, t0_s_, t1_s_, buckets);
-  path_speed_->replace(toPoints(speed, unit_s_));
-  fix_speed_->replace(toPoints(fixes, unit_s_));
-  tail_beat_->replace(toPoints(tail, unit_s_));
+  const double unit_s = time_base_.unit.seconds;
+  path_speed_->replace(toPoints(speed, unit_s));
+  fix_speed_->replace(toPoints(fixes, unit_s));
+  tail_beat_->replace(toPoints(tail, unit_s));
 
   // The value axes fit what is visible: the decimated points keep every column's extremes.
   double top_m_s = vmax_m_s_;
   for (const DecimatedSeries* d : {&speed, &fixes}) {
     for (double v : d->values) top_m_s = std::max(top_m_s, v);
   }
-  setTicks(speed_.y, 0.0, top_m_s > 0.0 ? 1.05 * top_m_s : 1.0,
-           std::max(2.0, speed_.chart->plotArea().height() / kValueTickSpacing_px), true);
+  setValueTicks(speed_.y, 0.0, top_m_s > 0.0 ? 1.05 * top_m_s : 1.0,
+                std::max(2.0, speed_.chart->plotArea().height() / kValueTickSpacing_px));
   const auto [lo, hi] = std::minmax_element(tail.values.begin(), tail.values.end());
   const double lo_hz = tail.values.empty() ? 0.0 : *lo, hi_hz = tail.values.empty() ? 1.0 : *hi;
   const double pad_hz = std::max(0.02, 0.03 * (hi_hz - lo_hz));
-  setTicks(tail_.y, std::max(0.0, lo_hz - pad_hz), hi_hz + pad_hz,
-           std::max(2.0, tail_.chart->plotArea().height() / kValueTickSpacing_px), true);
+  setValueTicks(tail_.y, std::max(0.0, lo_hz - pad_hz), hi_hz + pad_hz,
+                std::max(2.0, tail_.chart->plotArea().height() / kValueTickSpacing_px));
 
   vmax_line_->replace(
       QVector<QPointF>{QPointF(toAxis(t0_s_), vmax_m_s_), QPointF(toAxis(t1_s_), vmax_m_s_)});
@@ -366,48 +372,6 @@ bool KinematicsPlots::eventFilter(QObject* watched, QEvent* event) {
     return false;
   }
   return true;
-}
-
-std::unique_ptr<KinematicsPlots> KinematicsPlots::offscreenCopy(QSize size) const {
-  // A second widget laid out at the asked size, so fonts stay their size instead of scaling,
-  // and this one (in the window) neither flickers nor changes size.
-  auto copy = std::make_unique<KinematicsPlots>();
-  copy->setAttribute(Qt::WA_DontShowOnScreen);
-  copy->resize(size);
-  copy->adopt(series_, vmax_m_s_);
-  copy->cursor_t_s_ = cursor_t_s_;
-  copy->t0_s_ = t0_s_;
-  copy->t1_s_ = t1_s_;
-  copy->show();
-  // Qt Charts lays out axes on posted layout requests; user input stays queued meanwhile.
-  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
-  return copy;
-}
-
-bool KinematicsPlots::exportPng(const QString& path, QSize size, QString* error) const {
-  if (!series_) return fail(error, tr("no track to plot"));
-  if (size.isEmpty()) return fail(error, tr("%1: empty image size").arg(path));
-  QImage image(size, QImage::Format_RGB32);
-  image.fill(Qt::white);
-  offscreenCopy(size)->render(&image);
-  return saveAtomically(path, error, [&](QSaveFile& file) { return image.save(&file, "PNG"); });
-}
-
-bool KinematicsPlots::exportSvg(const QString& path, QString* error) const {
-  if (!series_) return fail(error, tr("no track to plot"));
-  const QSize size = width() >= 200 && height() >= 150 ? this->size() : QSize(1200, 600);
-  const std::unique_ptr<KinematicsPlots> copy = offscreenCopy(size);
-  return saveAtomically(path, error, [&](QSaveFile& file) {
-    QSvgGenerator generator;
-    generator.setOutputDevice(&file);
-    generator.setSize(size);
-    generator.setViewBox(QRect(QPoint(0, 0), size));
-    generator.setTitle(tr("SharkSim kinematics"));
-    QPainter painter;
-    if (!painter.begin(&generator)) return false;
-    copy->render(&painter);
-    return painter.end();
-  });
 }
 
 }  // namespace sharksim::app

@@ -2,7 +2,15 @@
 // the speeds between fixes as dots, stretches faster than vmax shaded, vmax dashed; below it the
 // tail-beat frequency. A cursor marks the clock; click or drag asks to seek, the wheel zooms time.
 // Series are min/max-decimated to the plot's pixel width on every range change, so a
-// million-sample track draws about two points per pixel column.
+// million-sample track draws about two points per pixel column. The time axis reads dates for
+// absolute data (PlotTimeAxis.h).
+//
+// Both plot areas are set by hand (setPlotArea) so the two time axes line up pixel for pixel
+// (Qt's own layout of a 110 px chart also elides its axis labels). Qt Charts then stops laying
+// out the rest of the chart while the plot area is fixed: its legend kept its first place and
+// overlapped itself when an entry appeared, and its white background kept its first size when
+// the window grew. So the legend is a label above the plots, which wraps when narrow, and the
+// white is the view's own background.
 #pragma once
 
 #include <QSize>
@@ -13,10 +21,14 @@
 #include <memory>
 #include <utility>
 
+#include "PlotTimeAxis.h"
 #include "core/sim/KinematicsSeries.h"
+
+class QLabel;
 
 QT_CHARTS_BEGIN_NAMESPACE
 class QAreaSeries;
+class QCategoryAxis;
 class QChart;
 class QChartView;
 class QLineSeries;
@@ -33,7 +45,12 @@ class KinematicsPlots : public QWidget {
   explicit KinematicsPlots(QWidget* parent = nullptr);
 
   // Shows the whole track. Pass an rvalue to keep a million-fix series from being copied.
-  void setSeries(KinematicsSeries series, double vmax_m_s);
+  // `dates`: label the time axis with UTC dates, clock time 0 being `epoch_start_s`.
+  void setSeries(KinematicsSeries series, double vmax_m_s, bool dates = false,
+                 double epoch_start_s = 0.0);
+  // The file and individual, written above the plots in exported pictures.
+  void setTitle(const QString& title) { title_ = title; }
+  QString title() const { return title_; }
   bool hasSeries() const { return series_ != nullptr; }
 
   // Moves the cursor only (two 2-point series), and only when it moves a quarter pixel: every
@@ -65,9 +82,10 @@ class KinematicsPlots : public QWidget {
   QtCharts::QScatterSeries* fixSpeedSeries() const { return fix_speed_; }
   QtCharts::QLineSeries* tailBeatSeries() const { return tail_beat_; }
   QtCharts::QAreaSeries* illegalShading() const { return illegal_; }
-  QtCharts::QValueAxis* speedTimeAxis() const { return speed_.x; }
-  QtCharts::QValueAxis* tailBeatTimeAxis() const { return tail_.x; }
-  QString timeAxisTitle() const;
+  QtCharts::QCategoryAxis* speedTimeAxis() const { return speed_.x; }
+  QtCharts::QCategoryAxis* tailBeatTimeAxis() const { return tail_.x; }
+  QLabel* legend() const { return legend_; }
+  QString timeAxisTitle() const { return plotTimeTitle(time_base_); }
 
  signals:
   void seekRequested(double t_s);
@@ -81,7 +99,7 @@ class KinematicsPlots : public QWidget {
   struct Plot {
     QtCharts::QChart* chart = nullptr;
     QtCharts::QChartView* view = nullptr;
-    QtCharts::QValueAxis* x = nullptr;
+    QtCharts::QCategoryAxis* x = nullptr;
     QtCharts::QValueAxis* y = nullptr;
     QtCharts::QLineSeries* cursor = nullptr;
   };
@@ -94,17 +112,22 @@ class KinematicsPlots : public QWidget {
   void updateShading();
   void updateCursor();
   double cursorPx() const;
-  void adopt(std::shared_ptr<const KinematicsSeries> series, double vmax_m_s);
+  void adopt(std::shared_ptr<const KinematicsSeries> series, double vmax_m_s,
+             const PlotTimeBase& base);
+  void updateLegend();
   std::unique_ptr<KinematicsPlots> offscreenCopy(QSize size) const;
-  double toAxis(double t_s) const { return t_s / unit_s_; }
+  double toAxis(double t_s) const { return t_s / time_base_.unit.seconds; }
 
   std::shared_ptr<const KinematicsSeries> series_;
   double vmax_m_s_ = 0.0;
   double t0_s_ = 0.0, t1_s_ = 1.0;
   double cursor_t_s_ = 0.0;
   double cursor_drawn_px_ = -1e9;  // from the plot area's left edge
-  double unit_s_ = 1.0;  // axis unit: 1 (s), 60 (min) or 3600 (h), by the track's duration
+  PlotTimeBase time_base_;         // the axis unit by the track's duration, dates or not
   bool dragging_ = false;
+  QString title_;
+  QLabel* legend_ = nullptr;
+  QLabel* title_label_ = nullptr;  // shown in exported pictures only
 
   Plot speed_, tail_;
   QtCharts::QAreaSeries* illegal_ = nullptr;

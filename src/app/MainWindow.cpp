@@ -240,8 +240,7 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   model_->setTable(nullptr);
   scene_->clear();
   session_ = std::move(result->session);
-  if (result->series)
-    plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  if (result->series) plotSeries(std::move(*result->series));
   // The window stays responsive between the steps left to the GUI thread (plots, scene actors,
   // the first frame): each is under 100 ms even for a million fixes, but not all three together.
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
@@ -322,8 +321,7 @@ bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
   scene_->clear();
   session_->table = std::move(result->table);
   session_->sim = std::move(result->sim);
-  if (result->series)
-    plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  if (result->series) plotSeries(std::move(*result->series));
   prepared_scene_ = std::move(result->scene);
   showTable(result->series != nullptr);
   playback_->seek(t_s);
@@ -374,10 +372,16 @@ void MainWindow::showTable(bool series_ready) {
   if (series_ready) {
     series_ready = false;  // computed by the loading thread
   } else {
-    plots_->setSeries(computeKinematicsSeries(*session_->sim, session_->table),
-                      session_->table.options.vmax_m_s);
+    plotSeries(computeKinematicsSeries(*session_->sim, session_->table));
   }
   showTime(session_->sim->startTime_s(), 0.0);
+}
+
+void MainWindow::plotSeries(KinematicsSeries series) {
+  const QcTable& table = session_->table;
+  plots_->setTitle(QString::fromStdString(session_->title()));
+  plots_->setSeries(std::move(series), table.options.vmax_m_s,
+                    table.time_kind == TimeKind::UtcDateTime, table.summary.start_time_s);
 }
 
 render::PlaybackOptions MainWindow::playbackOptions() const {

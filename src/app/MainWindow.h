@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "AppSettings.h"
+#include "core/sim/KinematicsSeries.h"
 #include "core/track/QcTable.h"
 
 class QActionGroup;
@@ -116,6 +117,8 @@ class MainWindow : public QMainWindow {
   // Model, scene and plots of session_'s table (after another individual, an override).
   void showTable(bool series_ready = false);
   void showTime(double t_s, double wall_dt_s);
+  // The plots of session_'s table: its vmax, its dates, its title for exports.
+  void plotSeries(KinematicsSeries series);
   void focusSelectedFix();
   void rebuildRecentMenu();
   void render();

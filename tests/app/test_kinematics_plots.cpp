@@ -7,10 +7,12 @@
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QtCharts/QAreaSeries>
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
@@ -30,6 +32,7 @@
 #include "core/sim/TrackLoader.h"
 #include "core/track/CsvReader.h"
 #include "core/track/QualityControl.h"
+#include "core/track/TimeParse.h"
 
 namespace sharksim::app {
 namespace {
@@ -219,6 +222,88 @@ TEST_F(KinematicsPlotsTest, ExportsAnSvg) {
   EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files), QStringList{"plots.svg"});  // no leftovers
   EXPECT_FALSE(plots_->exportSvg("/no/such/dir/plots.svg", &error));
   EXPECT_TRUE(error.contains("/no/such/dir/plots.svg"));
+}
+
+// A QC toggle that makes the path faster than vmax adds "faster than vmax" to the legend: it
+// used to be drawn over "path speed" (Qt Charts' legend is not laid out again while the plot
+// area is fixed). The legend is a label: its entries wrap and never overlap.
+TEST_F(KinematicsPlotsTest, TheLegendMakesRoomForFasterThanVmax) {
+  QLabel* legend = plots_->legend();
+  EXPECT_FALSE(legend->text().contains("faster than vmax"));
+  QcTable slow = *table_;
+  slow.options.vmax_m_s = 0.9;
+  Simulation sim(slow, smallMesh());
+  plots_->setSeries(computeKinematicsSeries(sim, slow), 0.9);
+  QApplication::processEvents();
+  EXPECT_TRUE(legend->text().contains("faster than vmax"));
+  EXPECT_TRUE(legend->text().contains("vmax 0.9 m/s"));
+  // Laid out whole, above the speed plot, at the plots' width and at a narrow one.
+  for (int width : {1100, 380}) {
+    plots_->resize(width, 560);
+    QApplication::processEvents();
+    EXPECT_GE(legend->height(), legend->heightForWidth(legend->width())) << width;
+    EXPECT_LE(legend->geometry().bottom(), plots_->speedView()->geometry().top()) << width;
+  }
+  EXPECT_GE(legend->height(), 2 * legend->fontMetrics().height());  // wrapped at 380 px
+  plots_->grab().toImage().save(outputPath("kinematics_plots_legend_380.png"));
+}
+
+// After the window grows, the plots are white to their new right edge: the chart's own
+// background kept its first size and left a grey band.
+TEST_F(KinematicsPlotsTest, EnlargedPlotsArePaintedToTheirEdge) {
+  plots_->resize(1600, 700);
+  QApplication::processEvents();
+  QtCharts::QChartView* view = plots_->speedView();
+  const QImage image = view->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  ASSERT_EQ(image.width(), view->width());
+  int grey = 0;
+  for (int x = image.width() * 3 / 4; x < image.width(); ++x) {
+    for (int y = 1; y < 8; ++y) grey += image.pixel(x, y) != qRgb(255, 255, 255);
+  }
+  EXPECT_EQ(grey, 0) << "unpainted band at the right of the enlarged plot";
+  image.save(outputPath("kinematics_plots_enlarged.png"));
+}
+
+TEST_F(KinematicsPlotsTest, AbsoluteTimesAreLabelledWithDates) {
+  EXPECT_EQ(plots_->tailBeatTimeAxis()->categoriesLabels().first(), "0");
+  const double epoch = *parseUtcDateTime("2011-06-16T22:55:10Z");
+  KinematicsSeries days = *series_;  // the sample's curves, as if over 290 days
+  const double stretch = 290.0 * 86400.0 / (days.end_s - days.start_s);
+  for (double* t : {&days.start_s, &days.end_s}) *t *= stretch;
+  for (auto* times : {&days.grid_t_s, &days.fix_t_s})
+    for (double& t : *times) t *= stretch;
+  plots_->setSeries(days, days.vmax_m_s, true, epoch);
+  QApplication::processEvents();
+  EXPECT_EQ(plots_->timeAxisTitle(), "date (UTC)");
+  const QStringList labels = plots_->tailBeatTimeAxis()->categoriesLabels();
+  EXPECT_TRUE(labels.contains("Jan 2012")) << labels.join(", ").toStdString();
+  EXPECT_TRUE(labels.contains("Oct")) << labels.join(", ").toStdString();
+  EXPECT_EQ(plots_->speedTimeAxis()->categoriesLabels(), labels);  // grid lines line up
+  plots_->grab().toImage().save(outputPath("kinematics_plots_dates.png"));
+  // Zoomed to two days: hours, the date where a day begins.
+  plots_->setVisibleRange(100.0 * 86400.0, 102.0 * 86400.0);
+  const QStringList hours = plots_->tailBeatTimeAxis()->categoriesLabels();
+  ASSERT_GE(hours.size(), 3);
+  EXPECT_TRUE(hours.first().contains("Sep")) << hours.join(", ").toStdString();
+  EXPECT_TRUE(hours.contains("12:00")) << hours.join(", ").toStdString();
+}
+
+TEST_F(KinematicsPlotsTest, ExportedPlotsAreTitled) {
+  plots_->setTitle("sample_leopard_shark_auv.csv");
+  const QString path = outputPath("kinematics_plots_titled.png");
+  ASSERT_TRUE(plots_->exportPng(path, QSize(900, 480)));
+  const QImage image = QImage(path).convertToFormat(QImage::Format_RGB32);
+  int dark = 0;
+  for (int y = 0; y < 24; ++y) {
+    for (int x = 0; x < image.width(); ++x) dark += qGray(image.pixel(x, y)) < 100;
+  }
+  EXPECT_GT(dark, 100) << "no title over the exported plots";
+  EXPECT_FALSE(plots_->findChild<QLabel*>("plotsTitle")->isVisible());  // not in the window
+  QTemporaryDir dir;
+  ASSERT_TRUE(plots_->exportSvg(dir.filePath("plots.svg")));
+  QFile svg(dir.filePath("plots.svg"));
+  ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+  EXPECT_TRUE(svg.readAll().contains("sample_leopard_shark_auv.csv"));
 }
 
 TEST_F(KinematicsPlotsTest, NothingToExportWithoutATrack) {

@@ -1,0 +1,66 @@
+// The window's layout at the sizes users run it: the plots' legend, their repaint after a
+// resize, the QC table without horizontal scrolling.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QLabel>
+#include <QTest>
+#include <QtCharts/QChartView>
+
+#include "KinematicsPlots.h"
+#include "QcTableModel.h"
+#include "WindowTestSupport.h"
+#include "core/track/QcFlags.h"
+
+namespace sharksim::app {
+namespace {
+
+using namespace window_test;
+
+// The speed outlier with the highest speed, put back on the path: the path goes faster than
+// vmax and the plots' legend gains "faster than vmax".
+std::size_t fastestOutlier(const QcTable& table) {
+  std::size_t best = table.size();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if ((table.fixes[i].flags & kSpeed) && !table.used[i] &&
+        (best == table.size() || table.speed_m_s[i] > table.speed_m_s[best]))
+      best = i;
+  }
+  return best;
+}
+
+// The user's steps: at 1024x700, put the fastest speed outlier back on the path. The plots'
+// legend gains "faster than vmax" without overlapping its other entries.
+TEST_F(MainWindowTest, ALegendEntryAddedByAQcToggleTakesItsOwnPlace) {
+  window_->resize(1024, 700);
+  ASSERT_TRUE(window_->openFile(kSample));
+  QLabel* legend = window_->plots()->legend();
+  EXPECT_FALSE(legend->text().contains("faster than vmax"));
+  ASSERT_TRUE(window_->setFixUsed(fastestOutlier(*window_->table()), true));
+  QApplication::processEvents();
+  EXPECT_TRUE(legend->text().contains("faster than vmax"));
+  EXPECT_GE(legend->height(), legend->heightForWidth(legend->width()));
+  EXPECT_LE(legend->geometry().bottom(), window_->plots()->speedView()->geometry().top());
+  window_->grabWindow().save(outputPath("window_1024_after_toggle.png"));
+}
+
+// Enlarging the window repaints the plots to their new edge (a grey band stayed on the right).
+TEST_F(MainWindowTest, PlotsArePaintedToTheirEdgeAfterTheWindowGrows) {
+  window_->resize(1024, 700);
+  ASSERT_TRUE(window_->openFile(kSample));
+  QApplication::processEvents();
+  window_->resize(1600, 1000);
+  QTest::qWait(100);
+  QWidget* view = window_->plots()->speedView();
+  ASSERT_GT(view->width(), 1500);
+  const QImage image = view->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  int unpainted = 0;
+  for (int x = image.width() * 3 / 4; x < image.width(); ++x) {
+    for (int y = 1; y < 8; ++y) unpainted += image.pixel(x, y) != qRgb(255, 255, 255);
+  }
+  EXPECT_EQ(unpainted, 0);
+  window_->grabWindow().save(outputPath("window_grown_to_1600.png"));
+}
+
+}  // namespace
+}  // namespace sharksim::app
