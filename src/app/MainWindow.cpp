@@ -129,6 +129,7 @@ MainWindow::MainWindow(QWidget* parent)
   placeholder_->showMessage(renderer_,
                             tr("Open a track file: File > Open, or drop it here.").toStdString());
   buildMenus();
+  updateActions();
   connectActions();
   connectExports();
   rebuildRecentMenu();
@@ -339,8 +340,6 @@ void MainWindow::showSession(bool series_ready) {
   }
   individual_picker_->setCurrentIndex(static_cast<int>(session_->individual));
   individual_picker_->setEnabled(session_->file.individuals.size() > 1);
-  for (QAction* action : {ui_->actionExportQc, ui_->actionSaveScreenshot, ui_->actionResetView})
-    action->setEnabled(true);
   showTable(series_ready);
 }
 
@@ -350,6 +349,7 @@ void MainWindow::showTable(bool series_ready) {
   ui_->flagCountsLabel->setToolTip(flagCountsToolTip(session_->table));
   setWindowTitle(QString::fromStdString(session_->title()) + " - SharkSim");
   placeholder_->clear();
+  updateActions();
   if (!session_->sim) {
     playback_->clearTrack();
     placeholder_->showMessage(renderer_,

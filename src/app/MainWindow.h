@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <vector>
 
 #include "AppSettings.h"
 #include "core/sim/KinematicsSeries.h"
@@ -109,6 +110,7 @@ class MainWindow : public QMainWindow {
   void setUpTrackViewInput();
   void showTrackViewToolTip();
   void buildMenus();
+  void updateActions();  // exports enabled only with something to export
   void connectActions();
   void connectExports();
   void reportError(const QString& action, const QString& message);
@@ -137,6 +139,7 @@ class MainWindow : public QMainWindow {
   QComboBox* individual_picker_ = nullptr;
   PlaybackBar* playback_ = nullptr;
   KinematicsPlots* plots_ = nullptr;
+  std::vector<QAction*> path_actions_;  // need a path: kinematics, video, plots, screenshot
   QActionGroup* colouring_group_ = nullptr;
   QActionGroup* camera_group_ = nullptr;
   vtkGenericOpenGLRenderWindow* render_window_ = nullptr;  // owned by the view

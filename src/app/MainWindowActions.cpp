@@ -92,23 +92,28 @@ void MainWindow::buildMenus() {
 
   QMenu* file = ui_->menuFile;
   QAction* before = ui_->actionQuit;
-  auto exportAction = [&](const QString& label, const QString& tip) {
+  auto exportAction = [&](const QString& label, const QString& tip, const char* name) {
     QAction* a = new QAction(label, this);
     a->setStatusTip(tip);
     a->setToolTip(tip);
-    a->setObjectName(label);
+    a->setObjectName(name);
     file->insertAction(before, a);
     return a;
   };
   QAction* kinematics = exportAction(tr("Export &kinematics as CSV..."),
                                      tr("Path state and locomotion every 0.1 s, the same file as "
-                                        "sharksim-cli kinematics"));
+                                        "sharksim-cli kinematics"),
+                                     "actionExportKinematics");
   QAction* video =
-      exportAction(tr("Export &video..."), tr("MP4 (ffmpeg) or OGV of the playback, at any size"));
-  QAction* plots = exportAction(tr("Export &plots..."), tr("The kinematics plots as PNG or SVG"));
+      exportAction(tr("Export &video..."), tr("MP4 (ffmpeg) or OGV of the playback, at any size"),
+                   "actionExportVideo");
+  QAction* plots = exportAction(tr("Export &plots..."), tr("The kinematics plots as PNG or SVG"),
+                                "actionExportPlots");
+  path_actions_ = {kinematics, video, plots, ui_->actionSaveScreenshot, ui_->actionResetView};
   file->insertSeparator(before);
   QAction* preferences =
-      exportAction(tr("P&references..."), tr("Body length, QC preset and vmax, harmonics, spline"));
+      exportAction(tr("P&references..."), tr("Body length, QC preset and vmax, harmonics, spline"),
+                   "actionPreferences");
   file->insertSeparator(before);
   connect(kinematics, &QAction::triggered, this, [this] {
     if (!session_) return;
@@ -193,6 +198,14 @@ void MainWindow::connectActions() {
   connect(camera_group_, &QActionGroup::triggered, this, [this](QAction* a) {
     setCameraMode(render::cameraModeFromName(a->data().toString().toStdString()));
   });
+}
+
+void MainWindow::updateActions() {
+  // Nothing to export before a track is loaded (nor after a failed load with none); the QC
+  // table exists once a file is read, the path, plots and pictures only while a fix is used.
+  ui_->actionExportQc->setEnabled(session_ != nullptr);
+  const bool path = session_ && session_->sim;
+  for (QAction* action : path_actions_) action->setEnabled(path);
 }
 
 void MainWindow::setCameraMode(render::CameraMode mode) {

@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
+#include <QAction>
 #include <QApplication>
 #include <QCursor>
 #include <QDir>
@@ -140,6 +141,30 @@ TEST_F(MainWindowTest, AMissingFileIsAnErrorNamingIt) {
       << window_->lastError().toStdString();
   EXPECT_EQ(window_->table(), nullptr);
   EXPECT_EQ(window_->qcModel()->rowCount(), 0);
+}
+
+// Nothing can be exported before a track is loaded, nor after a failed load with none; once a
+// track is loaded a failed load keeps it and its exports.
+TEST_F(MainWindowTest, ExportsAreEnabledOnlyWithATrack) {
+  const QStringList names = {"actionExportQc",    "actionSaveScreenshot", "actionExportKinematics",
+                             "actionExportVideo", "actionExportPlots",    "actionResetView"};
+  auto enabled = [&] {
+    QStringList on;
+    for (const QString& name : names) {
+      QAction* action = window_->findChild<QAction*>(name);
+      EXPECT_NE(action, nullptr) << name.toStdString();
+      if (action && action->isEnabled()) on << name;
+    }
+    return on.join(", ").toStdString();  // readable when it fails
+  };
+  const std::string all = names.join(", ").toStdString();
+  EXPECT_EQ(enabled(), "");
+  EXPECT_FALSE(window_->openFile("/no/such/track.csv"));
+  EXPECT_EQ(enabled(), "");
+  ASSERT_TRUE(window_->openFile(kSample));
+  EXPECT_EQ(enabled(), all);
+  EXPECT_FALSE(window_->openFile("/no/such/track.csv"));
+  EXPECT_EQ(enabled(), all);  // the sample is still loaded
 }
 
 TEST_F(MainWindowTest, TheSealFileOffersThreeIndividuals) {
