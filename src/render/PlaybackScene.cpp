@@ -275,6 +275,7 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   vtkCamera* camera = p.renderer->GetActiveCamera();
   const int* size = p.renderer->GetSize();
   const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+  p.track.fitTitle(size[0]);  // clear of the legend in a narrow view
   std::optional<CameraPose> overview;
   if (p.rig.mode() == CameraMode::Overview) {
     // The static scene's fit, which keeps the track clear of the legend; refitted only when

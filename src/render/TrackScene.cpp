@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -118,6 +119,9 @@ struct TrackScene::Parts {
   vtkSmartPointer<vtkPoints> halo_points;
   vtkSmartPointer<vtkPolyData> halo_data;
   vtkSmartPointer<vtkActor> halo;
+  // The title and summary as built, and the width they were last fitted to.
+  std::vector<std::tuple<vtkSmartPointer<vtkTextActor>, std::string, OverlayFont>> titles;
+  int fitted_width_px = -1;
 
   void add(vtkProp* prop) {
     props.emplace_back(prop);
@@ -149,8 +153,52 @@ void TrackScene::setPlainMarkerScale(double factor) {
   if (factor > 0.0 && mapper->GetScaleFactor() != radius_m) mapper->SetScaleFactor(radius_m);
 }
 
+namespace {
+
+// `text` cut in the middle, on character (UTF-8 code point) boundaries, to fit `room_px`.
+std::string middleElided(const std::string& text, const OverlayFont& font, int room_px) {
+  if (textWidthPx(text, font) <= room_px) return text;
+  std::vector<std::size_t> starts;  // of each code point
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  }
+  starts.push_back(text.size());
+  const std::size_t chars = starts.size() - 1;
+  for (std::size_t keep = chars; keep-- > 2;) {
+    const std::size_t tail = keep / 2, head = keep - tail;
+    const std::string cut =
+        text.substr(0, starts[head]) + "\xE2\x80\xA6" + text.substr(starts[chars - tail]);
+    if (textWidthPx(cut, font) <= room_px) return cut;
+  }
+  return "\xE2\x80\xA6";
+}
+
+}  // namespace
+
+void TrackScene::fitTitle(int viewport_width_px) {
+  Parts& p = *parts_;
+  if (p.titles.empty() || viewport_width_px == p.fitted_width_px) return;
+  p.fitted_width_px = viewport_width_px;
+  // From x = 12 to 8 px short of the legend (10 px from the right edge), or of the edge.
+  const int legend_px = p.legend.widthPx() > 0 ? p.legend.widthPx() + 10 + 8 : 12;
+  const int room_px = viewport_width_px - 12 - legend_px;
+  for (auto& [actor, text, font] : p.titles) {
+    const std::string shown = middleElided(text, font, room_px);
+    if (shown != actor->GetInput()) actor->SetInput(shown.c_str());
+  }
+}
+
+std::string TrackScene::shownTitle() const {
+  const auto& titles = parts_->titles;
+  return titles.empty() ? std::string() : std::get<0>(titles.front())->GetInput();
+}
+
 int TrackScene::legendHeightPx() const {
   return parts_->legend.heightPx();
+}
+
+int TrackScene::legendWidthPx() const {
+  return parts_->legend.widthPx();
 }
 
 void TrackScene::setMarkerScale(double factor) {
@@ -309,8 +357,13 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
     title_font.bold = true;
     OverlayFont subtitle_font;
     subtitle_font.rgb = {0.25, 0.25, 0.3};
-    p.add(makeOverlayText(title, title_font, Corner::TopLeft, 12, -10, TextAnchor::LeftTop));
-    p.add(makeOverlayText(subtitle, subtitle_font, Corner::TopLeft, 12, -36, TextAnchor::LeftTop));
+    auto title_actor =
+        makeOverlayText(title, title_font, Corner::TopLeft, 12, -10, TextAnchor::LeftTop);
+    auto subtitle_actor =
+        makeOverlayText(subtitle, subtitle_font, Corner::TopLeft, 12, -36, TextAnchor::LeftTop);
+    p.add(title_actor);
+    p.add(subtitle_actor);
+    p.titles = {{title_actor, title, title_font}, {subtitle_actor, subtitle, subtitle_font}};
   }
   resetCamera();
 }

@@ -98,6 +98,12 @@ class TrackScene {
   void setPlainMarkerScale(double factor);
   // Size of the legend box in pixels (0 without a legend), for overlays placed beside it.
   int legendHeightPx() const;
+  int legendWidthPx() const;
+  // Cuts the title and the summary line in the middle ("bearded_seal_a...- EB2011_3000") where
+  // the legend would cover them in a view this wide (a 1024 px window's); again only when the
+  // width changes. What the title shows now, for tests.
+  void fitTitle(int viewport_width_px);
+  std::string shownTitle() const;
   // The legend row under a point in viewport pixels (origin bottom-left), for tool tips.
   std::optional<FlagFamily> legendFamilyAt(int x_px, int y_px) const;
 

@@ -15,8 +15,10 @@
 #include "core/path/DisplayOffset.h"
 #include "render/Hud.h"
 #include "render/OffscreenView.h"
+#include "render/Overlay2D.h"
 #include "render/PlaybackScene.h"
 #include "render/SharkActor.h"
+#include "render/TrackScene.h"
 
 namespace sharksim::render {
 namespace {
@@ -206,6 +208,40 @@ TEST(PlaybackScene, FastPlaybackDrawsTheTailBeatSlowedAndSaysSo) {
   scene.setTime(300.0);
   EXPECT_DOUBLE_EQ(scene.frame().shown_phase_scale, 1.0);
   EXPECT_FALSE(makeHudReadout(scene.frame(), table, 1.0).tail_beat_slowed);
+}
+
+// In a narrow view (a 1024 px window's) the legend covered the title: the title is cut in the
+// middle to the room left of the legend, and shown whole again in a wide view.
+TEST(PlaybackScene, ANarrowViewCutsTheTitleClearOfTheLegend) {
+  if (!test::haveDisplay()) return;
+  const QcTable table = test::loadDataTable("sample_leopard_shark_auv.csv");
+  Simulation sim(table, smallShark());
+  const std::string title = "bearded_seal_argos_alaska.csv - EB2011_3000";
+  PlaybackOptions options;
+  options.title = title;
+  for (const int width : {460, 1400}) {
+    OffscreenView view(width, 300);
+    PlaybackScene scene;
+    scene.build(sim, table, view.renderer(), options);
+    scene.setTime(300.0);
+    const std::string shown = scene.track().shownTitle();
+    if (width == 1400) {
+      EXPECT_EQ(shown, title);
+      continue;
+    }
+    ASSERT_NE(shown, title);
+    EXPECT_EQ(shown.rfind("bearded", 0), 0u) << shown;  // both ends kept
+    EXPECT_EQ(shown.substr(shown.size() - 4), "3000") << shown;
+    OverlayFont font;
+    font.size_px = 18;
+    font.bold = true;
+    // Right of x = 12, clear of the legend (10 px from the right edge, 8 px of air).
+    const int legend_px = scene.track().legendWidthPx();
+    EXPECT_GT(legend_px, 100);
+    EXPECT_LE(12 + textWidthPx(shown, font), width - 10 - 8 - legend_px) << shown;
+    view.render();
+    view.writePng(test::renderOutputPath("playback_narrow_title.png"));
+  }
 }
 
 }  // namespace
