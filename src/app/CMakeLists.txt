@@ -23,6 +23,7 @@ add_library(sharksim_app STATIC
   MainWindowView.cpp
   PlaybackBar.cpp
   PlotTimeAxis.cpp
+  QcTableFit.cpp
   QcTableModel.cpp
   RecentFiles.cpp
   SettingsDialog.cpp

@@ -29,6 +29,7 @@
 #include "BackgroundTask.h"
 #include "KinematicsPlots.h"
 #include "PlaybackBar.h"
+#include "QcTableFit.h"
 #include "QcTableModel.h"
 #include "RecentFiles.h"
 #include "TrackSession.h"
@@ -102,14 +103,9 @@ MainWindow::MainWindow(QWidget* parent)
   ui_->qcTableView->setModel(sorted_);
   ui_->qcTableView->setSortingEnabled(true);
   ui_->qcTableView->sortByColumn(QcTableModel::kRowColumn, Qt::AscendingOrder);
-  ui_->qcTableView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  // Column widths from the first 100 rows, not 1,000 (Qt's default): a million-fix track's
-  // thousands of flagged rows otherwise cost the first paint tens of milliseconds.
-  ui_->qcTableView->horizontalHeader()->setResizeContentsPrecision(100);
-  ui_->qcTableView->horizontalHeader()->setStretchLastSection(false);
   ui_->qcTableView->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
-  ui_->qcDock->setMinimumWidth(360);
-  resizeDocks({ui_->qcDock}, {560}, Qt::Horizontal);
+  new QcTableFit(ui_->qcTableView);  // owned by the view
+  ui_->qcDock->setMinimumWidth(300);
 
   plots_ = new KinematicsPlots(this);
   auto* plots_dock = new QDockWidget(tr("Kinematics: speed (top) and tail-beat frequency"), this);
@@ -192,6 +188,16 @@ void MainWindow::warmUpRenderer() {
                               tr("Open a track file: File > Open, or drop it here.").toStdString());
   render();
   emit rendererReady();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (docks_sized_) return;
+  docks_sized_ = true;
+  // 40% of the window for the QC table (the table fits any width), the rest for the view:
+  // at 1024 px a fixed 560 px left the view 460 px, where the legend covered the title.
+  const int qc_px = std::clamp(width() * 40 / 100, 300, 560);
+  resizeDocks({ui_->qcDock}, {qc_px}, Qt::Horizontal);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -99,6 +99,7 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   // Draws a tiny track once, out of sight of the user, after the view's first frame (when its
@@ -147,6 +148,7 @@ class MainWindow : public QMainWindow {
   bool dialogs_enabled_ = true;
   bool loading_ = false;
   bool warmed_up_ = false;
+  bool docks_sized_ = false;
   QTimer* hover_timer_ = nullptr;  // tool tips over the 3D view
   QPoint hover_pos_;
   QPoint drag_from_;

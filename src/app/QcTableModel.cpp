@@ -108,9 +108,9 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
         case kSeverityColumn:
           return qcSeverityName(qcSeverity(*table_, i));
         case kFlagsColumn:
-          return QString::fromStdString(qcFlagList(fix.flags)).replace(';', ", ");
+          return flagFamiliesText(fix.flags);
         case kUsedColumn:
-          return used ? tr("yes") : tr("no");
+          return {};  // the check box says it
       }
       return {};
     case kSortRole:
@@ -146,6 +146,9 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
       return {};
     case Qt::ToolTipRole:
       if (index.column() == kFlagsColumn && fix.flags != 0) return flagDescriptions(fix.flags);
+      // The column may be narrower than a date: the whole of it.
+      if (index.column() == kTimeColumn)
+        return QString::fromStdString(formatTrackTime(fix.time_s, table_->time_kind));
       if (index.column() == kUsedColumn) {
         return used ? tr("The path goes through this fix. Untick to exclude it.")
                     : tr("The path skips this fix (an excluding flag, or excluded by hand). "
@@ -165,22 +168,24 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
 
 QVariant QcTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal) return {};
-  static const char* const names[kColumnCount] = {"row",       "time",     "t_s",   "x_m", "y_m",
-                                                  "speed_m_s", "severity", "flags", "used"};
+  static const char* const names[kColumnCount] = {"row",   "time",     "t_s",   "x_m", "y_m",
+                                                  "speed", "severity", "flags", "used"};
   static const char* const tips[kColumnCount] = {
       "Line in the file (the header is line 1)",
       "Time stamp as in the file: ISO 8601 UTC, or seconds",
       "Seconds since the individual's first fix",
       "East of the origin (the first fix), metres",
       "North of the origin, metres",
-      "Speed from the previous used fix, m/s",
+      "Speed from the previous used fix, m/s (the QC CSV's speed_m_s)",
       "excluded: a flag keeps the fix off the path; check: used against such a flag (by "
       "hand); note: a flag that only informs (gap, time reversal)",
-      "Quality-control flags; hover a cell for what they mean",
+      "Quality-control flags, by family as in the view's legend; hover a cell for each flag and "
+      "what it means",
       "Whether the path goes through this fix; tick or untick to override the flags"};
   if (section < 0 || section >= kColumnCount) return {};
   if (role == Qt::DisplayRole) return QString::fromLatin1(names[section]);
-  if (role == Qt::ToolTipRole) return tr(tips[section]);
+  if (role == Qt::ToolTipRole)
+    return tr(tips[section]) + "\n" + tr("Right-click the header to show or hide columns");
   return {};
 }
 
@@ -222,6 +227,18 @@ QString qcSeverityName(int severity) {
       return QObject::tr("note");
   }
   return QString();
+}
+
+QString flagFamiliesText(std::uint32_t flags) {
+  QStringList families;
+  for (const render::FlagFamilyStyle& style : render::flagFamilyStyles()) {
+    if ((flags & style.bits) == 0) continue;
+    // The legend's "invalid (not drawn)" is plain "invalid" in a table of fixes.
+    const QString label =
+        QString::fromLatin1(style.label.data(), static_cast<int>(style.label.size()));
+    families << label.left(label.indexOf(" (")).trimmed();
+  }
+  return families.join(", ");
 }
 
 QString flagDescriptions(std::uint32_t flags) {

@@ -75,6 +75,9 @@ QString qcSeverityName(int severity);
 QString flagCountsText(const QcTable& table);
 // Every flag with a count and its description, as rich text for a tool tip.
 QString flagCountsToolTip(const QcTable& table);
+// The families of the flags, as the view's legend names them: "duplicate", "speed, spike"; the
+// table's compact flags column (exact_duplicate and duplicate_time are both "duplicate").
+QString flagFamiliesText(std::uint32_t flags);
 // "name: description" of each flag set in `flags`, one per line.
 QString flagDescriptions(std::uint32_t flags);
 

@@ -22,7 +22,8 @@ gtest_discover_tests(sharksim_app_tests DISCOVERY_TIMEOUT 60
 # The kinematics plots and the playback bar: pure Qt widgets, so they also run on the offscreen
 # platform.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-add_executable(sharksim_plots_tests test_kinematics_plots.cpp test_playback_bar.cpp)
+add_executable(sharksim_plots_tests test_kinematics_plots.cpp test_playback_bar.cpp
+                                    test_qc_table_fit.cpp)
 target_link_libraries(sharksim_plots_tests PRIVATE sharksim_app Qt5::Test GTest::gtest)
 target_compile_definitions(sharksim_plots_tests PRIVATE
   SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

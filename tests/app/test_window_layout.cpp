@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QLabel>
+#include <QScrollBar>
+#include <QTableView>
 #include <QTest>
 #include <QtCharts/QChartView>
 
@@ -60,6 +63,30 @@ TEST_F(MainWindowTest, PlotsArePaintedToTheirEdgeAfterTheWindowGrows) {
   }
   EXPECT_EQ(unpainted, 0);
   window_->grabWindow().save(outputPath("window_grown_to_1600.png"));
+}
+
+// The QC table's flag columns needed horizontal scrolling at every size; now every column fits
+// the dock, in a 1024x700 window and a 1600x1000 one, and with the dock at its narrowest.
+TEST_F(MainWindowTest, TheQcTableFitsItsDockWithoutScrolling) {
+  ASSERT_TRUE(window_->openFile(kSeals));
+  auto* table = window_->findChild<QTableView*>("qcTableView");
+  ASSERT_NE(table, nullptr);
+  auto* dock = window_->findChild<QDockWidget*>("qcDock");
+  ASSERT_NE(dock, nullptr);
+  for (const QSize size : {QSize(1024, 700), QSize(1600, 1000), QSize(1024, 700)}) {
+    window_->resize(size);
+    if (size.width() == 1024 && table->width() > 400)  // the second 1024: the narrowest dock
+      window_->resizeDocks({dock}, {dock->minimumWidth()}, Qt::Horizontal);
+    QTest::qWait(50);
+    EXPECT_EQ(table->horizontalScrollBar()->maximum(), 0)
+        << size.width() << "x" << size.height() << ", table " << table->width() << " px";
+    int total = 0;
+    for (int c = 0; c < table->model()->columnCount(); ++c)
+      total += table->isColumnHidden(c) ? 0 : table->columnWidth(c);
+    EXPECT_LE(total, table->viewport()->width());
+    EXPECT_GT(table->columnWidth(QcTableModel::kFlagsColumn), 40);
+  }
+  window_->grabWindow().save(outputPath("window_qc_table_narrowest.png"));
 }
 
 }  // namespace
