@@ -4,16 +4,23 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QLabel>
 #include <QScrollBar>
 #include <QTableView>
 #include <QTest>
 #include <QtCharts/QChartView>
 
+#include <vtkRenderer.h>
+
 #include "KinematicsPlots.h"
+#include "PlaybackBar.h"
 #include "QcTableModel.h"
 #include "WindowTestSupport.h"
 #include "core/track/QcFlags.h"
+#include "render/Overlay2D.h"
+#include "render/PlaybackScene.h"
+#include "render/TrackScene.h"
 
 namespace sharksim::app {
 namespace {
@@ -87,6 +94,26 @@ TEST_F(MainWindowTest, TheQcTableFitsItsDockWithoutScrolling) {
     EXPECT_GT(table->columnWidth(QcTableModel::kFlagsColumn), 40);
   }
   window_->grabWindow().save(outputPath("window_qc_table_narrowest.png"));
+}
+
+// At 1024x700 the view's legend covered the scene's title: the title now keeps clear of it.
+TEST_F(MainWindowTest, At1024x700TheLegendLeavesTheTitleClear) {
+  window_->resize(1024, 700);
+  QApplication::processEvents();
+  for (const QString& file : {kSeals, kSample}) {
+    ASSERT_TRUE(window_->openFile(file));
+    QApplication::processEvents();
+    window_->playbackBar()->seek(60.0);
+    render::TrackScene& track = window_->scene()->track();
+    const int view_px = window_->renderer()->GetSize()[0];
+    render::OverlayFont title_font;
+    title_font.size_px = 18;
+    title_font.bold = true;
+    const int title_right = 12 + render::textWidthPx(track.shownTitle(), title_font);
+    EXPECT_LT(title_right, view_px - 10 - track.legendWidthPx()) << track.shownTitle();
+    window_->grabWindow().save(
+        outputPath(QString("window_1024_title_%1.png").arg(QFileInfo(file).baseName())));
+  }
 }
 
 }  // namespace
