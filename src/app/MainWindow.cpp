@@ -138,68 +138,6 @@ MainWindow::~MainWindow() {
   model_->setTable(nullptr);
 }
 
-void MainWindow::warmUpRenderer() {
-  if (warmed_up_) return;
-  warmed_up_ = true;
-  if (!scene_->empty() || loading_) {
-    emit rendererReady();  // a track came first: its first frame compiled the shaders
-    return;
-  }
-  // Ten level fixes with one of each kind of marker (excluded rings for a speed outlier and for
-  // both duplicates, a note for a gap, whose dashes are drawn too): every shader the scene uses
-  // is then compiled here, not in the first file's first frame (the sample's took 70 ms).
-  QcTable tiny;
-  const double xs[] = {0, 1, 2, 9, 3, 3, 3.5, 4, 5, 6};
-  const double ts[] = {0, 2, 4, 6, 8, 8, 8, 10, 60, 62};
-  const std::uint32_t flags[] = {0, 0,          0, kSpeed, 0, kExactDuplicate, kDuplicateTime,
-                                 0, kGapBefore, 0};
-  constexpr std::size_t n = std::size(xs);
-  for (std::size_t i = 0; i < n; ++i) {
-    Fix fix;
-    fix.time_s = ts[i];
-    fix.x_m = xs[i];
-    fix.y_m = i == 5 ? 0.3 * 4 : 0.3 * static_cast<double>(i);
-    fix.row = static_cast<std::uint32_t>(i + 2);
-    fix.flags = flags[i];
-    tiny.fixes.push_back(fix);
-    tiny.used.push_back((flags[i] & kExcludingFlags) == 0);
-  }
-  tiny.speed_m_s.assign(n, 0.5);
-  tiny.overrides.assign(n, UseOverride::Automatic);
-  tiny.summary.fixes = n;
-  tiny.summary.used = static_cast<std::size_t>(std::count(tiny.used.begin(), tiny.used.end(), 1));
-  tiny.summary.end_time_s = tiny.summary.duration_s = ts[n - 1];
-  tiny.summary.median_step_m = 1.0;
-  tiny.summary.median_interval_s = 2.0;
-  tiny.summary.gap_threshold_s = 30.0;
-  try {
-    SimulationOptions model;
-    model.mesh_vertices = kMinSharkVertices;
-    Simulation sim(tiny, model);
-    render::PlaybackScene warm;
-    warm.build(sim, tiny, renderer_, playbackOptions());
-    render();
-    warm.clear();
-  } catch (const std::exception&) {
-    // Only a warm-up: the first file then compiles the shaders itself.
-  }
-  if (scene_->empty())
-    placeholder_->showMessage(renderer_,
-                              tr("Open a track file: File > Open, or drop it here.").toStdString());
-  render();
-  emit rendererReady();
-}
-
-void MainWindow::showEvent(QShowEvent* event) {
-  QMainWindow::showEvent(event);
-  if (docks_sized_) return;
-  docks_sized_ = true;
-  // 40% of the window for the QC table (the table fits any width), the rest for the view:
-  // at 1024 px a fixed 560 px left the view 460 px, where the legend covered the title.
-  const int qc_px = std::clamp(width() * 40 / 100, 300, 560);
-  resizeDocks({ui_->qcDock}, {qc_px}, Qt::Horizontal);
-}
-
 void MainWindow::closeEvent(QCloseEvent* event) {
   settings_.save();
   QMainWindow::closeEvent(event);
