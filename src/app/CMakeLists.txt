@@ -16,12 +16,15 @@ add_library(sharksim_app STATIC
   GlSetup.cpp
   KinematicsPlots.cpp
   KinematicsStepDialog.cpp
+  KinematicsPlotsExport.cpp
   BackgroundTask.h
   MainWindow.cpp
   MainWindowActions.cpp
   MainWindowExports.cpp
   MainWindowView.cpp
   PlaybackBar.cpp
+  PlotTimeAxis.cpp
+  QcTableFit.cpp
   QcTableModel.cpp
   RecentFiles.cpp
   SettingsDialog.cpp

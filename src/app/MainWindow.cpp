@@ -29,6 +29,7 @@
 #include "BackgroundTask.h"
 #include "KinematicsPlots.h"
 #include "PlaybackBar.h"
+#include "QcTableFit.h"
 #include "QcTableModel.h"
 #include "RecentFiles.h"
 #include "TrackSession.h"
@@ -103,14 +104,9 @@ MainWindow::MainWindow(QWidget* parent)
   ui_->qcTableView->setModel(sorted_);
   ui_->qcTableView->setSortingEnabled(true);
   ui_->qcTableView->sortByColumn(QcTableModel::kRowColumn, Qt::AscendingOrder);
-  ui_->qcTableView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  // Column widths from the first 100 rows, not 1,000 (Qt's default): a million-fix track's
-  // thousands of flagged rows otherwise cost the first paint tens of milliseconds.
-  ui_->qcTableView->horizontalHeader()->setResizeContentsPrecision(100);
-  ui_->qcTableView->horizontalHeader()->setStretchLastSection(false);
   ui_->qcTableView->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 6);
-  ui_->qcDock->setMinimumWidth(360);
-  resizeDocks({ui_->qcDock}, {560}, Qt::Horizontal);
+  new QcTableFit(ui_->qcTableView);  // owned by the view
+  ui_->qcDock->setMinimumWidth(300);
 
   plots_ = new KinematicsPlots(this);
   auto* plots_dock = new QDockWidget(tr("Kinematics: speed (top) and tail-beat frequency"), this);
@@ -130,6 +126,7 @@ MainWindow::MainWindow(QWidget* parent)
   placeholder_->showMessage(renderer_,
                             tr("Open a track file: File > Open, or drop it here.").toStdString());
   buildMenus();
+  updateActions();
   connectActions();
   connectExports();
   rebuildRecentMenu();
@@ -140,58 +137,6 @@ MainWindow::~MainWindow() {
   // The members go before the QWidget base, which hides the table view while it dies, and the
   // view then asks the model for its rows: the model must not point into the session any more.
   model_->setTable(nullptr);
-}
-
-void MainWindow::warmUpRenderer() {
-  if (warmed_up_) return;
-  warmed_up_ = true;
-  if (!scene_->empty() || loading_) {
-    emit rendererReady();  // a track came first: its first frame compiled the shaders
-    return;
-  }
-  // Ten level fixes with one of each kind of marker (excluded rings for a speed outlier and for
-  // both duplicates, a note for a gap, whose dashes are drawn too): every shader the scene uses
-  // is then compiled here, not in the first file's first frame (the sample's took 70 ms).
-  QcTable tiny;
-  const double xs[] = {0, 1, 2, 9, 3, 3, 3.5, 4, 5, 6};
-  const double ts[] = {0, 2, 4, 6, 8, 8, 8, 10, 60, 62};
-  const std::uint32_t flags[] = {0, 0,          0, kSpeed, 0, kExactDuplicate, kDuplicateTime,
-                                 0, kGapBefore, 0};
-  constexpr std::size_t n = std::size(xs);
-  for (std::size_t i = 0; i < n; ++i) {
-    Fix fix;
-    fix.time_s = ts[i];
-    fix.x_m = xs[i];
-    fix.y_m = i == 5 ? 0.3 * 4 : 0.3 * static_cast<double>(i);
-    fix.row = static_cast<std::uint32_t>(i + 2);
-    fix.flags = flags[i];
-    tiny.fixes.push_back(fix);
-    tiny.used.push_back((flags[i] & kExcludingFlags) == 0);
-  }
-  tiny.speed_m_s.assign(n, 0.5);
-  tiny.overrides.assign(n, UseOverride::Automatic);
-  tiny.summary.fixes = n;
-  tiny.summary.used = static_cast<std::size_t>(std::count(tiny.used.begin(), tiny.used.end(), 1));
-  tiny.summary.end_time_s = tiny.summary.duration_s = ts[n - 1];
-  tiny.summary.median_step_m = 1.0;
-  tiny.summary.median_interval_s = 2.0;
-  tiny.summary.gap_threshold_s = 30.0;
-  try {
-    SimulationOptions model;
-    model.mesh_vertices = kMinSharkVertices;
-    Simulation sim(tiny, model);
-    render::PlaybackScene warm;
-    warm.build(sim, tiny, renderer_, playbackOptions());
-    render();
-    warm.clear();
-  } catch (const std::exception&) {
-    // Only a warm-up: the first file then compiles the shaders itself.
-  }
-  if (scene_->empty())
-    placeholder_->showMessage(renderer_,
-                              tr("Open a track file: File > Open, or drop it here.").toStdString());
-  render();
-  emit rendererReady();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -241,8 +186,7 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   model_->setTable(nullptr);
   scene_->clear();
   session_ = std::move(result->session);
-  if (result->series)
-    plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  if (result->series) plotSeries(std::move(*result->series));
   // The window stays responsive between the steps left to the GUI thread (plots, scene actors,
   // the first frame): each is under 100 ms even for a million fixes, but not all three together.
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
@@ -323,8 +267,7 @@ bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
   scene_->clear();
   session_->table = std::move(result->table);
   session_->sim = std::move(result->sim);
-  if (result->series)
-    plots_->setSeries(std::move(*result->series), session_->table.options.vmax_m_s);
+  if (result->series) plotSeries(std::move(*result->series));
   prepared_scene_ = std::move(result->scene);
   showTable(result->series != nullptr);
   playback_->seek(t_s);
@@ -342,8 +285,6 @@ void MainWindow::showSession(bool series_ready) {
   }
   individual_picker_->setCurrentIndex(static_cast<int>(session_->individual));
   individual_picker_->setEnabled(session_->file.individuals.size() > 1);
-  for (QAction* action : {ui_->actionExportQc, ui_->actionSaveScreenshot, ui_->actionResetView})
-    action->setEnabled(true);
   // A track opens in the view its scale calls for (docs/app.md): the chase camera when fixes
   // are a body length or two apart, the map when they are far apart. The user's choice holds
   // until the next file or animal.
@@ -357,6 +298,7 @@ void MainWindow::showTable(bool series_ready) {
   ui_->flagCountsLabel->setToolTip(flagCountsToolTip(session_->table));
   setWindowTitle(QString::fromStdString(session_->title()) + " - SharkSim");
   placeholder_->clear();
+  updateActions();
   if (!session_->sim) {
     playback_->clearTrack();
     placeholder_->showMessage(renderer_,
@@ -368,15 +310,27 @@ void MainWindow::showTable(bool series_ready) {
                 std::move(prepared_scene_));
   playback_->setTrack(session_->sim->startTime_s(), session_->sim->endTime_s(),
                       session_->table.time_kind, session_->table.summary.start_time_s);
-  playback_->setRate(settings_.playback_rate);
+  // The rate the user last picked, or fit for a track that would play for hours at it (a
+  // 290-day seal at x1); an automatic fit is not remembered (docs/app.md).
+  const double duration_s = session_->sim->endTime_s() - session_->sim->startTime_s();
+  if (settings_.playback_fit || PlaybackClock::opensAtFit(duration_s, settings_.playback_rate))
+    playback_->setFit();
+  else
+    playback_->setRate(settings_.playback_rate);
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   if (series_ready) {
     series_ready = false;  // computed by the loading thread
   } else {
-    plots_->setSeries(computeKinematicsSeries(*session_->sim, session_->table),
-                      session_->table.options.vmax_m_s);
+    plotSeries(computeKinematicsSeries(*session_->sim, session_->table));
   }
   showTime(session_->sim->startTime_s(), 0.0);
+}
+
+void MainWindow::plotSeries(KinematicsSeries series) {
+  const QcTable& table = session_->table;
+  plots_->setTitle(QString::fromStdString(session_->title()));
+  plots_->setSeries(std::move(series), table.options.vmax_m_s,
+                    table.time_kind == TimeKind::UtcDateTime, table.summary.start_time_s);
 }
 
 render::PlaybackOptions MainWindow::playbackOptions() const {
@@ -390,6 +344,7 @@ render::PlaybackOptions MainWindow::playbackOptions() const {
 
 void MainWindow::showTime(double t_s, double wall_dt_s) {
   if (!session_ || !session_->sim || scene_->empty()) return;
+  scene_->setPlaybackRate(playback_->clock().rate());  // for the tail beat it draws
   scene_->setTime(t_s, wall_dt_s);
   plots_->setCursorTime(t_s);
   render();

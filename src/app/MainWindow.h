@@ -10,8 +10,10 @@
 #include <QStringList>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "AppSettings.h"
+#include "core/sim/KinematicsSeries.h"
 #include "core/track/QcTable.h"
 
 class QActionGroup;
@@ -66,7 +68,8 @@ class MainWindow : public QMainWindow {
   bool exportVideo(const QString& path, double from_s, double to_s, double fps, double speed,
                    QSize size);
   bool exportPlots(const QString& path);  // .png or .svg
-  // The whole window as on screen, 3D view included (a plain grab() leaves the view blank).
+  // The whole window as on screen, 3D view included (a plain grab() leaves the view blank): the
+  // view's current frame, drawn and read back from VTK at the call, so it never lags a load.
   QImage grabWindow();
 
   // Off in tests and batch screenshots: errors go to lastError() and errorOccurred() only.
@@ -99,15 +102,19 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
   bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   // Draws a tiny track once, out of sight of the user, after the view's first frame (when its
   // OpenGL context exists): llvmpipe compiles every shader of the scene on its first use (70 ms
   // for the sample), which would otherwise fall into the first file's load.
   void warmUpRenderer();
+  // The 3D view's current frame from VTK's framebuffer; null before the view has a context.
+  QImage renderedView();
   void setUpTrackViewInput();
   void showTrackViewToolTip();
   void buildMenus();
+  void updateActions();  // exports enabled only with something to export
   void connectActions();
   void connectExports();
   void reportError(const QString& action, const QString& message);
@@ -116,6 +123,8 @@ class MainWindow : public QMainWindow {
   // Model, scene and plots of session_'s table (after another individual, an override).
   void showTable(bool series_ready = false);
   void showTime(double t_s, double wall_dt_s);
+  // The plots of session_'s table: its vmax, its dates, its title for exports.
+  void plotSeries(KinematicsSeries series);
   void focusSelectedFix();
   void rebuildRecentMenu();
   void render();
@@ -134,6 +143,7 @@ class MainWindow : public QMainWindow {
   QComboBox* individual_picker_ = nullptr;
   PlaybackBar* playback_ = nullptr;
   KinematicsPlots* plots_ = nullptr;
+  std::vector<QAction*> path_actions_;  // need a path: kinematics, video, plots, screenshot
   QActionGroup* colouring_group_ = nullptr;
   QActionGroup* camera_group_ = nullptr;
   vtkGenericOpenGLRenderWindow* render_window_ = nullptr;  // owned by the view
@@ -141,7 +151,8 @@ class MainWindow : public QMainWindow {
   bool dialogs_enabled_ = true;
   bool loading_ = false;
   bool warmed_up_ = false;
-  bool true_size_ = false;         // View > True size: the animal never drawn enlarged
+  bool true_size_ = false;  // View > True size: the animal never drawn enlarged
+  bool docks_sized_ = false;
   QTimer* hover_timer_ = nullptr;  // tool tips over the 3D view
   QPoint hover_pos_;
   QPoint drag_from_;

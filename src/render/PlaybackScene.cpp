@@ -114,6 +114,7 @@ struct PlaybackScene::Parts {
   unsigned long before_render_tag = 0;
   vtkMTimeType viewed_camera_mtime = 0;
   int viewed_size[2] = {0, 0};
+  double playback_rate = 1.0;
 };
 
 PlaybackScene::PlaybackScene() : parts_(std::make_unique<Parts>()) {}
@@ -307,7 +308,7 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
 void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   Parts& p = *parts_;
   if (!p.sim) return;
-  p.frame = p.sim->frameAt(t_s);
+  p.frame = p.sim->frameAt(t_s, FrameDisplay{p.playback_rate});
   p.shark->update(p.frame);
   const CameraTarget target{p.frame.state.root + glm::dvec3(0.0, 0.0, p.frame.display_lift_m),
                             p.frame.state.heading_deg, p.sim->options().body_length_m};
@@ -319,6 +320,7 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   vtkCamera* camera = p.renderer->GetActiveCamera();
   const int* size = p.renderer->GetSize();
   const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+  p.track.fitTitle(size[0]);  // clear of the legend in a narrow view
   std::optional<CameraPose> overview;
   if (p.rig.mode() == CameraMode::Overview) {
     // The static scene's fit, which keeps the track clear of the legend; refitted only when
@@ -520,6 +522,10 @@ void PlaybackScene::setCameraMode(CameraMode mode) {
     p.rig.setMode(mode, p.renderer->GetActiveCamera());
   else
     p.rig.setMode(mode, CameraPose{});
+}
+
+void PlaybackScene::setPlaybackRate(double rate) {
+  parts_->playback_rate = rate;
 }
 
 const SimFrame& PlaybackScene::frame() const {

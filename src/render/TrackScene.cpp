@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+#include <tuple>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -19,6 +19,7 @@
 #include <vtkTextProperty.h>
 
 #include "core/track/QcFlags.h"
+#include "core/util/TimeText.h"
 #include "render/CameraFit.h"
 #include "render/FixMarkers.h"
 #include "render/GridPlane.h"
@@ -33,17 +34,6 @@ namespace {
 constexpr double kViewElevationDeg = 60.0;  // above the horizon, looking north
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string formatNumber(double value, int significant) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*g", significant, value);
-  return text;
-}
-
-std::string formatDuration(double seconds) {
-  const TimeAxis axis = chooseTimeAxis(seconds);
-  return formatNumber(seconds / axis.seconds_per_unit, 3) + " " + axis.unit;
-}
 
 vtkSmartPointer<vtkActor> makeLineActor(vtkPolyData* lines, double width_px,
                                         const std::array<double, 3>& rgb,
@@ -80,7 +70,7 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
   if (geometry.gaps->GetNumberOfCells() > 0) {
     entries.push_back({options.show_gaps ? LegendGlyph::DashedLine : LegendGlyph::ThinLine,
                        {115, 117, 128},
-                       "gap over " + formatDuration(table.summary.gap_threshold_s),
+                       "gap over " + formatSpan(table.summary.gap_threshold_s),
                        {},
                        false});
   }
@@ -143,6 +133,9 @@ struct TrackScene::Parts {
   vtkSmartPointer<vtkPoints> halo_points;
   vtkSmartPointer<vtkPolyData> halo_data;
   vtkSmartPointer<vtkActor> halo;
+  // The title and summary as built, and the width they were last fitted to.
+  std::vector<std::tuple<vtkSmartPointer<vtkTextActor>, std::string, OverlayFont>> titles;
+  int fitted_width_px = -1;
 
   void add(vtkProp* prop) {
     props.emplace_back(prop);
@@ -238,8 +231,55 @@ double TrackScene::floatError_m() const {
   return 1.2e-7 * 0.5 * parts_->metrics.diagonal_m;
 }
 
+namespace {
+
+// `text` cut in the middle, on character (UTF-8 code point) boundaries, to fit `room_px`.
+std::string middleElided(const std::string& text, const OverlayFont& font, int room_px) {
+  if (textWidthPx(text, font) <= room_px) return text;
+  std::vector<std::size_t> starts;  // of each code point
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) starts.push_back(i);
+  }
+  starts.push_back(text.size());
+  const std::size_t chars = starts.size() - 1;
+  for (std::size_t keep = chars; keep-- > 2;) {
+    const std::size_t tail = keep / 2, head = keep - tail;
+    const std::string cut =
+        text.substr(0, starts[head]) + "\xE2\x80\xA6" + text.substr(starts[chars - tail]);
+    if (textWidthPx(cut, font) <= room_px) return cut;
+  }
+  return "\xE2\x80\xA6";
+}
+
+}  // namespace
+
+void TrackScene::fitTitle(int viewport_width_px) {
+  Parts& p = *parts_;
+  if (p.titles.empty() || viewport_width_px == p.fitted_width_px) return;
+  p.fitted_width_px = viewport_width_px;
+  // From x = 12 to 8 px short of the legend (10 px from the right edge), or of the edge, at
+  // the overlay scale.
+  const double s = p.options.overlay_scale;
+  const int legend_px = static_cast<int>(
+      std::lround(p.legend.widthPx() > 0 ? p.legend.widthPx() + 18.0 * s : 12.0 * s));
+  const int room_px = viewport_width_px - static_cast<int>(std::lround(12.0 * s)) - legend_px;
+  for (auto& [actor, text, font] : p.titles) {
+    const std::string shown = middleElided(text, font, room_px);
+    if (shown != actor->GetInput()) actor->SetInput(shown.c_str());
+  }
+}
+
+std::string TrackScene::shownTitle() const {
+  const auto& titles = parts_->titles;
+  return titles.empty() ? std::string() : std::get<0>(titles.front())->GetInput();
+}
+
 int TrackScene::legendHeightPx() const {
   return parts_->legend.heightPx();
+}
+
+int TrackScene::legendWidthPx() const {
+  return parts_->legend.widthPx();
 }
 
 void TrackScene::setMarkerScale(double factor) {
@@ -404,9 +444,12 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
 
   const std::vector<std::size_t>& family_counts = prepared->family_counts;
   if (options.show_legend) {
-    p.legend = SceneLegend(legendEntries(table, geometry, family_counts, options), 13,
-                           options.overlay_scale);
-    for (const auto& prop : p.legend.props()) p.add(prop);
+    // A compact legend of a clean track has no row left: no empty box either.
+    std::vector<LegendEntry> entries = legendEntries(table, geometry, family_counts, options);
+    if (!entries.empty()) {
+      p.legend = SceneLegend(std::move(entries), 13, options.overlay_scale);
+      for (const auto& prop : p.legend.props()) p.add(prop);
+    }
   }
   if (options.show_time_bar) {
     for (const auto& prop : makeTimeBar(m.time_axis, t_end, options.overlay_scale)) p.add(prop);
@@ -415,7 +458,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   const std::size_t flagged = prepared->flagged;
   const std::string subtitle =
       std::to_string(table.size()) + " fixes, " + std::to_string(table.summary.used) + " used, " +
-      std::to_string(flagged) + " flagged   |   " + formatDuration(table.summary.duration_s) +
+      std::to_string(flagged) + " flagged   |   " + formatSpan(table.summary.duration_s) +
       (options.show_grid ? "   |   grid " + formatDistance(m.grid_spacing_m) : std::string());
   if (options.show_title) {
     const double s = options.overlay_scale;
@@ -426,6 +469,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
         makeOverlayText(title, title_font, Corner::TopLeft, 12 * s, -10 * s, TextAnchor::LeftTop);
     addTextPlate(title_text);
     p.add(title_text);
+    p.titles = {{title_text, title, title_font}};
     if (!options.compact) {
       OverlayFont subtitle_font;
       subtitle_font.size_px = scaledFontPx(13, s);
@@ -434,6 +478,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
                                            -36 * s, TextAnchor::LeftTop);
       addTextPlate(subtitle_text);
       p.add(subtitle_text);
+      p.titles.emplace_back(subtitle_text, subtitle, subtitle_font);
     }
   }
   resetCamera();

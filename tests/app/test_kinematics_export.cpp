@@ -19,11 +19,13 @@
 
 #include "Exports.h"
 #include "KinematicsStepDialog.h"
-#include "MainWindowTest.h"
 #include "TrackSession.h"
+#include "WindowTestSupport.h"
 
 namespace sharksim::app {
 namespace {
+
+using namespace window_test;
 
 QString rowsText(qulonglong rows) {
   return QString("Writes %1 rows.").arg(QLocale().toString(rows));
@@ -49,7 +51,7 @@ void whenShown(const std::function<void(W*)>& check, int period_ms = 50) {
 
 TEST_F(MainWindowTest, TheStepDialogOffersTheTracksDefaultAndCountsRows) {
   ASSERT_TRUE(window_->openFile(kSeals, "EB2011_3000"));
-  auto* action = window_->findChild<QAction*>("Export &kinematics as CSV...");
+  auto* action = window_->findChild<QAction*>("actionExportKinematics");
   ASSERT_NE(action, nullptr);
   bool seen = false;
   whenShown<KinematicsStepDialog>([&](KinematicsStepDialog* dialog) {

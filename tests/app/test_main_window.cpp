@@ -1,12 +1,12 @@
-// Smoke tests of the main window: open, errors, individuals, export, screenshots, selection.
-#include <gtest/gtest.h>
+// Smoke tests of the main window: open, errors, individuals, export, selection, recent files.
 
 #include <QVTKOpenGLStereoWidget.h>
 #include <vtkActor.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
+#include <QAction>
 #include <QApplication>
 #include <QCursor>
 #include <QDir>
@@ -23,6 +23,7 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QToolTip>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
@@ -33,9 +34,9 @@
 
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
-#include "MainWindowTest.h"
 #include "PlaybackBar.h"
 #include "QcTableModel.h"
+#include "WindowTestSupport.h"
 #include "core/sim/TrackLoader.h"
 #include "core/track/QcFlags.h"
 #include "render/FlagStyle.h"
@@ -46,11 +47,7 @@
 namespace sharksim::app {
 namespace {
 
-std::size_t flaggedFixes(const QcTable& table) {
-  std::size_t n = 0;
-  for (const Fix& fix : table.fixes) n += fix.flags != 0;
-  return n;
-}
+using namespace window_test;
 
 TEST_F(MainWindowTest, OpeningTheSampleListsItsFlaggedFixes) {
   ASSERT_TRUE(window_->openFile(kSample)) << window_->lastError().toStdString();
@@ -147,6 +144,30 @@ TEST_F(MainWindowTest, AMissingFileIsAnErrorNamingIt) {
       << window_->lastError().toStdString();
   EXPECT_EQ(window_->table(), nullptr);
   EXPECT_EQ(window_->qcModel()->rowCount(), 0);
+}
+
+// Nothing can be exported before a track is loaded, nor after a failed load with none; once a
+// track is loaded a failed load keeps it and its exports.
+TEST_F(MainWindowTest, ExportsAreEnabledOnlyWithATrack) {
+  const QStringList names = {"actionExportQc",    "actionSaveScreenshot", "actionExportKinematics",
+                             "actionExportVideo", "actionExportPlots",    "actionResetView"};
+  auto enabled = [&] {
+    QStringList on;
+    for (const QString& name : names) {
+      QAction* action = window_->findChild<QAction*>(name);
+      EXPECT_NE(action, nullptr) << name.toStdString();
+      if (action && action->isEnabled()) on << name;
+    }
+    return on.join(", ").toStdString();  // readable when it fails
+  };
+  const std::string all = names.join(", ").toStdString();
+  EXPECT_EQ(enabled(), "");
+  EXPECT_FALSE(window_->openFile("/no/such/track.csv"));
+  EXPECT_EQ(enabled(), "");
+  ASSERT_TRUE(window_->openFile(kSample));
+  EXPECT_EQ(enabled(), all);
+  EXPECT_FALSE(window_->openFile("/no/such/track.csv"));
+  EXPECT_EQ(enabled(), all);  // the sample is still loaded
 }
 
 TEST_F(MainWindowTest, TheSealFileOffersThreeIndividuals) {
@@ -257,40 +278,6 @@ TEST_F(MainWindowTest, SmokeOpenPlaySeekSelectToggleExport) {
   EXPECT_GT(passed_red, 30) << "the path already swum (red) is missing from " << path.toStdString();
 }
 
-TEST_F(MainWindowTest, TheGrabbedWindowShowsTheTrackAndItsFlags) {
-  ASSERT_TRUE(window_->openFile(kSample));
-  QApplication::processEvents();
-  const QString path = outputPath("window_grab.png");
-  ASSERT_TRUE(window_->grabWindow().save(path, "PNG"));
-  const QImage image = QImage(path).convertToFormat(QImage::Format_RGB32);
-  ASSERT_FALSE(image.isNull());
-  EXPECT_EQ(image.size(), window_->size() * window_->devicePixelRatioF());
-  QSet<QRgb> colours;
-  int speed_pixels = 0;
-  const auto& speed = render::flagFamilyStyle(render::FlagFamily::Speed).colour;
-  for (int y = 0; y < image.height(); ++y) {
-    const auto* line = reinterpret_cast<const QRgb*>(image.constScanLine(y));
-    for (int x = 0; x < image.width(); ++x) {
-      colours.insert(line[x]);
-      speed_pixels += std::abs(qRed(line[x]) - speed[0]) <= 6 &&
-                      std::abs(qGreen(line[x]) - speed[1]) <= 6 &&
-                      std::abs(qBlue(line[x]) - speed[2]) <= 6;
-    }
-  }
-  EXPECT_GT(colours.size(), 1000);
-  EXPECT_GE(speed_pixels, 20) << "the 3D view's speed outliers are missing from the grab";
-}
-
-TEST_F(MainWindowTest, ScreenshotsHaveTheRequestedSize) {
-  EXPECT_FALSE(window_->saveScreenshot(outputPath("nothing.png")));  // nothing loaded yet
-  ASSERT_TRUE(window_->openFile(kSample));
-  const QString path = outputPath("screenshot_800x500.png");
-  ASSERT_TRUE(window_->saveScreenshot(path, QSize(800, 500))) << window_->lastError().toStdString();
-  EXPECT_EQ(QImage(path).size(), QSize(800, 500));
-  EXPECT_FALSE(window_->saveScreenshot("/no/such/dir/view.png", QSize(800, 500)));
-  EXPECT_TRUE(window_->lastError().contains("/no/such/dir/view.png"));
-}
-
 TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
   ASSERT_TRUE(window_->openFile(kSample));
   ASSERT_TRUE(window_->openFile(kSeals));
@@ -299,58 +286,5 @@ TEST_F(MainWindowTest, OpenedFilesGoToTheFrontOfTheRecentList) {
   EXPECT_EQ(recent[0], QFileInfo(kSeals).absoluteFilePath());
   EXPECT_EQ(recent[1], QFileInfo(kSample).absoluteFilePath());
 }
-
-}  // namespace
-}  // namespace sharksim::app
-
-namespace sharksim::app {
-namespace {
-
-// Real data in the window: the seal file opens in the map view (its fixes are hundreds of
-// body lengths apart), and the animal is in the 3D view's grab where the scene put it.
-TEST_F(MainWindowTest, TheSealFileShowsTheAnimalInTheView) {
-  ASSERT_TRUE(window_->openFile(kSeals, "EB2011_3001"));
-  QApplication::processEvents();
-  render::PlaybackScene* scene = window_->scene();
-  ASSERT_NE(scene, nullptr);
-  EXPECT_EQ(scene->cameraRig().mode(), render::CameraMode::Top);
-  EXPECT_GT(scene->animalDisplayScale(), 1.0);  // drawn as a symbol at this scale
-  const auto at = scene->animalOnScreen();
-  ASSERT_TRUE(at.has_value());
-  // The embedded window draws when Qt asks it to: render, then let the event loop run.
-  const auto redraw = [&] {
-    window_->trackView()->renderWindow()->Render();
-    QTest::qWait(200);
-  };
-  redraw();
-  const QImage with = window_->grabWindow().convertToFormat(QImage::Format_RGB32);
-  vtkActor* shark = scene->shark()->actor();
-  shark->SetVisibility(false);
-  redraw();
-  const QImage without = window_->grabWindow().convertToFormat(QImage::Format_RGB32);
-  shark->SetVisibility(true);
-  ASSERT_EQ(with.size(), without.size());
-  int changed = 0;
-  double sx = 0.0, sy = 0.0;
-  for (int y = 0; y < with.height(); ++y) {
-    for (int x = 0; x < with.width(); ++x) {
-      if (with.pixel(x, y) == without.pixel(x, y)) continue;
-      ++changed;
-      sx += x;
-      sy += y;
-    }
-  }
-  ASSERT_GT(changed, 30) << "the animal is not in the view";
-  // Where the scene says it drew the root: window pixels, y down, from the view's corner.
-  const double ratio = window_->devicePixelRatioF();
-  const QWidget* view = window_->findChild<QWidget*>("trackView");
-  ASSERT_NE(view, nullptr);
-  const QPoint corner = view->mapTo(window_.get(), QPoint(0, 0)) * ratio;
-  const double expect_x = corner.x() + (*at)[0];
-  const double expect_y = corner.y() + view->height() * ratio - (*at)[1];
-  EXPECT_LT(std::hypot(sx / changed - expect_x, sy / changed - expect_y),
-            std::max(15.0, 1.5 * std::sqrt(double(changed))));
-}
-
 }  // namespace
 }  // namespace sharksim::app

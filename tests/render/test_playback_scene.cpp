@@ -13,9 +13,12 @@
 
 #include "RenderTestSupport.h"
 #include "core/path/DisplayOffset.h"
+#include "render/Hud.h"
 #include "render/OffscreenView.h"
+#include "render/Overlay2D.h"
 #include "render/PlaybackScene.h"
 #include "render/SharkActor.h"
+#include "render/TrackScene.h"
 
 namespace sharksim::render {
 namespace {
@@ -186,6 +189,62 @@ TEST(PlaybackScene, DataWithoutDepthAreLiftedForDisplayOnly) {
   scene.setTime(0.5 * (sim.startTime_s() + sim.endTime_s()));
   EXPECT_NEAR(scene.frame().model_to_world[3][2] - scene.frame().state.root.z,
               displayLift_m(scene.frame().state.marker), 0.05);
+}
+
+// Played at x1000, the scene draws the tail beat slowed (a 1 m shark beats at most 1.2 Hz:
+// 1200 Hz on screen) and its read-out says so; back at x1 the beat is the true one.
+TEST(PlaybackScene, FastPlaybackDrawsTheTailBeatSlowedAndSaysSo) {
+  if (!test::haveDisplay()) return;
+  const QcTable table = test::loadDataTable("sample_leopard_shark_auv.csv");
+  Simulation sim(table, smallShark());
+  OffscreenView view(320, 240);
+  PlaybackScene scene;
+  scene.build(sim, table, view.renderer());
+  scene.setPlaybackRate(1000.0);
+  scene.setTime(300.0, 1.0 / 60.0);
+  EXPECT_DOUBLE_EQ(scene.frame().shown_phase_scale, kShownTailBeatCap_hz / 1200.0);
+  EXPECT_DOUBLE_EQ(scene.frame().tail_beat_hz, sim.phases().frequency_hz(300.0));
+  EXPECT_TRUE(makeHudReadout(scene.frame(), table, 1.0).tail_beat_slowed);
+  scene.setPlaybackRate(1.0);
+  scene.setTime(300.0);
+  EXPECT_DOUBLE_EQ(scene.frame().shown_phase_scale, 1.0);
+  EXPECT_FALSE(makeHudReadout(scene.frame(), table, 1.0).tail_beat_slowed);
+}
+
+// In a narrow view the legend covered the title: the title is cut in the
+// middle to the room left of the legend, and shown whole again in a wide view.
+TEST(PlaybackScene, ANarrowViewCutsTheTitleClearOfTheLegend) {
+  if (!test::haveDisplay()) return;
+  const QcTable table = test::loadDataTable("sample_leopard_shark_auv.csv");
+  Simulation sim(table, smallShark());
+  const std::string title = "bearded_seal_argos_alaska.csv - EB2011_3000";
+  PlaybackOptions options;
+  options.title = title;
+  for (const int width : {360, 1400}) {
+    OffscreenView view(width, 300);
+    PlaybackScene scene;
+    scene.build(sim, table, view.renderer(), options);
+    scene.setTime(300.0);
+    const std::string shown = scene.track().shownTitle();
+    if (width == 1400) {
+      EXPECT_EQ(shown, title);
+      continue;
+    }
+    ASSERT_NE(shown, title);
+    EXPECT_EQ(shown.rfind("bearded", 0), 0u) << shown;  // both ends kept
+    EXPECT_EQ(shown.substr(shown.size() - 4), "3000") << shown;
+    // At the overlay scale of a small output (0.7 here, a compact legend).
+    const double s = overlayScale(width, 300);
+    OverlayFont font;
+    font.size_px = scaledFontPx(18, s);
+    font.bold = true;
+    // Right of x = 12, clear of the legend (10 px from the right edge, 8 px of air), scaled.
+    const int legend_px = scene.track().legendWidthPx();
+    EXPECT_GT(legend_px, 60);
+    EXPECT_LE(12 * s + textWidthPx(shown, font), width - 18 * s - legend_px + 1) << shown;
+    view.render();
+    view.writePng(test::renderOutputPath("playback_narrow_title.png"));
+  }
 }
 
 }  // namespace
