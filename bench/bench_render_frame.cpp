@@ -64,15 +64,19 @@ void playFrames(benchmark::State& state, const QcTable& table, render::CameraMod
   view.render();
   const double wall_dt = 1.0 / 30.0;
   double t = sim.startTime_s() + 0.37 * (sim.endTime_s() - sim.startTime_s());
-  std::vector<double> frame_ms;
+  std::vector<double> frame_ms, step_ms;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     scene.setTime(std::min(t, sim.endTime_s()), wall_dt);
+    const auto t1 = std::chrono::steady_clock::now();
     view.render();
     frame_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    step_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     t += clock_dt_s;
   }
+  // The scene's own work before the render (clock, pose, skinning, view-dependent parts).
+  state.counters["step_ms"] = percentile(step_ms, 0.5);
   state.counters["median_ms"] = percentile(frame_ms, 0.5);
   state.counters["p95_ms"] = percentile(frame_ms, 0.95);
   state.counters["fixes"] = static_cast<double>(table.size());

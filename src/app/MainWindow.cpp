@@ -313,10 +313,15 @@ void MainWindow::showTable(bool series_ready) {
   // The rate the user last picked, or fit for a track that would play for hours at it (a
   // 290-day seal at x1); an automatic fit is not remembered (docs/app.md).
   const double duration_s = session_->sim->endTime_s() - session_->sim->startTime_s();
-  if (settings_.playback_fit || PlaybackClock::opensAtFit(duration_s, settings_.playback_rate))
-    playback_->setFit();
-  else
-    playback_->setRate(settings_.playback_rate);
+  {
+    // The frame drawn below shows the rate: a redraw for its change now would draw the new
+    // scene twice (a new scene's first frame uploads all its buffers).
+    const QSignalBlocker quiet(playback_);
+    if (settings_.playback_fit || PlaybackClock::opensAtFit(duration_s, settings_.playback_rate))
+      playback_->setFit();
+    else
+      playback_->setRate(settings_.playback_rate);
+  }
   QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   if (series_ready) {
     series_ready = false;  // computed by the loading thread

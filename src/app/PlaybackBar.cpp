@@ -107,6 +107,9 @@ void PlaybackBar::clearTrack() {
 
 void PlaybackBar::fillRates() {
   const QSignalBlocker block(rate_);
+  // Sized to its contents, the picker would lay the window out again at every item (40 ms for
+  // a seal's two dozen rates, on every load and QC toggle): once at the end instead.
+  rate_->setSizeAdjustPolicy(QComboBox::AdjustToContentsOnFirstShow);
   rate_->clear();
   rate_->addItem(QString(), kFitItem);
   rate_->setItemData(
@@ -120,6 +123,7 @@ void PlaybackBar::fillRates() {
                        Qt::ToolTipRole);
   }
   showRate();
+  rate_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
 }
 
 void PlaybackBar::showRate() {
