@@ -81,6 +81,7 @@ void playFrames(benchmark::State& state, const QcTable& table, render::CameraMod
   state.counters["p95_ms"] = percentile(frame_ms, 0.95);
   state.counters["fixes"] = static_cast<double>(table.size());
   state.counters["close_ups"] = static_cast<double>(scene.closeUp().rebuilds());
+  state.counters["close_up_ms"] = scene.closeUp().longestRebuild_ms();
 }
 
 void BM_PlaybackFrame(benchmark::State& state, render::CameraMode mode) {

@@ -1,6 +1,7 @@
 #include "render/CloseUp.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -91,6 +92,7 @@ bool CloseUp::update(const View& view, const Simulation& sim, const QcTable& tab
     return hide();
   }
   refused_radius_m_ = 0.0;
+  const auto started = std::chrono::steady_clock::now();
   NearbyCurveRequest request;
   request.centre = view.focal;
   request.radius_m = radius_m;
@@ -126,6 +128,10 @@ bool CloseUp::update(const View& view, const Simulation& sim, const QcTable& tab
   metres_per_px_ = view.metres_per_px;
   shown_ = true;
   ++rebuilds_;
+  longest_rebuild_ms_ =
+      std::max(longest_rebuild_ms_,
+               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+                   .count());
   return true;
 }
 

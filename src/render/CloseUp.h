@@ -70,6 +70,8 @@ class CloseUp {
   const glm::dvec3& centre() const { return centre_; }
   double radius_m() const { return radius_m_; }
   std::size_t rebuilds() const { return rebuilds_; }
+  // The longest a rebuild took (sampling, geometry), milliseconds: it runs on the render thread.
+  double longestRebuild_ms() const { return longest_rebuild_ms_; }
 
  private:
   bool shown_ = false;
@@ -77,6 +79,7 @@ class CloseUp {
   double radius_m_ = 0.0;
   double metres_per_px_ = 0.0;
   std::size_t rebuilds_ = 0;
+  double longest_rebuild_ms_ = 0.0;
   glm::dvec3 refused_centre_{0.0};  // where a close-up was last refused as too dense
   double refused_radius_m_ = 0.0;
 };

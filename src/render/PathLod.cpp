@@ -1,5 +1,6 @@
 #include "render/PathLod.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -289,10 +290,22 @@ void PathLod::showNear(const Simulation& sim, const QcTable& table, const Nearby
     Samples s;
     std::size_t begin = 0;
     for (std::size_t end : curve.run_ends) {
+      // Where each point is along its segment, for the colours: the chords' lengths summed
+      // (they are within a third of a pixel of the curve), so the arc length is integrated
+      // only where a run starts inside a segment. Per point it cost 25 ms for a dense track.
+      double along_m = 0.0;
       for (std::size_t i = begin; i < end; ++i) {
         const CurvePoint& p = curve.points[i];
+        const CurvePoint* before = i > begin ? &curve.points[i - 1] : nullptr;
+        if (before && before->segment == p.segment) {
+          along_m += glm::length(p.position - before->position);
+        } else if (before && p.segment == before->segment + 1 && before->u == 1.0) {
+          along_m = glm::length(p.position - before->position);  // from the knot
+        } else {
+          along_m = p.u > 0.0 ? arc.lengthTo_m(space, p.segment, p.u) : 0.0;
+        }
         const double length_m = arc.segmentLength_m(p.segment);
-        const double f = length_m > 0.0 ? arc.lengthTo_m(space, p.segment, p.u) / length_m : p.u;
+        const double f = length_m > 0.0 ? along_m / length_m : p.u;
         const auto values = knots.along(p.segment, std::clamp(f, 0.0, 1.0));
         s.push(knots.lifted(p.position, values[kMarker]), values, true);
       }
