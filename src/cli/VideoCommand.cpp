@@ -11,6 +11,7 @@
 
 #include "Commands.h"
 #include "SceneArguments.h"
+#include "core/util/TimeText.h"
 #include "render/VideoEncoder.h"
 
 namespace sharksim::cli {
@@ -99,9 +100,9 @@ Runner addVideoCommand(CLI::App& app) {
     options.fps = args->fps;
     render::VideoEncoder encoder(out, options);
     if (!args->quiet) {
-      std::cerr << "video: " << (to - from) << " s of track at x" << speed << ", " << frames
-                << " frames at " << args->fps << " fps, " << options.width << "x" << options.height
-                << " (" << encoder.backend() << ")\n";
+      std::cerr << "video: " << formatSpan(to - from) << " of track at " << formatRate(speed)
+                << ", " << frames << " frames at " << args->fps << " fps, " << options.width << "x"
+                << options.height << " (" << encoder.backend() << ")\n";
     }
     ProgressBar progress(frames);
     std::vector<std::uint8_t> rgb;
