@@ -1,5 +1,7 @@
 #include "KinematicsPlots.h"
 
+#include "core/util/NiceStep.h"
+
 #include <QCoreApplication>
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
@@ -33,15 +35,6 @@ constexpr double kValueTickSpacing_px = 36.0;
 constexpr double kWheelZoomPerNotch = 0.8;
 constexpr double kMinSpan_s = 1.0;
 constexpr int kFixDot_px = 4;
-
-// 1, 2 or 5 times a power of ten, near span / count: ticks people read at a glance.
-double niceStep(double span, double count) {
-  const double raw = span / std::max(1.0, count);
-  if (!(raw > 0.0)) return 1.0;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / power;
-  return (m <= 1.000001 ? 1.0 : m <= 2.000001 ? 2.0 : m <= 5.000001 ? 5.0 : 10.0) * power;
-}
 
 // Value axes round out to whole steps with fixed ticks, so both ends are labelled (Qt's dynamic
 // ticks can drop the last label to rounding).

@@ -1,5 +1,7 @@
 #include "render/Overlay2D.h"
 
+#include "core/util/NiceStep.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -170,16 +172,8 @@ int scaledFontPx(int size_px, double scale) {
 }
 
 double niceStep(double range, int max_steps) {
-  if (!std::isfinite(range) || range <= 0.0 || max_steps < 1) return 1.0;
-  const double raw = range / max_steps;
-  double decade = std::pow(10.0, std::floor(std::log10(raw)));
-  for (;;) {
-    for (double mantissa : {1.0, 2.0, 5.0}) {
-      // A relative tolerance keeps 100 / 10 from landing on the next step by rounding.
-      if (mantissa * decade >= raw * (1.0 - 1e-9)) return mantissa * decade;
-    }
-    decade *= 10.0;
-  }
+  if (max_steps < 1) return 1.0;
+  return sharksim::niceStep(range, static_cast<double>(max_steps));
 }
 
 }  // namespace sharksim::render

@@ -1,5 +1,7 @@
 #include "core/util/TimeTicks.h"
 
+#include "core/util/NiceStep.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,15 +14,6 @@ namespace {
 constexpr double kDay_s = 86400.0;
 constexpr const char* kMonths[] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
                                    "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
-
-// 1, 2 or 5 x 10^k: the smallest such step that keeps span / step within `count`.
-double niceStep(double span, double count) {
-  const double raw = span / std::max(1.0, count);
-  if (!(raw > 0.0)) return 1.0;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double m = raw / power;
-  return (m <= 1.000001 ? 1.0 : m <= 2.000001 ? 2.0 : m <= 5.000001 ? 5.0 : 10.0) * power;
-}
 
 enum class StepKind { Seconds, Days, Months, Years };
 struct DateStep {
