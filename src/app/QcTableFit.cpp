@@ -58,7 +58,7 @@ std::vector<int> fitColumnWidths(const std::vector<int>& natural, const std::vec
   return widths;
 }
 
-QcTableFit::QcTableFit(QTableView* view) : QObject(view), view_(view) {
+QcTableFit::QcTableFit(QTableView* view) : QObject(view), view_(view), viewport_(view->viewport()) {
   QHeaderView* header = view->horizontalHeader();
   header->setSectionResizeMode(QHeaderView::Fixed);  // widths are ours (fit)
   header->setStretchLastSection(false);
@@ -113,7 +113,9 @@ void QcTableFit::fit() {
 }
 
 bool QcTableFit::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == view_->viewport() && event->type() == QEvent::Resize) fit();
+  // The viewport as it was given: while the view is being destroyed it is no longer a scroll
+  // area, and asking it for its viewport is undefined (UBSan found it).
+  if (watched == viewport_ && event->type() == QEvent::Resize) fit();
   return QObject::eventFilter(watched, event);
 }
 

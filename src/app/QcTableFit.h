@@ -38,6 +38,7 @@ class QcTableFit : public QObject {
   void showColumnMenu(const QPoint& at);
 
   QTableView* view_;
+  QObject* viewport_;  // the view's, compared with, never called
 };
 
 }  // namespace sharksim::app
