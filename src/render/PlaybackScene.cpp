@@ -311,7 +311,7 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   p.frame = p.sim->frameAt(t_s, FrameDisplay{p.playback_rate});
   p.shark->update(p.frame);
   const CameraTarget target{p.frame.state.root + glm::dvec3(0.0, 0.0, p.frame.display_lift_m),
-                            p.frame.state.heading_deg, p.sim->options().body_length_m};
+                            p.frame.state.grid_heading_deg, p.sim->options().body_length_m};
   if (!(wall_dt_s > 0.0)) {
     // A seek (or a still image): the camera takes its place at once instead of swinging there.
     p.rig.resetSmoothing();

@@ -64,7 +64,7 @@ TEST(SharkRig, NoseStaysOnThePathAheadOfTheRoot) {
     worst_m = std::max(worst_m, std::hypot(nose.x - on_path.x, nose.y - on_path.y));
     // Ahead of the root: the nose is on the heading side.
     const glm::dvec3 ahead = nose - state.root;
-    const double heading = state.heading_deg * 3.14159265358979323846 / 180.0;
+    const double heading = state.grid_heading_deg * 3.14159265358979323846 / 180.0;
     EXPECT_GT(ahead.x * std::sin(heading) + ahead.y * std::cos(heading), 0.25) << t;
   }
   // The head is damped (front third): it sways a few centimetres about the path, no more.
@@ -90,7 +90,7 @@ TEST(SharkRig, RightBendSwingsTheTailToTheRight) {
   EXPECT_LT(skinned.z_m[tail], mesh.z_m[tail] - 0.1);
   // Placed heading north, right is east: the tail (behind, bent right) lies east of the axis.
   PathState north;
-  north.heading_deg = 0.0;
+  north.grid_heading_deg = 0.0;
   const glm::dvec3 tail_world =
       glm::dvec3(sharkModelToWorld(skeleton, north) *
                  glm::dvec4(skinned.x_m[tail], skinned.y_m[tail], skinned.z_m[tail], 1.0));

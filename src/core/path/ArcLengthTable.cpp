@@ -25,17 +25,76 @@ constexpr std::array<double, 4> kWeights4{0.3478548451374538, 0.6521451548625461
                                           0.6521451548625461, 0.3478548451374538};
 constexpr int kMaxLevel = 12;
 
-// |P'(u)| of one segment as a quadratic in u, c0 + u (c1 + u c2), expanded once: the quadrature
-// evaluates it tens of times per solve, and the expanded form is 9 multiply-adds.
+// A metric that changes by under 1e-6 across a segment changes its length by under 1e-6: it is
+// taken as constant there (every segment under 600 m within 1,000 km of the centre).
+bool nearlyEqual(const SegmentMetric& a, const SegmentMetric& b) {
+  return std::fabs(a[0] - b[0]) < 1e-6f && std::fabs(a[1] - b[1]) < 1e-6f &&
+         std::fabs(a[2] - b[2]) < 1e-6f;
+}
+
+// |P'(u)| of one segment. P' is a quadratic in u, c0 + u (c1 + u c2), expanded once: the
+// quadrature evaluates it tens of times per solve, and the expanded form is 9 multiply-adds.
+// With metrics (ArcLengthTable.h) the horizontal part of P' is measured in the metric, which
+// varies along the segment as the quadratic through its values at u = 0, 1/2 and 1. On a short
+// segment it is nearly constant and taken so; on a long one |P'|^2 is a polynomial of degree 6 in
+// u, expanded once.
 struct SegmentSpeed {
+  enum class Metric { Plane, Constant, Varying };
   glm::dvec3 c0, c1, c2;
-  explicit SegmentSpeed(const HermiteSegment& h)
+  Metric metric = Metric::Plane;
+  double xx = 1.0, xy = 0.0, yy = 1.0;  // Constant
+  std::array<double, 7> q{};            // Varying: |P'(u)|^2 = q0 + q1 u + ... + q6 u^6
+  explicit SegmentSpeed(const HermiteSegment& h, const SegmentMetric* m = nullptr)
       : c0(h.t0),
         c1(6.0 * (h.p1 - h.p0) - 4.0 * h.t0 - 2.0 * h.t1),
-        c2(-6.0 * (h.p1 - h.p0) + 3.0 * h.t0 + 3.0 * h.t1) {}
+        c2(-6.0 * (h.p1 - h.p0) + 3.0 * h.t0 + 3.0 * h.t1) {
+    if (!m) return;
+    if (nearlyEqual(m[0], m[1]) && nearlyEqual(m[1], m[2])) {
+      metric = Metric::Constant;
+      xx = m[1][0], xy = m[1][1], yy = m[1][2];
+    } else {
+      expandWithMetric(m);
+    }
+  }
   double operator()(double u) const {
+    if (metric == Metric::Varying) {
+      double v = q[6];
+      for (int k = 5; k >= 0; --k) v = v * u + q[k];
+      return std::sqrt(std::max(0.0, v));
+    }
     const glm::dvec3 d = c0 + u * (c1 + u * c2);
+    if (metric == Metric::Constant) {
+      return std::sqrt(xx * d.x * d.x + 2.0 * xy * d.x * d.y + yy * d.y * d.y + d.z * d.z);
+    }
     return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  }
+
+ private:
+  void expandWithMetric(const SegmentMetric* m) {
+    metric = Metric::Varying;
+    const std::array<glm::dvec3, 3> c{c0, c1, c2};
+    // Products of P' components: quartics, coefficient a + b from c_a and c_b.
+    std::array<double, 5> pxx{}, pxy{}, pyy{}, pzz{};
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) {
+        pxx[a + b] += c[a].x * c[b].x;
+        pxy[a + b] += c[a].x * c[b].y;
+        pyy[a + b] += c[a].y * c[b].y;
+        pzz[a + b] += c[a].z * c[b].z;
+      }
+    }
+    // The metric's components as quadratics: Lagrange through m[0] (u = 0), m[1] (1/2), m[2] (1).
+    std::array<std::array<double, 3>, 3> g{};  // g[component][power]
+    for (int k = 0; k < 3; ++k) {
+      const double a = m[0][k], b = m[1][k], e = m[2][k];
+      g[k] = {a, -3.0 * a + 4.0 * b - e, 2.0 * a - 4.0 * b + 2.0 * e};
+    }
+    for (int i = 0; i < 5; ++i) {
+      q[i] += pzz[i];
+      for (int j = 0; j < 3; ++j) {
+        q[i + j] += g[0][j] * pxx[i] + 2.0 * g[1][j] * pxy[i] + g[2][j] * pyy[i];
+      }
+    }
   }
 };
 
@@ -98,14 +157,20 @@ double measureSegment(const SegmentSpeed& s, std::uint8_t& level_out) {
 
 }  // namespace
 
-ArcLengthTable::ArcLengthTable(const SpaceCurve& curve) {
+ArcLengthTable::ArcLengthTable(const SpaceCurve& curve)
+    : ArcLengthTable(curve, BigVector<SegmentMetric>()) {}
+
+ArcLengthTable::ArcLengthTable(const SpaceCurve& curve, BigVector<SegmentMetric> metrics)
+    : metrics_(std::move(metrics)) {
   const std::size_t segments = curve.segmentCount();
+  if (!metrics_.empty() && metrics_.size() != 2 * segments + 1) metrics_.clear();
   cumulative_m_.assign(curve.knotCount() == 0 ? 0 : curve.knotCount(), 0.0);
   levels_.assign(segments, 0);
   // Segment lengths are independent: two threads on long tracks, then one prefix sum.
   auto measureRange = [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
-      cumulative_m_[i + 1] = measureSegment(SegmentSpeed(curve.segment(i)), levels_[i]);
+      cumulative_m_[i + 1] =
+          measureSegment(SegmentSpeed(curve.segment(i), metricOf(i)), levels_[i]);
     }
   };
   if (segments >= 100000 && std::thread::hardware_concurrency() > 1) {
@@ -143,7 +208,7 @@ std::size_t ArcLengthTable::segmentAt(double s_m, std::size_t hint) const {
 }
 
 double ArcLengthTable::lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const {
-  return lengthWithPanels(SegmentSpeed(curve.segment(segment)), levels_[segment],
+  return lengthWithPanels(SegmentSpeed(curve.segment(segment), metricOf(segment)), levels_[segment],
                           std::clamp(u, 0.0, 1.0));
 }
 
@@ -152,7 +217,7 @@ double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
   const double length = segmentLength_m(segment);
   if (!(length > 0.0)) return std::clamp(s_in_segment_m, 0.0, 1.0);  // zero-length: any u
   const double target = std::clamp(s_in_segment_m, 0.0, length);
-  const SegmentSpeed s(curve.segment(segment));
+  const SegmentSpeed s(curve.segment(segment), metricOf(segment));
   const double tolerance = 1e-7 * std::max(1.0, length);  // 0.1 um on metre segments
   // Newton on L(u) - target. L is integrated once, at the first guess; every later step adds
   // the 4-point integral over the short step just taken (exact to far below the tolerance for
@@ -183,7 +248,8 @@ double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
 }
 
 std::size_t ArcLengthTable::memoryBytes() const {
-  return cumulative_m_.capacity() * sizeof(double) + levels_.capacity();
+  return cumulative_m_.capacity() * sizeof(double) + levels_.capacity() +
+         metrics_.capacity() * sizeof(SegmentMetric);
 }
 
 }  // namespace sharksim

@@ -6,16 +6,26 @@
 // and inverted by safeguarded Newton steps, to far better than 1 mm.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "core/path/SpaceCurve.h"
 
 namespace sharksim {
 
+// The horizontal metric at a point of the plane: a displacement (dx, dy, dz) there is
+// sqrt(xx dx^2 + 2 xy dx dy + yy dy^2 + dz^2) long on the ground. A lon/lat track's plane is a
+// projection: its metric is the projection's (GroundMap), which the path measures lengths in.
+using SegmentMetric = std::array<float, 3>;  // xx, xy, yy
+
 class ArcLengthTable {
  public:
   ArcLengthTable() = default;
   explicit ArcLengthTable(const SpaceCurve& curve);
+  // Lengths in a metric that varies along the curve: 2 n + 1 values for n segments, at every
+  // knot (even indices) and every segment's middle (odd), interpolated quadratically along each
+  // segment; empty means the plane's own.
+  ArcLengthTable(const SpaceCurve& curve, BigVector<SegmentMetric> metrics);
 
   double totalLength_m() const { return cumulative_m_.empty() ? 0.0 : cumulative_m_.back(); }
   double segmentStart_m(std::size_t segment) const { return cumulative_m_[segment]; }
@@ -35,8 +45,12 @@ class ArcLengthTable {
   std::size_t memoryBytes() const;
 
  private:
-  BigVector<double> cumulative_m_;  // knot count entries: where each segment starts; last = total
-  BigVector<std::uint8_t> levels_;  // 2^level Gauss-Legendre panels per segment
+  BigVector<double> cumulative_m_;    // knot count entries: where each segment starts; last = total
+  BigVector<std::uint8_t> levels_;    // 2^level Gauss-Legendre panels per segment
+  BigVector<SegmentMetric> metrics_;  // empty: plane lengths; else knots and middles
+  const SegmentMetric* metricOf(std::size_t segment) const {
+    return metrics_.empty() ? nullptr : &metrics_[2 * segment];
+  }
 };
 
 }  // namespace sharksim

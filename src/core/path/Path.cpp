@@ -1,5 +1,7 @@
 #include "core/path/Path.h"
 
+#include "core/path/GroundMetrics.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -56,7 +58,8 @@ Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* t
   if (timings) timings->space_curve_ms = msSince(start);
 
   start = std::chrono::steady_clock::now();
-  arc_ = ArcLengthTable(space_);
+  if (table.coordinates == CoordinateKind::Geographic) geo_ = table.geo_frame;
+  arc_ = geo_ ? ArcLengthTable(space_, groundMetrics(space_, *geo_)) : ArcLengthTable(space_);
   if (timing_ == PathTiming::Distance) {
     BigVector<double> knot_distances(knot_rows_.size());
     for (std::size_t k = 0; k < knot_distances.size(); ++k)
@@ -116,6 +119,10 @@ Path::Point Path::locate(double s_m, std::size_t* segment_hint) const {
   const glm::dvec3 d = h.derivative(u);
   const double speed = glm::length(d);
   return {h.position(u), speed > 0.0 ? d / speed : glm::dvec3(0.0)};
+}
+
+GroundMap Path::groundMapAt(const glm::dvec3& position) const {
+  return geo_ ? sharksim::groundMapAt(*geo_, position.x, position.y) : GroundMap{};
 }
 
 std::size_t Path::memoryBytes() const {

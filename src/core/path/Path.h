@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <vector>
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "core/path/DistanceCurve.h"
 #include "core/path/SpaceCurve.h"
 #include "core/path/TimeCurve.h"
+#include "core/track/GroundMap.h"
 #include "core/track/QcTable.h"
 
 namespace sharksim {
@@ -71,6 +73,12 @@ class Path {
   Point locate(double s_m, std::size_t* segment_hint = nullptr) const;
   glm::dvec3 positionAtDistance(double s_m) const { return locate(s_m).position; }
 
+  // Lon/lat input: the plane is the table's projection (QcTable::geo_frame), lengths along the
+  // path are measured on the ellipsoid (each segment in its projection's metric), and
+  // groundMapAt gives true bearings. Local metres: the plane is the ground.
+  bool geographic() const { return geo_.has_value(); }
+  GroundMap groundMapAt(const glm::dvec3& position) const;
+
   const TimeCurve& timeCurve() const { return time_; }
   const SpaceCurve& spaceCurve() const { return space_; }
   const ArcLengthTable& arcLength() const { return arc_; }
@@ -83,6 +91,7 @@ class Path {
   SpaceCurve space_;
   ArcLengthTable arc_;
   BigVector<std::uint32_t> knot_rows_;  // 4 bytes: QC tables index fixes with 32-bit rows too
+  std::optional<GeoFrame> geo_;
 };
 
 }  // namespace sharksim

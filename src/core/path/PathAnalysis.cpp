@@ -10,6 +10,13 @@ namespace {
 
 constexpr double kDegPerRad = 57.29577951308232;
 
+// The plane's signed angle from `a` to `b`, anticlockwise positive.
+double gridTurn_deg(const glm::dvec3& a, const glm::dvec3& b) {
+  const double cross_z = a.x * b.y - a.y * b.x;
+  const double dot = a.x * b.x + a.y * b.y;
+  return std::atan2(cross_z, dot) * kDegPerRad;
+}
+
 }  // namespace
 
 std::string verticalStateName(VerticalState state) {
@@ -44,17 +51,24 @@ PathState analysePath(const Path& path, double t_s, const PathAnalysisOptions& o
   const glm::dvec3 a1 = path.locate(state.distance_m + nose_m, hint).position;
   const glm::dvec3 a2 = path.locate(state.distance_m + nose_m + bone_m, hint).position;
   const glm::dvec3 ahead = a1 - state.root;
-  const double horizontal = std::hypot(ahead.x, ahead.y);
-  if (horizontal > 0.0) {
-    state.heading_deg = std::fmod(std::atan2(ahead.x, ahead.y) * kDegPerRad + 360.0, 360.0);
+  const double grid_horizontal = std::hypot(ahead.x, ahead.y);
+  if (grid_horizontal > 0.0) {
+    state.grid_heading_deg = std::fmod(std::atan2(ahead.x, ahead.y) * kDegPerRad + 360.0, 360.0);
   }
+  // Bearings and the horizontal length on the ground (the plane's own for local metres).
+  const GroundMap ground = path.groundMapAt(state.root);
+  const glm::dvec3 further = a2 - state.root;
+  const double horizontal = ground.length_m(ahead.x, ahead.y);
+  state.heading_deg =
+      path.geographic() ? ground.azimuth_deg(ahead.x, ahead.y) : state.grid_heading_deg;
   state.pitch_path_deg = std::atan2(ahead.z, horizontal) * kDegPerRad;
   // Signed horizontal angle from root->a1 to root->a2; clockwise seen from above (a right turn)
   // is positive, as the thesis's rig expects.
-  const glm::dvec3 further = a2 - state.root;
-  const double cross_z = ahead.x * further.y - ahead.y * further.x;
-  const double dot = ahead.x * further.x + ahead.y * further.y;
-  if (horizontal > 0.0) state.turn_deg = -std::atan2(cross_z, dot) * kDegPerRad;
+  if (horizontal > 0.0 && ground.length_m(further.x, further.y) > 0.0) {
+    const double turn = ground.azimuth_deg(further.x, further.y) - state.heading_deg;
+    state.turn_deg =
+        std::remainder(path.geographic() ? turn : -gridTurn_deg(ahead, further), 360.0);
+  }
 
   // Speed and climb half a second ahead: the anticipation makes the shark seem to follow the
   // path on purpose (thesis 4.2.4). Past the end of the track the shark has stopped. The climb

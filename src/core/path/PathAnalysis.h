@@ -29,11 +29,17 @@ struct PathState {
   double marker = 0.0;
   double distance_m = 0.0;  // along the path
   glm::dvec3 root{0.0};
-  double heading_deg = 0.0;     // compass: 0 north (+y), 90 east (+x)
+  // True bearing: clockwise from north on the ground (for lon/lat input, on the ellipsoid, not
+  // the display plane's grid).
+  double heading_deg = 0.0;
+  // The same direction in the display plane: 0 along +y, 90 along +x. What drawing uses (the
+  // model's yaw, the chase camera); equal to heading_deg for local metres.
+  double grid_heading_deg = 0.0;
   double pitch_path_deg = 0.0;  // climb angle of the root-to-nose direction, up positive
-  double turn_deg = 0.0;        // signed turning angle at the root: negative left, positive right
-  double speed_m_s = 0.0;       // path speed at the look-ahead point
-  double climb_m_s = 0.0;       // vertical speed at the look-ahead point
+  // Signed turning angle at the root, from true bearings: negative left, positive right.
+  double turn_deg = 0.0;
+  double speed_m_s = 0.0;  // path speed at the look-ahead point
+  double climb_m_s = 0.0;  // vertical speed at the look-ahead point
   VerticalState vertical = VerticalState::Holding;
   bool illegal = false;  // speed above vmax
 };

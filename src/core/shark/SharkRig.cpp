@@ -41,7 +41,7 @@ void poseDeltas(const Skeleton& skeleton, const SharkPose& pose, std::vector<glm
 
 glm::dmat4 sharkModelToWorld(const Skeleton& skeleton, const PathState& state) {
   // Model axes in the world: forward (nose) = -x_model, up = y_model, left = z_model.
-  const double heading = state.heading_deg * kRadPerDeg;
+  const double heading = state.grid_heading_deg * kRadPerDeg;  // drawn in the plane
   const double pitch = state.pitch_path_deg * kRadPerDeg;
   const glm::dvec3 forward(std::sin(heading) * std::cos(pitch), std::cos(heading) * std::cos(pitch),
                            std::sin(pitch));
