@@ -25,7 +25,8 @@ struct RoundTrip {
   std::size_t fixes = 0;
   double worst_lon_deg = 0.0;
   double worst_lat_deg = 0.0;
-  double widest_m = 0.0;  // farthest fix from the origin, to show the test covered distance
+  double worst_plane_m = 0.0;  // planeOf against geoReference
+  double widest_m = 0.0;       // farthest fix from the origin, to show the test covered distance
 };
 
 RoundTrip roundTrip(FixVector fixes, const GeoOptions& options) {
@@ -35,6 +36,9 @@ RoundTrip roundTrip(FixVector fixes, const GeoOptions& options) {
   for (const Fix& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     const LonLat back = lonLatOf(frame, f.x_m, f.y_m);
+    // planeOf, the forward map map layers use, puts the fix where geo-referencing did.
+    const PlanePoint again = planeOf(frame, f.lon_deg, f.lat_deg);
+    r.worst_plane_m = std::max(r.worst_plane_m, std::hypot(again.x_m - f.x_m, again.y_m - f.y_m));
     r.worst_lon_deg = std::max(r.worst_lon_deg, longitudeDifference_deg(back.lon_deg, f.lon_deg));
     r.worst_lat_deg = std::max(r.worst_lat_deg, std::fabs(back.lat_deg - f.lat_deg));
     r.widest_m = std::max(r.widest_m, std::hypot(f.x_m, f.y_m));
@@ -58,6 +62,7 @@ void expectRoundTrips(const std::string& name, std::size_t min_individuals) {
       const RoundTrip r = roundTrip(track.fixes, options);
       EXPECT_LT(r.worst_lon_deg, kToleranceDeg) << track.individual;
       EXPECT_LT(r.worst_lat_deg, kToleranceDeg) << track.individual;
+      EXPECT_LT(r.worst_plane_m, 1e-6) << track.individual;
       fixes += r.fixes;
       azimuthal += r.projection == GeoProjection::AzimuthalEquidistant;
       widest_m = std::max(widest_m, r.widest_m);

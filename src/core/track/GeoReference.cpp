@@ -93,6 +93,23 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   return frame;
 }
 
+PlanePoint planeOf(const GeoFrame& frame, double lon_deg, double lat_deg) {
+  PlanePoint p;
+  if (frame.projection == GeoProjection::LocalCartesian) {
+    const GeographicLib::LocalCartesian tangent(frame.origin.lat_deg, frame.origin.lon_deg, 0.0);
+    double z_unused;
+    tangent.Forward(lat_deg, lon_deg, 0.0, p.x_m, p.y_m, z_unused);
+    return p;
+  }
+  const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
+  double azi, rk;
+  projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, lat_deg, lon_deg, p.x_m, p.y_m,
+                     azi, rk);
+  p.x_m -= frame.shift_x_m;
+  p.y_m -= frame.shift_y_m;
+  return p;
+}
+
 LonLat lonLatOf(const GeoFrame& frame, double x_m, double y_m) {
   LonLat p;
   if (frame.projection == GeoProjection::LocalCartesian) {

@@ -49,6 +49,14 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options);
 // [-180, 180], or [0, 360) when the frame says so.
 LonLat lonLatOf(const GeoFrame& frame, double x_m, double y_m);
 
+// The forward map of `frame`: WGS84 lon/lat to the plane's x, y (metres), as geoReference places
+// fixes. For drawing map layers and the graticule in the same plane as the track.
+struct PlanePoint {
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+PlanePoint planeOf(const GeoFrame& frame, double lon_deg, double lat_deg);
+
 // Geodesic distance on WGS84 between two valid geographic fixes, metres (horizontal only).
 double geodesicDistance_m(const Fix& a, const Fix& b);
 
