@@ -3,7 +3,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 InteractionStyle
   RenderingAnnotation RenderingFreeType IOImage FiltersSources RenderingContextOpenGL2
   IOOggTheora  # vtkOggTheoraWriter: VideoEncoder's .ogv output, no ffmpeg needed
-  IOGeometry)  # vtkGLTFDocumentLoader: GltfSharkLoader
+  IOGeometry  # vtkGLTFDocumentLoader: GltfSharkLoader
+  FiltersGeneral  # vtkContourTriangulator: filled land and areas with holes (MapLayerActors)
+  RenderingLabel)  # vtkLabeledDataMapper: the labels of stations and other points
 
 file(GLOB SHARKSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sharksim_render STATIC ${SHARKSIM_RENDER_SOURCES})

@@ -298,7 +298,9 @@ void Hud::update(vtkRenderer* renderer, const HudReadout& readout) {
     set_if_changed(time_text_, time);
     set_if_changed(speed_text_, speed);
     if (glyph_text_) {
-      const std::string notes = formatScaleNotes(readout.grid_spacing_m, readout.glyph_factor);
+      std::string notes = formatScaleNotes(readout.grid_spacing_m, readout.glyph_factor);
+      if (!readout.graticule.empty())
+        notes = readout.graticule + (notes.empty() ? "" : "    ") + notes;
       glyph_text_->SetVisibility(!notes.empty());
       if (!notes.empty()) set_if_changed(glyph_text_, notes);
     }

@@ -84,6 +84,7 @@ struct HudReadout {
   bool illegal = false;           // speed above vmax: the path is implausible here
   double glyph_factor = 1.0;      // the animal is drawn this many times its size
   double grid_spacing_m = 0.0;    // the grid's cells; 0 without a grid
+  std::string graticule;          // "graticule 1°" where one is drawn instead of the grid
   std::string note;               // bottom right, e.g. what the frame leaves out
 };
 

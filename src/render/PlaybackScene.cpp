@@ -25,7 +25,9 @@
 
 #include "render/CloseUp.h"
 #include "render/FixMarkers.h"
+#include "render/Graticule.h"
 #include "render/Hud.h"
+#include "render/MapLayerActors.h"
 #include "render/Overlay2D.h"
 #include "render/PathLod.h"
 #include "render/PositionMark.h"
@@ -99,6 +101,9 @@ struct PlaybackScene::Parts {
   PositionMark mark;
   CameraTarget target;
   ViewGrid grid;
+  Graticule graticule;  // lon/lat tracks, map and whole-track views
+  MapLayerActors map;
+  double map_z_m = 0.0;
   std::size_t excluded_outside = 0;                // of the whole-track view's frame
   std::optional<std::array<double, 2>> animal_px;  // where placeAnimal put the root
   double overlay_scale = 1.0;                      // of text and overlays, from the view's size
@@ -137,6 +142,8 @@ void PlaybackScene::clear() {
   if (p.renderer && p.shark) p.renderer->RemoveActor(p.shark->actor());
   p.mark.clear();
   p.grid.clear();
+  p.graticule.clear();
+  p.map.clear();
   if (p.renderer && p.lights) p.renderer->RemoveAllLights();
   if (p.renderer && p.before_render_tag) p.renderer->RemoveObserver(p.before_render_tag);
   p.before_render_tag = 0;
@@ -292,6 +299,16 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
             p.bounds.begin());
   stillPropBounds(renderer, p.shark->actor(), p.still_bounds);
   p.grid.build(renderer);
+  if (table.coordinates == CoordinateKind::Geographic) {
+    // Under the track (updateView keeps the plane just below it); the clipping range must
+    // reach the map's whole extent, not only the track's.
+    p.map_z_m = p.track.metrics().bounds[4];
+    if (options.show_graticule) p.graticule.build(renderer, table.geo_frame, p.overlay_scale);
+    if (options.map) {
+      p.map.build(renderer, options.map->land, options.map->layers, p.map_z_m, p.overlay_scale);
+      stillPropBounds(renderer, p.shark->actor(), p.still_bounds);
+    }
+  }
   p.rig = CameraRig();
   p.rig.setView(chooseViewDefaults(table, sim.options().body_length_m).view);
   p.rig.setMode(options.camera, renderer->GetActiveCamera());
@@ -409,10 +426,28 @@ void PlaybackScene::updateView() {
   p.track.setPlainMarkerScale(bead_px >= 1.0 ? bead_px * m_per_px / std::max(base, 1e-9) : 0.0);
   p.path->update(p.renderer);
   const auto& b = p.track.metrics().bounds;
-  p.grid.show(
-      planViewGrid(view.focal.x, view.focal.y, m_per_px,
-                   std::min(view.radius_m, range.far_m + glm::length(view.focal - view.eye)),
-                   {b[0], b[1], b[2], b[3], b[4], b[5]}));
+  const double reach_m = std::min(view.radius_m, range.far_m + glm::length(view.focal - view.eye));
+  // Lon/lat tracks read as maps in the map, whole-track and free views (the free view is where
+  // zooming the whole-track view goes): the graticule replaces the metric grid there; the
+  // scale bar stays.
+  const bool map_view = p.rig.mode() == CameraMode::Top || p.rig.mode() == CameraMode::Overview ||
+                        p.rig.mode() == CameraMode::Free;
+  {
+    // The map plane a little under the lowest fix, by a fraction of a grid cell of this view:
+    // never over the track, and too close to it to drift from it in perspective.
+    const double span = std::max({b[1] - b[0], b[3] - b[2], 1e-3});
+    p.map_z_m = b[4] - 0.01 * std::min(110.0 * m_per_px, span);
+    p.map.setZ(p.map_z_m);
+  }
+  if (p.graticule.actor() && map_view) {
+    p.grid.show(ViewGridPlan{});
+    p.graticule.show(planGraticule(p.table->geo_frame, view.focal.x, view.focal.y, m_per_px,
+                                   reach_m, p.map_z_m));
+  } else {
+    p.graticule.hide();
+    p.grid.show(planViewGrid(view.focal.x, view.focal.y, m_per_px, reach_m,
+                             {b[0], b[1], b[2], b[3], b[4], b[5]}));
+  }
   p.viewed_camera_mtime = camera->GetMTime();
   p.viewed_size[0] = size[0];
   p.viewed_size[1] = size[1];
@@ -423,6 +458,9 @@ HudReadout PlaybackScene::hudReadout() const {
   HudReadout r = makeHudReadout(p.frame, *p.table, p.sim->options().body_length_m);
   r.glyph_factor = p.shark->displayScale();
   r.grid_spacing_m = p.grid.plan().spacing_m;
+  if (p.graticule.visible()) {
+    r.graticule = "graticule " + formatGraticuleStep(p.graticule.plan().step_deg);
+  }
   if (p.rig.mode() == CameraMode::Overview && p.excluded_outside > 0) {
     r.note = std::to_string(p.excluded_outside) + " excluded fix" +
              (p.excluded_outside == 1 ? "" : "es") + " outside the frame";
@@ -502,6 +540,18 @@ std::optional<std::array<double, 2>> PlaybackScene::animalOnScreen() const {
 
 const Hud& PlaybackScene::hud() const {
   return parts_->hud;
+}
+
+double PlaybackScene::graticuleStep_deg() const {
+  return parts_->graticule.visible() ? parts_->graticule.plan().step_deg : 0.0;
+}
+
+std::vector<std::string> PlaybackScene::graticuleLabels() const {
+  return parts_->graticule.labels();
+}
+
+const MapLayerActors& PlaybackScene::mapLayers() const {
+  return parts_->map;
 }
 
 double PlaybackScene::gridSpacing_m() const {

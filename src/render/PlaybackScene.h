@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/map/MapContext.h"
 #include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
 #include "render/CameraRig.h"
@@ -22,6 +23,7 @@ class TrackScene;
 class SharkActor;
 class PathLod;
 class CloseUp;
+class MapLayerActors;
 struct TrackScenePrep;
 struct CloseUpIndex;
 
@@ -36,6 +38,11 @@ struct PlaybackOptions {
   // The animal at its true size in every view; else drawn enlarged where it would be shorter
   // than 32 px (the HUD says by how much), as a map draws a symbol.
   bool true_size = false;
+  // Lon/lat tracks: the land and the user's layers under the track (core/map), built off the
+  // render thread; none draws no map. The graticule needs nothing: it is drawn in the map and
+  // whole-track views of every lon/lat track.
+  std::shared_ptr<const MapContext> map;
+  bool show_graticule = true;
 };
 
 // The heavy half of build (the track's geometry, the lifted table, the path's levels of
@@ -90,6 +97,11 @@ class PlaybackScene {
   // What the last frame's HUD showed, and the grid's spacing (0 without a grid).
   const Hud& hud() const;
   double gridSpacing_m() const;
+  // The graticule's step in degrees as drawn in the last frame (0 when hidden), and the map's
+  // actors (land and layers).
+  double graticuleStep_deg() const;
+  std::vector<std::string> graticuleLabels() const;
+  const MapLayerActors& mapLayers() const;
   // Path (and plain marker) colours; rebuilds the legend.
   void setColouring(PathColouring colouring);
   PathColouring colouring() const;

@@ -152,14 +152,17 @@ TEST(WholeTrackView, TheScaleBarAndGridFollowEveryZoom) {
   scene.setTime(1e6);
   view.render();
   const double bar_before = scene.hud().scaleBarLength_m();
-  const double grid_before = scene.gridSpacing_m();
+  // A lon/lat track's whole-track view is a map: a graticule instead of the metric grid.
+  const double grid_before = scene.graticuleStep_deg();
+  EXPECT_GE(grid_before, 1.0);
+  EXPECT_EQ(scene.gridSpacing_m(), 0.0);
   EXPECT_GE(bar_before, 100000.0);  // a 1,500 km track: the bar is in hundreds of km
   // The window's wheel: 16 notches towards the middle of the view.
   scene.zoomAt(320.0, 180.0, std::pow(1.15, 16.0));
   EXPECT_EQ(scene.cameraRig().mode(), CameraMode::Free);
   view.render();  // no setTime: the render itself brings the HUD up to date
   EXPECT_LE(scene.hud().scaleBarLength_m(), bar_before / 5.0);
-  EXPECT_LE(scene.gridSpacing_m(), grid_before / 5.0);
+  EXPECT_LE(scene.graticuleStep_deg(), grid_before / 4.0);  // the free view is a map too
   // VTK's own dolly, as its interactor does.
   const double bar_mid = scene.hud().scaleBarLength_m();
   view.renderer()->GetActiveCamera()->Dolly(20.0);

@@ -1,0 +1,31 @@
+// What a lon/lat track's map shows under it, ready to draw: the land of its region and the
+// user's layer files, all projected into the track's plane. Built once per track, off the GUI
+// thread; the scene only makes actors of it.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/map/MapLayer.h"
+#include "core/track/QcTable.h"
+
+namespace sharksim {
+
+struct MapContext {
+  PlaneLayer land;
+  std::string land_note;  // why there is no land ("" when there is): shown to the user
+  std::vector<PlaneLayer> layers;
+};
+
+struct MapContextOptions {
+  bool land = true;
+  std::vector<std::string> layer_files;  // drawn in this order, each its own colour
+};
+
+// Empty for local-metre tracks (there is no map to put them on). Throws MapLayerError for a bad
+// layer file: the caller says so and keeps the track.
+std::shared_ptr<const MapContext> buildMapContext(const QcTable& table,
+                                                  const MapContextOptions& options);
+
+}  // namespace sharksim
