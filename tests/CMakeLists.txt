@@ -36,3 +36,14 @@ endif()
 if(TARGET sharksim AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)
 endif()
+
+# Map layers (sharksim_map, GDAL): fixtures are written by the tests, some through OGR itself.
+find_package(GDAL REQUIRED)  # imported targets are per directory: src/core/map's is not seen here
+file(GLOB SHARKSIM_MAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/map/*.cpp)
+add_executable(sharksim_map_tests ${SHARKSIM_MAP_TEST_SOURCES})
+target_link_libraries(sharksim_map_tests PRIVATE sharksim_map GDAL::GDAL GTest::gtest_main)
+target_include_directories(sharksim_map_tests SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_compile_definitions(sharksim_map_tests PRIVATE
+  SHARKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(sharksim_map_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

@@ -1,6 +1,8 @@
 # The core library: data, readers, geo-referencing, QC (and later paths and kinematics).
 # Plain C++17 + GLM + GeographicLib + matio: no Qt, no VTK.
 file(GLOB_RECURSE SHARKSIM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Map layers need GDAL: they are their own library (map/CMakeLists.txt), so core stays GDAL-free.
+list(FILTER SHARKSIM_CORE_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/map/")
 add_library(sharksim_core STATIC ${SHARKSIM_CORE_SOURCES})
 target_include_directories(sharksim_core PUBLIC ${PROJECT_SOURCE_DIR}/src
                                                 ${PROJECT_BINARY_DIR}/generated)
@@ -8,3 +10,5 @@ target_include_directories(sharksim_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_
 find_package(Threads REQUIRED)
 target_link_libraries(sharksim_core PUBLIC ${GeographicLib_LIBRARIES} glm::glm Threads::Threads
                                     PRIVATE PkgConfig::MATIO)
+
+add_subdirectory(map)
