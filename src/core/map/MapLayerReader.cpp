@@ -66,7 +66,9 @@ class OgrFileReader {
       fail(path_, "no features in " + std::to_string(count) + (count == 1 ? " layer" : " layers"));
     }
     if (layer.features.empty()) {
-      fail(path_, std::to_string(features_read_) + " features, none with a geometry to draw");
+      fail(path_, std::to_string(features_read_) +
+                      (features_read_ == 1 ? " feature" : " features") +
+                      ", none with a geometry to draw");
     }
     return layer;
   }
@@ -171,14 +173,18 @@ MapLayer readMapLayerFile(const std::string& path) {
   detail::GdalMessages messages;
   GDALDatasetUniquePtr dataset = detail::openVectorDataset(path);
   if (!dataset) {
-    const std::string why = messages.reason("no GDAL vector driver recognises it");
+    std::string why = messages.reason("");
+    // GDAL's "`PATH' not recognized as a supported file format." would repeat the path.
+    if (why.empty() || why.find("not recognized as a supported file format") != std::string::npos) {
+      why = "no GDAL driver recognises its format";
+    }
     if (directory) {
       fail(path,
            "a directory, and not one GDAL reads as vector data (a folder of shapefiles, a "
            "File Geodatabase): " +
                why);
     }
-    fail(path, "not a vector format GDAL knows: " + why);
+    fail(path, "not a vector file GDAL can read: " + why);
   }
   return OgrFileReader(path, *dataset, messages).read();
 }
