@@ -3,6 +3,8 @@
 
 #include <GeographicLib/UTMUPS.hpp>
 
+#include <cmath>
+
 #include "MapFixtures.h"
 #include "core/map/MapLayerReader.h"
 
@@ -166,6 +168,35 @@ TEST(MapLayerReader, ShapefileInMetresWithoutCrsIsRefused) {
     EXPECT_NE(m.find("projected metres"), std::string::npos) << m;
     EXPECT_NE(m.find(".prj"), std::string::npos) << m;
   }
+}
+
+TEST(MapLayerReader, CurvesBecomeLines) {
+  TempDir dir;
+  const std::string path = dir.path() + "/arc.gpkg";
+  {
+    GDALAllRegister();
+    GDALDatasetUniquePtr ds(GetGDALDriverManager()->GetDriverByName("GPKG")->Create(
+        path.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    ASSERT_TRUE(ds);
+    OGRSpatialReference srs;
+    srs.importFromEPSG(4326);
+    OGRLayer* layer = ds->CreateLayer("arc", &srs, wkbCircularString, nullptr);
+    ASSERT_NE(layer, nullptr);
+    OGRFeatureUniquePtr feature(OGRFeature::CreateFeature(layer->GetLayerDefn()));
+    OGRGeometry* arc = nullptr;
+    OGRGeometryFactory::createFromWkt("CIRCULARSTRING (-1 0, 0 1, 1 0)", nullptr, &arc);
+    ASSERT_NE(arc, nullptr);
+    feature->SetGeometryDirectly(arc);
+    ASSERT_EQ(layer->CreateFeature(feature.get()), OGRERR_NONE);
+  }
+  const MapLayer layer = readMapLayerFile(path);
+  ASSERT_EQ(layer.features.size(), 1u);
+  EXPECT_EQ(layer.features[0].kind, MapFeatureKind::Line);
+  const auto& line = layer.features[0].parts[0];
+  ASSERT_GT(line.size(), 10u);  // the half circle in short chords
+  expectVertex(line.front(), -1, 0);
+  expectVertex(line.back(), 1, 0);
+  for (const LonLat& p : line) EXPECT_NEAR(std::hypot(p.lon_deg, p.lat_deg), 1.0, 1e-9);
 }
 
 TEST(MapLayerReader, CsvGoesToTheStationReader) {

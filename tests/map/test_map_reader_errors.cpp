@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <random>
 
 #include "MapFixtures.h"
@@ -127,6 +128,70 @@ TEST(MapLayerErrors, TruncatedGeoPackage) {
   std::filesystem::resize_file(path, 2000);
   EXPECT_EQ(errorOf(path),
             path + ": not a vector file GDAL can read: database disk image is malformed");
+}
+
+// Every way of cutting a file short is a layer (what is left) or a MapLayerError, never a crash,
+// another exception, or GDAL printing on stderr.
+void expectReadOrRefused(const std::string& path, std::size_t& refused) {
+  ::testing::internal::CaptureStderr();
+  try {
+    const MapLayer layer = readMapLayerFile(path);
+    EXPECT_FALSE(layer.features.empty());
+  } catch (const MapLayerError& e) {
+    ++refused;
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << path;
+}
+
+std::string contentOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+TEST(MapLayerErrors, EveryTruncationOfAShapefile) {
+  TempDir dir;
+  const std::string path = dir.path() + "/three.shp";
+  testing::writePointLayers(path, "ESRI Shapefile", 4326,
+                            {{"three", {{"a", 1, 2}, {"b", 3, 4}, {"c", 5, 6}}}});
+  const std::string whole = contentOf(path);
+  ASSERT_EQ(whole.size(), 100u + 3 * 28);
+  std::size_t refused = 0;
+  for (std::size_t size = 1; size < whole.size(); ++size) {
+    dir.file("three.shp", whole.substr(0, size));
+    expectReadOrRefused(path, refused);
+  }
+  EXPECT_EQ(refused, whole.size() - 1);  // the index promises three points: none may be missing
+}
+
+TEST(MapLayerErrors, EveryTruncationOfAGeoJsonFile) {
+  TempDir dir;
+  const std::string whole = R"({"type": "FeatureCollection", "features": [
+ {"type": "Feature", "properties": {"name": "a"}, "geometry": {"type": "Point", "coordinates": [1, 2]}},
+ {"type": "Feature", "properties": {"name": "b"},
+  "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1, 1], [0, 0]]]}}]})";
+  std::size_t refused = 0;
+  for (std::size_t size = 1; size < whole.size(); ++size) {
+    expectReadOrRefused(dir.file("cut.geojson", whole.substr(0, size)), refused);
+  }
+  EXPECT_GT(refused, whole.size() / 2);
+}
+
+TEST(MapLayerErrors, DamagedGeoPackages) {
+  TempDir dir;
+  const std::string path = dir.path() + "/good.gpkg";
+  testing::writePointLayers(path, "GPKG", 4326, {{"a", {{"a", 1, 2}}}});
+  const std::string whole = contentOf(path);
+  std::size_t refused = 0;
+  for (std::size_t k = 1; k < 24; ++k) {
+    // Cut at 24 places, and separately overwrite 64 bytes with junk at the same places.
+    const std::size_t at = whole.size() * k / 24;
+    expectReadOrRefused(dir.file("cut.gpkg", whole.substr(0, at)), refused);
+    std::string damaged = whole;
+    damaged.replace(at, 64, randomBytes(64));
+    expectReadOrRefused(dir.file("damaged.gpkg", damaged), refused);
+  }
+  EXPECT_GE(refused, 23u);
 }
 
 }  // namespace

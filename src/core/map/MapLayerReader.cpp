@@ -35,14 +35,12 @@ std::string number(double v) {
   return s.str();
 }
 
-const OGRSpatialReference& wgs84LonLat() {
-  // Built once (PROJ lookups are slow); only read afterwards, which OGR allows from any thread.
-  static const OGRSpatialReference srs = [] {
-    OGRSpatialReference s;
-    s.SetWellKnownGeogCS("WGS84");
-    s.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // x = longitude, as OGR hands x, y
-    return s;
-  }();
+// OGRSpatialReference is not thread-safe even when only read (it caches PROJ objects), so every
+// reader builds its own; that takes well under a millisecond.
+OGRSpatialReference wgs84LonLat() {
+  OGRSpatialReference srs;
+  srs.SetWellKnownGeogCS("WGS84");
+  srs.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);  // x = longitude, as OGR hands x, y
   return srs;
 }
 
@@ -50,7 +48,7 @@ const OGRSpatialReference& wgs84LonLat() {
 class OgrFileReader {
  public:
   OgrFileReader(const std::string& path, GDALDataset& dataset, detail::GdalMessages& messages)
-      : path_(path), dataset_(dataset), messages_(messages) {}
+      : path_(path), dataset_(dataset), messages_(messages), wgs84_(wgs84LonLat()) {}
 
   MapLayer read() {
     MapLayer layer;
@@ -85,9 +83,9 @@ class OgrFileReader {
     std::unique_ptr<OGRCoordinateTransformation> to_wgs84;
     // The layer's own axis mapping says how its geometries hold x and y; the transformation
     // honours it, so the source is passed as it is and only the target is set to lon, lat.
-    if (srs && !srs->IsSame(&wgs84LonLat())) {
+    if (srs && !srs->IsSame(&wgs84_)) {
       messages_.clear();
-      to_wgs84.reset(OGRCreateCoordinateTransformation(srs, &wgs84LonLat()));
+      to_wgs84.reset(OGRCreateCoordinateTransformation(srs, &wgs84_));
       if (!to_wgs84) {
         fail(where_.substr(0, where_.size() - 2),
              "cannot transform from its CRS '" + std::string(srs->GetName()) +
@@ -155,6 +153,7 @@ class OgrFileReader {
   const std::string& path_;
   GDALDataset& dataset_;
   detail::GdalMessages& messages_;
+  const OGRSpatialReference wgs84_;
   std::string where_;
   std::size_t features_read_ = 0;
 };
