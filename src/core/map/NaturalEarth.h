@@ -14,12 +14,17 @@ namespace sharksim {
 std::string naturalEarthPath();
 
 struct LandResult {
-  std::optional<MapLayer> land;  // the countries' polygons inside `region`, clipped to it
-  std::string why_none;          // when land is empty: "no land data: ... not installed", ...
+  // The countries' polygons inside `region`, clipped to it, labelled with the country's name.
+  // Present with no features when the region is open sea.
+  std::optional<MapLayer> land;
+  // When land is empty: "no land: Natural Earth data not found at PATH (...)", "no land: cannot
+  // read PATH: GDAL's reason". "" when land is present.
+  std::string why_none;
 };
 
 // The countries intersecting `region`, clipped to it (a region across the antimeridian is read
 // as its two halves). Never throws: a missing or unreadable file is a reason, not an error.
+// Thread-safe (each call opens its own GDAL data set).
 LandResult readNaturalEarthLand(const LonLatBox& region);
 
 // The attribution shown in the About box and docs.
