@@ -4,7 +4,9 @@
 
 #include <stdlib.h>
 
+#include <chrono>
 #include <filesystem>
+#include <iostream>
 
 #include "MapFixtures.h"
 #include "MapGeometry.h"
@@ -38,12 +40,6 @@ class NaturalEarthVariable {
   std::string old_;
   bool had_ = false;
 };
-
-QcTable sealTable(std::size_t individual) {
-  const AnalysisOptions options;
-  const TrackFile file = loadTrackFile(testing::dataFile("bearded_seal_argos_alaska.csv"), options);
-  return analyseIndividual(file, individual, options);
-}
 
 bool insideBox(const LonLatBox& box, const LonLat& p, double eps = 1e-9) {
   if (p.lat_deg < box.lat_min_deg - eps || p.lat_deg > box.lat_max_deg + eps) return false;
@@ -93,6 +89,30 @@ TEST(NaturalEarth, TheSealsRegionHoldsAlaska) {
   bool usa = false;
   for (const MapFeature& f : land.features) usa = usa || f.label == "United States of America";
   EXPECT_TRUE(usa);
+}
+
+TEST(NaturalEarth, TheStormsRegionHoldsTheAtlanticsShores) {
+  ASSERT_TRUE(std::filesystem::is_regular_file(kWorldMap));
+  const QcTable storms = testing::allStormsTable();
+  const LonLatBox region = mapRegionOf(storms);
+  const auto start = std::chrono::steady_clock::now();
+  const LandResult result = readNaturalEarthLand(region);
+  const double read_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_TRUE(result.land.has_value()) << result.why_none;
+  expectClippedTo(*result.land, region);
+  // Florida, Yucatan, Spain and the Sahara; the open Atlantic and the Gulf of Mexico are sea.
+  EXPECT_TRUE(layerContains(*result.land, -81.5, 28.0));
+  EXPECT_TRUE(layerContains(*result.land, -89.0, 20.0));
+  EXPECT_TRUE(layerContains(*result.land, -4.0, 40.0));
+  EXPECT_TRUE(layerContains(*result.land, 0.0, 22.0));
+  EXPECT_FALSE(layerContains(*result.land, -50.0, 30.0));
+  EXPECT_FALSE(layerContains(*result.land, -90.0, 25.0));
+  // For docs/performance.md.
+  std::cout << "storms' region lon " << region.lon_min_deg << ".." << region.lon_max_deg << " lat "
+            << region.lat_min_deg << ".." << region.lat_max_deg << ": "
+            << result.land->features.size() << " polygons, " << testing::vertexCount(*result.land)
+            << " vertices, read in " << read_ms << " ms\n";
 }
 
 TEST(NaturalEarth, ARegionAcrossTheAntimeridianHasLandOnBothSides) {
