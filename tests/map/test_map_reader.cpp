@@ -3,6 +3,7 @@
 
 #include <GeographicLib/UTMUPS.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "MapFixtures.h"
@@ -153,6 +154,22 @@ TEST(MapLayerReader, GeoPackageWithTwoLayers) {
   EXPECT_EQ(layer.features[2].label, "B1");
   expectVertex(layer.features[1].parts[0][0], -120.75, 34.5);
   expectVertex(layer.features[2].parts[0][0], -121.0, 35.125);
+}
+
+TEST(MapLayerReader, AFolderOfShapefiles) {
+  TempDir dir;
+  const std::string folder = dir.path() + "/array";
+  std::filesystem::create_directory(folder);
+  testing::writePointLayers(folder + "/north.shp", "ESRI Shapefile", 4326,
+                            {{"north", {{"N1", 1, 2}}}});
+  testing::writePointLayers(folder + "/south.shp", "ESRI Shapefile", 4326,
+                            {{"south", {{"S1", 3, -4}}}});
+  const MapLayer layer = readMapLayerFile(folder);
+  EXPECT_EQ(layer.name, "array");
+  ASSERT_EQ(layer.features.size(), 2u);
+  std::vector<std::string> labels{layer.features[0].label, layer.features[1].label};
+  std::sort(labels.begin(), labels.end());  // GDAL lists a folder in its own order
+  EXPECT_EQ(labels, (std::vector<std::string>{"N1", "S1"}));
 }
 
 TEST(MapLayerReader, ShapefileInMetresWithoutCrsIsRefused) {
