@@ -140,6 +140,33 @@ TEST(MapLayerReader, ShapefileInUtmComesBackAsLonLat) {
   }
 }
 
+TEST(MapLayerReader, AnotherGeographicCrsIsTransformedToo) {
+  // NAD27 lon/lat is not WGS84: California moves about 100 m (PROJ's datum shift).
+  TempDir dir;
+  const std::string path = dir.path() + "/nad27.gpkg";
+  testing::writePointLayers(path, "GPKG", 4267, {{"nad27", {{"P", -120.0, 40.0}}}});
+  const LonLat p = readMapLayerFile(path).features.at(0).parts[0][0];
+  const double moved_deg = std::hypot(p.lon_deg + 120.0, p.lat_deg - 40.0);
+  EXPECT_GT(moved_deg, 1e-4);
+  EXPECT_LT(moved_deg, 1e-2);
+}
+
+TEST(MapLayerReader, APointOutsideItsCrsIsNamed) {
+  TempDir dir;
+  const std::string path = dir.path() + "/far.shp";
+  testing::writePointLayers(path, "ESRI Shapefile", 32605,
+                            {{"far", {{"ok", 500000, 6000000}, {"far", 1e12, 1e12}}}});
+  try {
+    readMapLayerFile(path);
+    FAIL() << "read a point outside UTM's domain";
+  } catch (const MapLayerError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": feature 1: cannot transform its coordinates from 'WGS 84 / UTM zone 5N' "
+                  "to WGS84 lon/lat: Point outside of projection domain");
+  }
+}
+
 TEST(MapLayerReader, GeoPackageWithTwoLayers) {
   TempDir dir;
   const std::string path = dir.path() + "/survey.gpkg";
