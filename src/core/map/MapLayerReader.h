@@ -12,7 +12,9 @@ namespace sharksim {
 
 class MapLayerError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;  // the whole message: "FILE: line L, column C: ..."
+  // The whole message: "FILE: line L, column C (NAME): ..." (station CSV), "FILE: feature FID:
+  // ..." (OGR), "FILE: ..." where neither applies.
+  using std::runtime_error::runtime_error;
 };
 
 // By content and extension: .csv (any case) is a station file, everything else goes to OGR. Every

@@ -17,7 +17,7 @@ struct LandResult {
   // The countries' polygons inside `region`, clipped to it, labelled with the country's name.
   // Present with no features when the region is open sea.
   std::optional<MapLayer> land;
-  // When land is empty: "no land: Natural Earth data not found at PATH (...)", "no land: cannot
+  // When land is absent: "no land: Natural Earth data not found at PATH (...)", "no land: cannot
   // read PATH: GDAL's reason". "" when land is present.
   std::string why_none;
 };

@@ -9,8 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <optional>
-#include <sstream>
 
 #include "core/map/MapLayerReader.h"
 #include "core/map/OgrFeatures.h"
