@@ -3,6 +3,7 @@
 #include <QObject>
 
 #include "core/Version.h"
+#include "core/map/NaturalEarth.h"
 
 namespace sharksim::app {
 
@@ -21,8 +22,11 @@ QString aboutHtml() {
              "domain.</li>"
              "<li>Thesis example points (Table A.1): Blizard 2013.</li>"
              "<li>Leopard shark AUV track: synthetic, made for this project.</li></ul>"
-             "<p>Built with Qt %2 and VTK.</p>")
-      .arg(QString::fromLatin1(SHARKSIM_VERSION), QString::fromLatin1(qVersion()));
+             "<p><b>Map</b>: %3. Lines of latitude and longitude, and the user's own layers, "
+             "are drawn in the track's own projection.</p>"
+             "<p>Built with Qt %2, VTK, GDAL and GeographicLib.</p>")
+      .arg(QString::fromLatin1(SHARKSIM_VERSION), QString::fromLatin1(qVersion()),
+           QString::fromUtf8(naturalEarthAttribution()).toHtmlEscaped());
 }
 
 }  // namespace sharksim::app

@@ -1,7 +1,9 @@
 #include "AppSettings.h"
 
+#include <QFileInfo>
 #include <QSettings>
 #include <QStringList>
+#include <QUrl>
 
 #include "core/sim/PlaybackClock.h"
 
@@ -14,7 +16,27 @@ QString member(const QSettings& settings, const char* key, const QStringList& al
   return allowed.contains(value) ? value : fallback;
 }
 
+// One settings key per track: its absolute path, percent-encoded (QSettings reads '/' in a key
+// as a group separator).
+QString mapLayersKey(const QString& track_path) {
+  const QString absolute = QFileInfo(track_path).absoluteFilePath();
+  return "map_layers/" + QString::fromLatin1(QUrl::toPercentEncoding(absolute));
+}
+
 }  // namespace
+
+QStringList AppSettings::mapLayersFor(const QString& track_path) {
+  return QSettings().value(mapLayersKey(track_path)).toStringList();
+}
+
+void AppSettings::setMapLayersFor(const QString& track_path, const QStringList& layer_files) {
+  QSettings settings;
+  if (layer_files.isEmpty()) {
+    settings.remove(mapLayersKey(track_path));
+  } else {
+    settings.setValue(mapLayersKey(track_path), layer_files);
+  }
+}
 
 AppSettings AppSettings::load() {
   const QSettings settings;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QString>
+#include <QStringList>
 
 #include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
@@ -24,6 +25,10 @@ struct AppSettings {
   bool playback_fit = false;    // the user picked fit: every track opens at fit
 
   static AppSettings load();  // from QSettings, defaults where absent or invalid
+  // The map layer files added to a track (File > Add map layer), by the track's absolute path:
+  // remembered per track, in the order added.
+  static QStringList mapLayersFor(const QString& track_path);
+  static void setMapLayersFor(const QString& track_path, const QStringList& layer_files);
   void save() const;
 
   AnalysisOptions analysis() const;

@@ -21,6 +21,7 @@ add_library(sharksim_app STATIC
   MainWindow.cpp
   MainWindowActions.cpp
   MainWindowExports.cpp
+  MainWindowLayers.cpp
   MainWindowView.cpp
   PlaybackBar.cpp
   PlotTimeAxis.cpp

@@ -17,8 +17,9 @@ Simulation& requireSimulation(TrackSession& session) {
   return *session.sim;
 }
 
-render::PlaybackOptions playbackOptions(const ExportView& view) {
+render::PlaybackOptions playbackOptions(const TrackSession& session, const ExportView& view) {
   render::PlaybackOptions options;
+  options.map = session.map;  // land and layers, as the window shows them
   options.title = view.title;
   options.colouring = view.colouring;
   // Free is the user's own camera, which an offscreen view does not have: follow instead.
@@ -33,7 +34,7 @@ void exportScreenshot(TrackSession& session, const ExportView& view, const std::
   Simulation& sim = requireSimulation(session);
   render::OffscreenView offscreen(view.width, view.height);
   render::PlaybackScene scene;
-  scene.build(sim, session.table, offscreen.renderer(), playbackOptions(view));
+  scene.build(sim, session.table, offscreen.renderer(), playbackOptions(session, view));
   scene.setTime(view.t_s);
   offscreen.render();
   offscreen.writePng(png_path);
@@ -53,7 +54,7 @@ bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange
   if (frames == 0) throw std::invalid_argument("the video's end must be after its start");
   render::OffscreenView offscreen(view.width, view.height);
   render::PlaybackScene scene;
-  scene.build(sim, session.table, offscreen.renderer(), playbackOptions(view));
+  scene.build(sim, session.table, offscreen.renderer(), playbackOptions(session, view));
   render::VideoOptions options;
   options.width = view.width;
   options.height = view.height;

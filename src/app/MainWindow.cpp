@@ -153,12 +153,18 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   // Only copies cross to the worker: if the user cancels, the window forgets the load and the
   // worker finishes on its own.
   const render::PlaybackOptions scene_options = playbackOptions();
+  std::vector<std::string> layers;
+  for (const QString& layer : AppSettings::mapLayersFor(path))
+    layers.push_back(layer.toStdString());
   std::shared_ptr<LoadResult> result = runWithProgress<LoadResult>(
       this, tr("Open track"), tr("Reading %1 ...").arg(QFileInfo(path).fileName()),
-      [file, id, analysis, model, scene_options] {
+      [file, id, analysis, model, scene_options, layers] {
         auto result = std::make_shared<LoadResult>();
         try {
           result->session = TrackSession::open(file, id, analysis, model);
+          // The land under a lon/lat track and the layers added to it before.
+          result->session->layer_files = layers;
+          result->session->rebuildMap();
           if (const Simulation* sim = result->session->sim.get()) {
             result->series = std::make_unique<KinematicsSeries>(
                 computeKinematicsSeries(*sim, result->session->table));
@@ -197,7 +203,9 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   statusBar()->showMessage(tr("Opened %1: %2 fixes, %3 individual(s)")
                                .arg(path)
                                .arg(session_->file.rows_read)
-                               .arg(session_->file.individuals.size()));
+                               .arg(session_->file.individuals.size()) +
+                           mapNote());
+  reportMapLayerErrors();
   emit trackLoaded(path);
   return true;
 }
@@ -221,6 +229,7 @@ bool MainWindow::selectIndividual(int index) {
   session_->table = std::move(table);
   session_->individual = static_cast<std::size_t>(index);
   session_->rebuildSimulation();
+  session_->rebuildMap();  // the map of this animal's region
   individual_picker_->setCurrentIndex(index);
   showTable();
   return true;
@@ -344,6 +353,7 @@ render::PlaybackOptions MainWindow::playbackOptions() const {
   options.colouring = settings_.pathColouring();
   options.camera = settings_.cameraMode();
   options.true_size = true_size_;
+  if (session_) options.map = session_->map;
   return options;
 }
 

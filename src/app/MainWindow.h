@@ -68,6 +68,10 @@ class MainWindow : public QMainWindow {
   bool exportVideo(const QString& path, double from_s, double to_s, double fps, double speed,
                    QSize size);
   bool exportPlots(const QString& path);  // .png or .svg
+  // File > Add map layer: a vector file or a station CSV drawn under the lon/lat track and
+  // remembered for it; false (and the reader's message) for a bad file, the map unchanged.
+  bool addMapLayer(const QString& path);
+  void removeMapLayers();
   // The whole window as on screen, 3D view included (a plain grab() leaves the view blank): the
   // view's current frame, drawn and read back from VTK at the call, so it never lags a load.
   QImage grabWindow();
@@ -114,6 +118,9 @@ class MainWindow : public QMainWindow {
   void setUpTrackViewInput();
   void showTrackViewToolTip();
   void buildMenus();
+  void buildMapLayerMenu();
+  QString mapNote() const;       // " - no land: ..." for the status bar, or ""
+  void reportMapLayerErrors();  // the layers a load left out, in one dialog
   void updateActions();  // exports enabled only with something to export
   void connectActions();
   void connectExports();
@@ -144,6 +151,7 @@ class MainWindow : public QMainWindow {
   PlaybackBar* playback_ = nullptr;
   KinematicsPlots* plots_ = nullptr;
   std::vector<QAction*> path_actions_;  // need a path: kinematics, video, plots, screenshot
+  std::vector<QAction*> map_actions_;   // need a lon/lat track: add and remove map layers
   QActionGroup* colouring_group_ = nullptr;
   QActionGroup* camera_group_ = nullptr;
   vtkGenericOpenGLRenderWindow* render_window_ = nullptr;  // owned by the view

@@ -128,6 +128,7 @@ void MainWindow::buildMenus() {
                                 "actionExportPlots");
   path_actions_ = {kinematics, video, plots, ui_->actionSaveScreenshot, ui_->actionResetView};
   file->insertSeparator(before);
+  buildMapLayerMenu();
   QAction* preferences =
       exportAction(tr("P&references..."), tr("Body length, QC preset and vmax, harmonics, spline"),
                    "actionPreferences");
@@ -228,6 +229,8 @@ void MainWindow::updateActions() {
   ui_->actionExportQc->setEnabled(session_ != nullptr);
   const bool path = session_ && session_->sim;
   for (QAction* action : path_actions_) action->setEnabled(path);
+  const bool map = path && session_->table.coordinates == CoordinateKind::Geographic;
+  for (QAction* action : map_actions_) action->setEnabled(map);
 }
 
 void MainWindow::setCameraMode(render::CameraMode mode) {

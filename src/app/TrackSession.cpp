@@ -30,6 +30,20 @@ QcTable TrackSession::analyse(std::size_t individual_index) const {
   return analyseIndividual(file, individual_index, options);
 }
 
+void TrackSession::rebuildMap() {
+  MapContextOptions options;
+  options.layer_files = layer_files;
+  options.skip_bad_layers = true;
+  try {
+    map = buildMapContext(table, options);
+  } catch (const std::exception& e) {
+    // Not a layer's fault (they are skipped): say it and draw no map rather than fail the track.
+    auto none = std::make_shared<MapContext>();
+    none->land_note = std::string("no map: ") + e.what();
+    map = std::move(none);
+  }
+}
+
 void TrackSession::rebuildSimulation() {
   sim.reset();
   sim = simulate(table, model);

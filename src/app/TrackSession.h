@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/map/MapContext.h"
 #include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
 
@@ -22,6 +23,9 @@ struct TrackSession {
   QcTable table;
   // Of `table`; null when no fix is used (the user excluded them all).
   std::unique_ptr<Simulation> sim;
+  // Lon/lat tracks: the land and the layer files under the track (empty for local metres).
+  std::vector<std::string> layer_files;
+  std::shared_ptr<const MapContext> map;
 
   // Stages as they start ("Reading", "Quality control", "Path and shark"), for a progress
   // dialog; called on the loading thread.
@@ -41,6 +45,10 @@ struct TrackSession {
   void rebuildSimulation();
   // The simulation of `table`, or null when no fix with a position is used. Never throws.
   static std::unique_ptr<Simulation> simulate(const QcTable& table, const SimulationOptions& model);
+
+  // The map of `table` with `layer_files`: bad files are left out and named in
+  // map->layer_errors. Never throws.
+  void rebuildMap();
 
   std::vector<std::string> individualIds() const;
   // "file.csv" or "file.csv - ID": the scene's and the screenshot's title.

@@ -1,7 +1,9 @@
 #include "SceneArguments.h"
 
 #include <charconv>
+#include <iostream>
 
+#include "core/map/MapLayerReader.h"
 #include "render/GltfSharkLoader.h"
 #include "render/Screenshot.h"
 #include "render/ViewDefaults.h"
@@ -32,6 +34,14 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
   command.add_option("--model", args.model_file,
                      "A rigged, skinned glTF 2.0 shark (.glb/.gltf with the 25 bones of "
                      "docs/shark-model.md, e.g. from Blender) instead of the generated model");
+  command.add_option("--layer", args.layers,
+                     "A map layer under a lon/lat track (repeatable): any vector file GDAL reads "
+                     "(shapefile, GeoPackage, GeoJSON, KML) as lines, areas and labelled points, "
+                     "or a CSV of stations (name, lon, lat) as labelled points");
+  command.add_flag("--no-land", args.no_land,
+                   "Leave out the land (Natural Earth) under lon/lat tracks");
+  command.add_flag("--no-graticule", args.no_graticule,
+                   "Leave out the lines of latitude and longitude of lon/lat tracks");
 }
 
 void parseSize(const std::string& text, const std::string& option, int& width, int& height) {
@@ -89,6 +99,23 @@ std::unique_ptr<OffscreenPlayback> buildOffscreenPlayback(SceneArguments& args) 
                        ? render::chooseViewDefaults(playback->table, model.body_length_m).mode
                        : render::cameraModeFromName(args.view);
   options.true_size = args.true_size;
+  options.show_graticule = !args.no_graticule;
+  if (playback->table.coordinates == CoordinateKind::Geographic) {
+    MapContextOptions map;
+    map.land = !args.no_land;
+    map.layer_files = args.layers;
+    try {
+      options.map = buildMapContext(playback->table, map);
+    } catch (const MapLayerError& e) {
+      throw UsageError(std::string("--layer: ") + e.what());
+    }
+    if (map.land && !options.map->land_note.empty()) {
+      std::cerr << "sharksim-cli: note: " << options.map->land_note << "\n";
+    }
+  } else if (!args.layers.empty()) {
+    std::cerr << "sharksim-cli: note: --layer ignored: " << args.track.file
+              << " is in local metres, not lon/lat, so there is no map to put layers on\n";
+  }
   playback->scene.build(*playback->sim, playback->table, playback->view->renderer(), options);
   return playback;
 }

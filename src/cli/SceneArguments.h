@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "CommonOptions.h"
 #include "render/OffscreenView.h"
@@ -22,7 +23,10 @@ struct SceneArguments {
   std::string title;  // default: file name and individual
   bool no_legend = false;
   bool true_size = false;
-  std::string model_file;     // a rigged glTF shark instead of the generated one
+  std::string model_file;           // a rigged glTF shark instead of the generated one
+  std::vector<std::string> layers;  // map layer files, drawn under lon/lat tracks in this order
+  bool no_land = false;
+  bool no_graticule = false;
   int width = 0, height = 0;  // parsed from size
 };
 

@@ -9,5 +9,5 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 file(GLOB SHARKSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sharksim_render STATIC ${SHARKSIM_RENDER_SOURCES})
-target_link_libraries(sharksim_render PUBLIC sharksim_core ${VTK_LIBRARIES})
+target_link_libraries(sharksim_render PUBLIC sharksim_core sharksim_map ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS sharksim_render MODULES ${VTK_LIBRARIES})

@@ -55,8 +55,9 @@ vtkSmartPointer<vtkActor> makeActor(vtkPolyData* data, const double anchor[2], d
   return actor;
 }
 
-// Each area's rings as single-segment lines, triangulated together so holes stay open
-// (vtkContourTriangulator nests the contours itself).
+// Each area's triangles (projectLayer's, from GEOS) and its rings as outlines. An area GEOS
+// could not triangulate is filled from its rings by vtkContourTriangulator, which nests holes
+// itself but can fan across a ring that touches itself.
 std::size_t fillAreas(const std::vector<PlaneFeature>& features, AnchoredPolyData& geometry,
                       vtkCellArray* triangles, vtkCellArray* outlines) {
   std::size_t filled = 0;
@@ -71,15 +72,26 @@ std::size_t fillAreas(const std::vector<PlaneFeature>& features, AnchoredPolyDat
       const vtkIdType first = geometry.points->GetNumberOfPoints();
       for (const PlanePoint& p : ring) geometry.add(p);
       const auto n = static_cast<vtkIdType>(ring.size());
-      outlines->InsertNextCell(n + 1);
+      if (outlines) {
+        outlines->InsertNextCell(n + 1);
+        for (vtkIdType k = 0; k < n; ++k) outlines->InsertCellPoint(first + k);
+        outlines->InsertCellPoint(first);
+      }
       for (vtkIdType k = 0; k < n; ++k) {
         const vtkIdType e[2] = {first + k, first + (k + 1) % n};
         edges->InsertNextCell(2, e);
-        outlines->InsertCellPoint(first + k);
       }
-      outlines->InsertCellPoint(first);
     }
     if (edges->GetNumberOfCells() == 0) continue;
+    if (f.triangles.size() >= 3) {
+      for (std::size_t k = 0; k + 2 < f.triangles.size(); k += 3) {
+        const vtkIdType t[3] = {geometry.add(f.triangles[k]), geometry.add(f.triangles[k + 1]),
+                                geometry.add(f.triangles[k + 2])};
+        triangles->InsertNextCell(3, t);
+      }
+      filled += f.triangles.size() / 3;
+      continue;
+    }
     contours->SetLines(edges);
     const vtkIdType before = triangles->GetNumberOfCells();
     vtkContourTriangulator::TriangulateContours(contours, 0, edges->GetNumberOfCells(), triangles,
@@ -87,6 +99,16 @@ std::size_t fillAreas(const std::vector<PlaneFeature>& features, AnchoredPolyDat
     filled += static_cast<std::size_t>(triangles->GetNumberOfCells() - before);
   }
   return filled;
+}
+
+// Line features as polylines into `lines`; their vertices get blank labels when `names` is set.
+void addLines(const std::vector<PlaneFeature>& features, AnchoredPolyData& geometry,
+              vtkCellArray* lines) {
+  for (const PlaneFeature& f : features) {
+    if (f.kind != MapFeatureKind::Line || f.parts.empty() || f.parts[0].size() < 2) continue;
+    lines->InsertNextCell(static_cast<vtkIdType>(f.parts[0].size()));
+    for (const PlanePoint& p : f.parts[0]) lines->InsertCellPoint(geometry.add(p));
+  }
 }
 
 }  // namespace
@@ -111,19 +133,21 @@ void MapLayerActors::clear() {
     for (auto& prop : props_) renderer_->RemoveViewProp(prop);
   }
   props_.clear();
+  levels_.clear();
   label_transforms_.clear();
   renderer_ = nullptr;
   land_triangles_ = 0;
   user_features_ = 0;
 }
 
-void MapLayerActors::setZ(double z_m) {
-  if (z_m == z_m_) return;
+void MapLayerActors::setZ(double z_m, double step_m) {
+  if (z_m == z_m_ && step_m == step_m_) return;
   z_m_ = z_m;
-  for (auto& prop : props_) {
-    if (auto* actor = vtkActor::SafeDownCast(prop)) {
+  step_m_ = step_m;
+  for (std::size_t k = 0; k < props_.size(); ++k) {
+    if (auto* actor = vtkActor::SafeDownCast(props_[k])) {
       const double* at = actor->GetPosition();
-      actor->SetPosition(at[0], at[1], z_m);
+      actor->SetPosition(at[0], at[1], z_m - levels_[k] * step_m);
     }
   }
   for (auto& transform : label_transforms_) {
@@ -143,24 +167,24 @@ void MapLayerActors::build(vtkRenderer* renderer, const PlaneLayer& land,
   clear();
   renderer_ = renderer;
   z_m_ = z_m;
-  auto add = [&](vtkSmartPointer<vtkProp> prop) {
+  auto add = [&](vtkSmartPointer<vtkProp> prop, int level = 0) {
     renderer->AddViewProp(prop);
     props_.push_back(prop);
+    levels_.push_back(level);
   };
 
   if (!land.features.empty()) {
     AnchoredPolyData geometry;
     auto triangles = vtkSmartPointer<vtkCellArray>::New();
     auto coast = vtkSmartPointer<vtkCellArray>::New();
-    land_triangles_ = fillAreas(land.features, geometry, triangles, coast);
+    land_triangles_ = fillAreas(land.features, geometry, triangles, nullptr);
+    addLines(land.features, geometry, coast);
     auto fill = vtkSmartPointer<vtkPolyData>::New();
     fill->SetPoints(geometry.points);
     fill->SetPolys(triangles);
     auto fill_actor = makeActor(fill, geometry.anchor, z_m, kLandFill);
-    // The fill lies behind the lines drawn in the same plane (coast, graticule, grid).
-    vtkMapper* mapper = fill_actor->GetMapper();
-    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
-    add(fill_actor);
+    // The fill lies a little below the lines drawn over it (coast, graticule): setZ.
+    add(fill_actor, 2);
     auto lines = vtkSmartPointer<vtkPolyData>::New();
     lines->SetPoints(geometry.points);
     lines->SetLines(coast);
@@ -179,21 +203,15 @@ void MapLayerActors::build(vtkRenderer* renderer, const PlaneLayer& land,
     auto names = vtkSmartPointer<vtkStringArray>::New();
     names->SetName("label");
     fillAreas(layer.features, geometry, triangles, lines);
-    // fillAreas added area vertices without labels: blank them.
-    for (vtkIdType k = names->GetNumberOfValues(); k < geometry.points->GetNumberOfPoints(); ++k)
-      names->InsertNextValue("");
+    addLines(layer.features, geometry, lines);
+    // Only points carry labels: every other vertex gets a blank one.
+    for (vtkIdType k = 0; k < geometry.points->GetNumberOfPoints(); ++k) names->InsertNextValue("");
     for (const PlaneFeature& f : layer.features) {
       ++user_features_;
-      if (f.kind == MapFeatureKind::Line && !f.parts.empty() && f.parts[0].size() >= 2) {
-        lines->InsertNextCell(static_cast<vtkIdType>(f.parts[0].size()));
-        for (const PlanePoint& p : f.parts[0]) {
-          lines->InsertCellPoint(geometry.add(p));
-          names->InsertNextValue("");
-        }
-      } else if (f.kind == MapFeatureKind::Point && !f.parts.empty() && !f.parts[0].empty()) {
+      if (f.kind == MapFeatureKind::Point && !f.parts.empty() && !f.parts[0].empty()) {
         const vtkIdType id = geometry.add(f.parts[0][0]);
         vertices->InsertNextCell(1, &id);
-        names->InsertNextValue(f.label);
+        names->InsertNextValue("  " + f.label);  // beside the dot, not on it
       }
     }
     if (geometry.points->GetNumberOfPoints() == 0) continue;
@@ -203,8 +221,7 @@ void MapLayerActors::build(vtkRenderer* renderer, const PlaneLayer& land,
       fill->SetPolys(triangles);
       auto actor = makeActor(fill, geometry.anchor, z_m, colour);
       actor->GetProperty()->SetOpacity(0.22);
-      actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 2.0);
-      add(actor);
+      add(actor, 1);
     }
     if (lines->GetNumberOfCells() > 0) {
       auto data = vtkSmartPointer<vtkPolyData>::New();

@@ -32,8 +32,10 @@ class MapLayerActors {
   void clear();
   void setVisible(bool visible);
   // Moves the map plane: the scene keeps it just under the track by a fraction of what the view
-  // shows, so it never hides the track and does not drift from it in perspective.
-  void setZ(double z_m);
+  // shows, so it never hides the track and does not drift from it in perspective. Lines and
+  // points lie at z_m, the user's areas `step_m` below and the land twice that, so lines drawn
+  // over a fill (coasts, the graticule) never flicker into it.
+  void setZ(double z_m, double step_m = 0.0);
   // Triangles of land drawn, and features of user layers drawn (for tests and the HUD).
   std::size_t landTriangles() const { return land_triangles_; }
   std::size_t userFeatures() const { return user_features_; }
@@ -43,7 +45,8 @@ class MapLayerActors {
   vtkSmartPointer<vtkRenderer> renderer_;
   std::vector<vtkSmartPointer<vtkProp>> props_;
   std::vector<vtkSmartPointer<vtkTransform>> label_transforms_;
-  double z_m_ = 0.0;
+  std::vector<int> levels_;  // per prop: 0 lines and points, 1 user areas, 2 land
+  double z_m_ = 0.0, step_m_ = 0.0;
   std::size_t land_triangles_ = 0;
   std::size_t user_features_ = 0;
 };

@@ -304,11 +304,8 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
     // reach the map's whole extent, not only the track's.
     p.map_z_m = p.track.metrics().bounds[4];
     if (options.show_graticule) p.graticule.build(renderer, table.geo_frame, p.overlay_scale);
-    if (options.map) {
-      p.map.build(renderer, options.map->land, options.map->layers, p.map_z_m, p.overlay_scale);
-      stillPropBounds(renderer, p.shark->actor(), p.still_bounds);
-    }
   }
+  setMap(options.map);
   p.rig = CameraRig();
   p.rig.setView(chooseViewDefaults(table, sim.options().body_length_m).view);
   p.rig.setMode(options.camera, renderer->GetActiveCamera());
@@ -436,8 +433,9 @@ void PlaybackScene::updateView() {
     // The map plane a little under the lowest fix, by a fraction of a grid cell of this view:
     // never over the track, and too close to it to drift from it in perspective.
     const double span = std::max({b[1] - b[0], b[3] - b[2], 1e-3});
-    p.map_z_m = b[4] - 0.01 * std::min(110.0 * m_per_px, span);
-    p.map.setZ(p.map_z_m);
+    const double cell_m = std::min(110.0 * m_per_px, span);
+    p.map_z_m = b[4] - 0.01 * cell_m;
+    p.map.setZ(p.map_z_m, 0.002 * cell_m);
   }
   if (p.graticule.actor() && map_view) {
     p.grid.show(ViewGridPlan{});
@@ -540,6 +538,19 @@ std::optional<std::array<double, 2>> PlaybackScene::animalOnScreen() const {
 
 const Hud& PlaybackScene::hud() const {
   return parts_->hud;
+}
+
+void PlaybackScene::setMap(std::shared_ptr<const MapContext> map) {
+  Parts& p = *parts_;
+  if (!p.sim || p.table->coordinates != CoordinateKind::Geographic) return;
+  p.options.map = std::move(map);
+  p.map.clear();
+  if (p.options.map) {
+    p.map.build(p.renderer, p.options.map->land, p.options.map->layers, p.map_z_m, p.overlay_scale);
+  }
+  // The clipping range reaches the whole map, not only the track.
+  stillPropBounds(p.renderer, p.shark->actor(), p.still_bounds);
+  p.viewed_camera_mtime = 0;  // the next render re-plans the view
 }
 
 double PlaybackScene::graticuleStep_deg() const {

@@ -89,6 +89,9 @@ class PlaybackScene {
   // bottom-left) on the track's plane, which stays under the pointer. Switches to Free.
   void zoomAt(double x_px, double y_px, double factor);
   void setTrueSize(bool true_size);
+  // Replaces the map under a lon/lat track (a layer added or removed) without rebuilding the
+  // track; ignored for local-metre tracks.
+  void setMap(std::shared_ptr<const MapContext> map);
   bool trueSize() const;
   // Where the animal's root was drawn in the last frame, viewport pixels from the bottom-left
   // (nullopt behind the camera), and how many times its size it was drawn.

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -49,16 +50,35 @@ bool insideBox(const LonLatBox& box, const LonLat& p, double eps = 1e-9) {
   return p.lon_deg >= box.lon_min_deg - eps || p.lon_deg <= box.lon_max_deg + eps;
 }
 
+// On the box's edge, within rounding: where clipping cut a country.
+bool onEdge(const LonLatBox& box, const LonLat& p) {
+  auto near = [](double a, double b) { return std::fabs(a - b) < 1e-7; };
+  return near(p.lat_deg, box.lat_min_deg) || near(p.lat_deg, box.lat_max_deg) ||
+         near(p.lon_deg, box.lon_min_deg) || near(p.lon_deg, box.lon_max_deg);
+}
+
+// Areas (to fill) and coasts (lines) inside the box, and no coast drawn along its edges.
 void expectClippedTo(const MapLayer& land, const LonLatBox& box) {
-  std::size_t outside = 0;
+  std::size_t outside = 0, areas = 0, coasts = 0, edge_segments = 0;
   for (const MapFeature& f : land.features) {
-    EXPECT_EQ(f.kind, MapFeatureKind::Area);
-    for (const auto& ring : f.parts) {
-      EXPECT_GE(ring.size(), 3u);
-      for (const LonLat& p : ring) outside += insideBox(box, p) ? 0 : 1;
+    ASSERT_TRUE(f.kind == MapFeatureKind::Area || f.kind == MapFeatureKind::Line);
+    (f.kind == MapFeatureKind::Area ? areas : coasts)++;
+    for (const auto& part : f.parts) {
+      EXPECT_GE(part.size(), f.kind == MapFeatureKind::Area ? 3u : 2u);
+      for (std::size_t k = 0; k < part.size(); ++k) {
+        outside += insideBox(box, part[k]) ? 0 : 1;
+        if (f.kind == MapFeatureKind::Line && k > 0 && onEdge(box, part[k - 1]) &&
+            onEdge(box, part[k]))
+          ++edge_segments;
+      }
     }
   }
   EXPECT_EQ(outside, 0u);
+  if (!land.features.empty()) {
+    EXPECT_GT(areas, 0u);
+    EXPECT_GT(coasts, 0u);
+  }
+  EXPECT_EQ(edge_segments, 0u);  // the box's edges are filled to, never drawn as coast
 }
 
 TEST(NaturalEarth, TheDataIsInstalled) {

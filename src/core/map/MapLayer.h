@@ -20,6 +20,9 @@ struct MapFeatureOf {
   MapFeatureKind kind = MapFeatureKind::Line;
   std::vector<std::vector<Vertex>> parts;
   std::string label;  // the feature's name field, "" when it has none
+  // Area features in the plane (projectLayer): the area as triangles, three vertices each, holes
+  // left open; empty when triangulation failed (the renderer then triangulates the rings).
+  std::vector<Vertex> triangles;
 };
 
 template <typename Vertex>

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/map/AreaTriangles.h"
 #include "core/map/SphereDistance.h"
 
 namespace sharksim {
@@ -146,7 +147,10 @@ PlaneLayer projectLayer(const MapLayer& layer, const GeoFrame& frame, const LonL
           }
           if (keep) projected.parts.push_back(std::move(ring));
         }
-        if (keep) out.features.push_back(std::move(projected));
+        if (keep) {
+          projected.triangles = triangulateArea(projected.parts);
+          out.features.push_back(std::move(projected));
+        }
         break;
       }
     }

@@ -3,6 +3,7 @@
 #include <ogrsf_frmts.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -63,6 +64,23 @@ std::unique_ptr<OGRGeometry> clipped(const OGRGeometry& geometry, const LonLatBo
   return part;
 }
 
+// QGIS cut its countries at 179.9 E and W (README_world_map.md): those cuts are not coasts. A
+// coast line is split where it runs along one.
+void appendCoast(const MapFeature& line, std::vector<MapFeature>& out) {
+  auto on_cut = [](const LonLat& p) { return std::fabs(p.lon_deg) >= 179.89; };
+  MapFeature piece{MapFeatureKind::Line, {{}}, line.label, {}};
+  auto flush = [&] {
+    if (piece.parts[0].size() >= 2) out.push_back(piece);
+    piece.parts[0].clear();
+  };
+  const std::vector<LonLat>& points = line.parts.front();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    if (k > 0 && on_cut(points[k - 1]) && on_cut(points[k])) flush();
+    piece.parts[0].push_back(points[k]);
+  }
+  flush();
+}
+
 }  // namespace
 
 std::string naturalEarthPath() {
@@ -115,6 +133,16 @@ LandResult readNaturalEarthLand(const LonLatBox& region) {
       // A country touching the box's edge leaves points and lines in the intersection: not land.
       for (MapFeature& part : parts) {
         if (part.kind == MapFeatureKind::Area) land.features.push_back(std::move(part));
+      }
+      // The coast (and borders) as lines: the country's own boundary inside the box, so the
+      // box's edges, where clipping cut the country, are filled but never drawn as a coast.
+      if (const std::unique_ptr<OGRGeometry> boundary{geometry->Boundary()}) {
+        const std::unique_ptr<OGRGeometry> coast = clipped(*boundary, box, box_polygon);
+        parts.clear();
+        detail::appendFeatures(*coast, label, parts);
+        for (MapFeature& part : parts) {
+          if (part.kind == MapFeatureKind::Line) appendCoast(part, land.features);
+        }
       }
     }
   }

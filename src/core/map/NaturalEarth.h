@@ -14,8 +14,10 @@ namespace sharksim {
 std::string naturalEarthPath();
 
 struct LandResult {
-  // The countries' polygons inside `region`, clipped to it, labelled with the country's name.
-  // Present with no features when the region is open sea.
+  // The countries inside `region`: their polygons clipped to it (Area features, to fill), and
+  // their boundaries inside it (Line features: the coasts and land borders, never the region's
+  // edge), labelled with the country's name. Present with no features when the region is open
+  // sea.
   std::optional<MapLayer> land;
   // When land is absent: "no land: Natural Earth data not found at PATH (...)", "no land: cannot
   // read PATH: GDAL's reason". "" when land is present.
