@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "BenchTracks.h"
+#include "core/map/MapContext.h"
 #include "core/sim/TrackLoader.h"
 #include "core/track/QcFlags.h"
 #include "render/CloseUp.h"
@@ -53,13 +54,16 @@ double percentile(std::vector<double> v, double p) {
 
 // The frames of `table` played from 37 % in, `clock_dt_s` of clock per frame.
 void playFrames(benchmark::State& state, const QcTable& table, render::CameraMode mode,
-                double clock_dt_s) {
+                double clock_dt_s, std::shared_ptr<const MapContext> map = {},
+                bool graticule = true) {
   Simulation sim(table);
   render::OffscreenView view(1280, 720);
   render::PlaybackScene scene;
   render::PlaybackOptions options;
   options.camera = mode;
   options.title = "benchmark";
+  options.map = std::move(map);
+  options.show_graticule = graticule;
   scene.build(sim, table, view.renderer(), options);
   view.render();
   const double wall_dt = 1.0 / 30.0;
@@ -105,6 +109,59 @@ void BM_SealFrame(benchmark::State& state, render::CameraMode mode) {
   const QcTable table = takeAndAnalyseIndividual(file, 0, options);
   playFrames(state, table, mode, static_cast<double>(state.range(0)) / 30.0);
 }
+
+// The 1,000,000-fix walk (steps of 20-40 m, 300 km across) as a lon/lat track off Monterey
+// Bay: its frame without the map (range(0) = 0), with Natural Earth's land (1), the graticule
+// (2) or both (3), to show what the map costs (issue 12: within 10 %).
+const QcTable& coastalMillion() {
+  static const QcTable table = [] {
+    QcTable t = benchTable(1000000);
+    t.coordinates = CoordinateKind::Geographic;
+    t.time_kind = TimeKind::Seconds;
+    t.geo_frame.projection = GeoProjection::AzimuthalEquidistant;
+    t.geo_frame.origin = t.geo_frame.centre = GeoOrigin{36.4, -122.6};
+    for (Fix& f : t.fixes) {
+      f.x_m *= 20.0;
+      f.y_m *= 20.0;
+      const LonLat p = lonLatOf(t.geo_frame, f.x_m, f.y_m);
+      f.lon_deg = p.lon_deg;
+      f.lat_deg = p.lat_deg;
+    }
+    t.summary.median_step_m = 30.0;
+    return t;
+  }();
+  return table;
+}
+
+void BM_MapFrame(benchmark::State& state, render::CameraMode mode) {
+  if (!std::getenv("DISPLAY")) {
+    state.SkipWithError("no DISPLAY: run under xvfb-run");
+    return;
+  }
+  const QcTable& table = coastalMillion();
+  const bool land = state.range(0) & 1, graticule = state.range(0) & 2;
+  std::shared_ptr<const MapContext> map;
+  if (land) map = buildMapContext(table, MapContextOptions{});
+  state.SetLabel(land && graticule ? "land and graticule"
+                 : land            ? "land"
+                 : graticule       ? "graticule"
+                                   : "no map");
+  playFrames(state, table, mode, 1.0 / 30.0, map, graticule);
+  if (map) state.counters["land_features"] = static_cast<double>(map->land.features.size());
+}
+
+BENCHMARK_CAPTURE(BM_MapFrame, overview, render::CameraMode::Overview)
+    ->DenseRange(0, 3)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MapFrame, top, render::CameraMode::Top)
+    ->DenseRange(0, 3)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_MapFrame, follow, render::CameraMode::Follow)
+    ->DenseRange(0, 3)
+    ->Iterations(120)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(BM_PlaybackFrame, follow, render::CameraMode::Follow)
     ->Arg(5)

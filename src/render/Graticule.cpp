@@ -6,15 +6,18 @@
 #include <cstdio>
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkLabeledDataMapper.h>
 #include <vtkMatrix4x4.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkTextActor.h>
+#include <vtkStringArray.h>
 #include <vtkTextProperty.h>
 
 #include "render/Overlay2D.h"
@@ -181,15 +184,46 @@ void Graticule::build(vtkRenderer* renderer, const GeoFrame& frame, double font_
   actor_->PickableOff();
   actor_->SetVisibility(false);
   renderer->AddActor(actor_);
+  OverlayFont font;
+  font.size_px = scaledFontPx(11, font_scale_);
+  for (Labels* labels : {&parallel_labels_, &meridian_labels_}) {
+    labels->points = vtkSmartPointer<vtkPolyData>::New();
+    auto mapper = vtkSmartPointer<vtkLabeledDataMapper>::New();
+    mapper->SetInputData(labels->points);
+    mapper->SetLabelModeToLabelFieldData();
+    mapper->SetFieldDataName("label");
+    mapper->CoordinateSystemDisplay();
+    vtkTextProperty* text = mapper->GetLabelTextProperty();
+    text->SetFontSize(font.size_px);
+    text->SetColor(0.25, 0.33, 0.45);
+    text->SetBold(false);
+    text->SetItalic(false);
+    text->SetShadow(false);
+    text->SetBackgroundColor(245 / 255.0, 246 / 255.0, 248 / 255.0);  // as addTextPlate
+    text->SetBackgroundOpacity(0.9);
+    if (labels == &parallel_labels_) {
+      text->SetJustificationToLeft();
+      text->SetVerticalJustificationToCentered();
+    } else {
+      text->SetJustificationToCentered();
+      text->SetVerticalJustificationToBottom();
+    }
+    labels->actor = vtkSmartPointer<vtkActor2D>::New();
+    labels->actor->SetMapper(mapper);
+    labels->actor->SetVisibility(false);
+    renderer->AddViewProp(labels->actor);
+  }
   plan_ = GraticulePlan{};
 }
 
 void Graticule::clear() {
   if (renderer_) {
     if (actor_) renderer_->RemoveActor(actor_);
-    for (auto& label : labels_) renderer_->RemoveViewProp(label);
+    for (Labels* labels : {&parallel_labels_, &meridian_labels_}) {
+      if (labels->actor) renderer_->RemoveViewProp(labels->actor);
+    }
   }
-  labels_.clear();
+  parallel_labels_ = meridian_labels_ = Labels{};
   lines_.clear();
   actor_ = nullptr;
   renderer_ = nullptr;
@@ -207,13 +241,17 @@ bool Graticule::visible() const {
 void Graticule::hide() {
   if (!actor_) return;
   actor_->SetVisibility(false);
-  for (auto& label : labels_) label->SetVisibility(false);
+  for (Labels* labels : {&parallel_labels_, &meridian_labels_}) labels->actor->SetVisibility(false);
 }
 
 std::vector<std::string> Graticule::labels() const {
   std::vector<std::string> shown;
-  for (const auto& label : labels_) {
-    if (label->GetVisibility()) shown.emplace_back(label->GetInput());
+  for (const Labels* labels : {&parallel_labels_, &meridian_labels_}) {
+    if (!labels->actor || !labels->actor->GetVisibility()) continue;
+    auto* names =
+        vtkStringArray::SafeDownCast(labels->points->GetPointData()->GetAbstractArray("label"));
+    for (vtkIdType k = 0; names && k < names->GetNumberOfValues(); ++k)
+      shown.push_back(names->GetValue(k));
   }
   return shown;
 }
@@ -266,20 +304,6 @@ void Graticule::show(const GraticulePlan& plan) {
     data->SetLines(cells);
     vtkPolyDataMapper::SafeDownCast(actor_->GetMapper())->SetInputData(data);
     actor_->SetPosition(anchor[0], anchor[1], plan.z_m);
-    for (auto& label : labels_) renderer_->RemoveViewProp(label);
-    labels_.clear();
-    OverlayFont font;
-    font.size_px = scaledFontPx(11, font_scale_);
-    font.rgb = {0.25, 0.33, 0.45};
-    for (const Line& line : lines_) {
-      auto text =
-          makeOverlayText(line.label, font, Corner::BottomLeft, 0.0, 0.0,
-                          line.meridian ? TextAnchor::CentreBottom : TextAnchor::LeftCentre);
-      addTextPlate(text);
-      text->SetVisibility(false);
-      renderer_->AddViewProp(text);
-      labels_.push_back(text);
-    }
   }
   actor_->SetVisibility(plan.step_deg > 0.0);
   placeLabels();
@@ -288,65 +312,82 @@ void Graticule::show(const GraticulePlan& plan) {
 void Graticule::placeLabels() {
   const int* size = renderer_->GetSize();
   const double w = size[0], h = size[1];
-  if (!(w > 0.0 && h > 0.0)) return;
-  vtkCamera* camera = renderer_->GetActiveCamera();
-  double m[16];
-  vtkMatrix4x4::DeepCopy(m, camera->GetCompositeProjectionTransformMatrix(w / h, -1.0, 1.0));
-  auto toScreen = [&](const std::array<double, 2>& q, double& sx, double& sy) {
-    const double v[4] = {q[0], q[1], plan_.z_m, 1.0};
-    double c[4];
-    for (int r = 0; r < 4; ++r)
-      c[r] = m[4 * r] * v[0] + m[4 * r + 1] * v[1] + m[4 * r + 2] * v[2] + m[4 * r + 3];
-    if (!(c[3] > 0.0)) return false;  // behind the camera
-    sx = (c[0] / c[3] + 1.0) * 0.5 * w;
-    sy = (c[1] / c[3] + 1.0) * 0.5 * h;
-    return true;
+  auto points = [] {
+    auto p = vtkSmartPointer<vtkPolyData>::New();
+    p->SetPoints(vtkSmartPointer<vtkPoints>::New());
+    auto names = vtkSmartPointer<vtkStringArray>::New();
+    names->SetName("label");
+    p->GetPointData()->AddArray(names);
+    return p;
   };
-  // Parallels are labelled at the left edge, meridians at the bottom, each only where the
-  // title, HUD, legend, scale bar and time bar leave the edge free.
-  const double s = font_scale_;
-  const double left_x = 6.0 * s, bottom_y = 6.0 * s;
-  const double y_lo = 110.0 * s, y_hi = h - 110.0 * s;
-  const double x_lo = 260.0 * s, x_hi = w - 60.0 * s;
-  double last_x = -1e9, last_y = -1e9;
-  for (std::size_t k = 0; k < lines_.size(); ++k) {
-    const Line& line = lines_[k];
-    vtkTextActor* text = labels_[k];
-    text->SetVisibility(false);
-    if (!actor_->GetVisibility()) continue;
-    double ax = 0, ay = 0;
-    bool have_previous = false, placed = false;
-    for (const auto& q : line.points) {
-      double bx, by;
-      if (!toScreen(q, bx, by)) {
-        have_previous = false;
-        continue;
-      }
-      if (have_previous) {
-        // Where the line crosses the edge it is labelled at.
-        const double a = line.meridian ? ay - bottom_y : ax - left_x;
-        const double b = line.meridian ? by - bottom_y : bx - left_x;
-        if ((a <= 0.0) != (b <= 0.0)) {
-          const double f = a / (a - b);
-          const double x = ax + f * (bx - ax), y = ay + f * (by - ay);
-          if (line.meridian && x >= x_lo && x <= x_hi && std::fabs(x - last_x) > 60.0 * s) {
-            text->SetPosition(x, bottom_y);
-            last_x = x;
-            placed = true;
-          } else if (!line.meridian && y >= y_lo && y <= y_hi && std::fabs(y - last_y) > 18.0 * s) {
-            text->SetPosition(left_x, y);
-            last_y = y;
-            placed = true;
-          }
-          if (placed) break;
+  vtkSmartPointer<vtkPolyData> parallels = points(), meridians = points();
+  auto add = [](vtkPolyData* set, double x, double y, const std::string& label) {
+    set->GetPoints()->InsertNextPoint(x, y, 0.0);
+    vtkStringArray::SafeDownCast(set->GetPointData()->GetAbstractArray("label"))
+        ->InsertNextValue(label);
+  };
+  if (actor_->GetVisibility() && w > 0.0 && h > 0.0) {
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    double m[16];
+    vtkMatrix4x4::DeepCopy(m, camera->GetCompositeProjectionTransformMatrix(w / h, -1.0, 1.0));
+    auto toScreen = [&](const std::array<double, 2>& q, double& sx, double& sy) {
+      const double v[4] = {q[0], q[1], plan_.z_m, 1.0};
+      double c[4];
+      for (int r = 0; r < 4; ++r)
+        c[r] = m[4 * r] * v[0] + m[4 * r + 1] * v[1] + m[4 * r + 2] * v[2] + m[4 * r + 3];
+      if (!(c[3] > 0.0)) return false;  // behind the camera
+      sx = (c[0] / c[3] + 1.0) * 0.5 * w;
+      sy = (c[1] / c[3] + 1.0) * 0.5 * h;
+      return true;
+    };
+    // Parallels are labelled at the left edge, meridians at the bottom, each only where the
+    // title, HUD, legend, scale bar and time bar leave the edge free.
+    const double s = font_scale_;
+    const double left_x = 6.0 * s, bottom_y = 6.0 * s;
+    const double y_lo = 110.0 * s, y_hi = h - 110.0 * s;
+    const double x_lo = 260.0 * s, x_hi = w - 60.0 * s;
+    double last_x = -1e9, last_y = -1e9;
+    for (const Line& line : lines_) {
+      double ax = 0, ay = 0;
+      bool have_previous = false;
+      for (const auto& q : line.points) {
+        double bx, by;
+        if (!toScreen(q, bx, by)) {
+          have_previous = false;
+          continue;
         }
+        if (have_previous) {
+          // Where the line crosses the edge it is labelled at.
+          const double a = line.meridian ? ay - bottom_y : ax - left_x;
+          const double b = line.meridian ? by - bottom_y : bx - left_x;
+          if ((a <= 0.0) != (b <= 0.0)) {
+            const double f = a / (a - b);
+            const double x = ax + f * (bx - ax), y = ay + f * (by - ay);
+            if (line.meridian && x >= x_lo && x <= x_hi && std::fabs(x - last_x) > 60.0 * s) {
+              add(meridians, x, bottom_y, line.label);
+              last_x = x;
+              break;
+            }
+            if (!line.meridian && y >= y_lo && y <= y_hi && std::fabs(y - last_y) > 18.0 * s) {
+              add(parallels, left_x, y, line.label);
+              last_y = y;
+              break;
+            }
+          }
+        }
+        ax = bx;
+        ay = by;
+        have_previous = true;
       }
-      ax = bx;
-      ay = by;
-      have_previous = true;
     }
-    text->SetVisibility(placed);
   }
+  // The same label sets (same texts, moved) keep their textures: only the points change.
+  auto show = [](Labels& labels, vtkPolyData* placed) {
+    labels.points->ShallowCopy(placed);
+    labels.actor->SetVisibility(placed->GetNumberOfPoints() > 0);
+  };
+  show(parallel_labels_, parallels);
+  show(meridian_labels_, meridians);
 }
 
 }  // namespace sharksim::render

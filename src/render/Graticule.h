@@ -13,8 +13,9 @@
 #include "core/track/GeoReference.h"
 
 class vtkActor;
+class vtkActor2D;
+class vtkPolyData;
 class vtkRenderer;
-class vtkTextActor;
 
 namespace sharksim::render {
 
@@ -67,7 +68,14 @@ class Graticule {
 
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkActor> actor_;
-  std::vector<vtkSmartPointer<vtkTextActor>> labels_;
+  // The labels of parallels (left edge) and meridians (bottom edge): one labelled point set
+  // each, in display coordinates. Moving a text actor re-rasterises its text every frame;
+  // these keep each label's texture and only move it.
+  struct Labels {
+    vtkSmartPointer<vtkPolyData> points;
+    vtkSmartPointer<vtkActor2D> actor;
+  };
+  Labels parallel_labels_, meridian_labels_;
   GeoFrame frame_;
   double font_scale_ = 1.0;
   GraticulePlan plan_;

@@ -5,6 +5,7 @@
 
 #include "ImageBaseline.h"
 #include "RenderTestSupport.h"
+#include "core/map/MapContext.h"
 #include "render/OffscreenView.h"
 #include "render/PlaybackScene.h"
 
@@ -17,6 +18,7 @@ struct BaselineScene {
   double t_s;
   CameraMode camera;
   PathColouring colouring;
+  bool map = false;  // Natural Earth land (lon/lat tracks; the graticule is always drawn)
 };
 
 test::RgbImage renderScene(const BaselineScene& scene) {
@@ -28,6 +30,7 @@ test::RgbImage renderScene(const BaselineScene& scene) {
   options.title = scene.name;
   options.camera = scene.camera;
   options.colouring = scene.colouring;
+  if (scene.map) options.map = buildMapContext(table, MapContextOptions{});
   playback.build(sim, table, view.renderer(), options);
   playback.setTime(scene.t_s);
   view.render();
@@ -59,7 +62,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BaselineScene{"sample_top_speed", "sample_leopard_shark_auv.csv", 600.0,
                                     CameraMode::Top, PathColouring::Speed},
                       BaselineScene{"sample_orbit_time", "sample_leopard_shark_auv.csv", 1500.0,
-                                    CameraMode::Orbit, PathColouring::Time}),
+                                    CameraMode::Orbit, PathColouring::Time},
+                      // A real track on its map: Alaska's coast and the graticule under the seal in
+                      // the whole-track view; the map view 19 km off Point Hope, at sea, with
+                      // minutes of arc.
+                      BaselineScene{"seal_overview_land", "bearded_seal_argos_alaska.csv", 1e6,
+                                    CameraMode::Overview, PathColouring::Knots, true},
+                      BaselineScene{"seal_top_graticule", "bearded_seal_argos_alaska.csv", 945671.0,
+                                    CameraMode::Top, PathColouring::Time, true}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // The helper itself: a changed image fails, an identical one passes.
