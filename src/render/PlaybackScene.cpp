@@ -206,6 +206,23 @@ void PlaybackScene::buildOverlays() {
   if (p.options.colouring == PathColouring::Time) hud.scale_bar_y_px = 70.0;  // over the time bar
   SceneOptions scene = sceneOptions(p.options);
   scene.overlay_scale = s;
+  if (p.options.map && p.table && p.table->coordinates == CoordinateKind::Geographic) {
+    // Which colour is which of the user's layers (the land needs no key).
+    const auto& layers = p.options.map->layers;
+    for (std::size_t n = 0; n < layers.size(); ++n) {
+      const auto c = userLayerColour(n);
+      bool points_only = !layers[n].features.empty();
+      for (const PlaneFeature& f : layers[n].features)
+        points_only = points_only && f.kind == MapFeatureKind::Point;
+      scene.map_legend.push_back({points_only ? LegendGlyph::Disc : LegendGlyph::ThinLine,
+                                  {static_cast<unsigned char>(c[0] * 255 + 0.5),
+                                   static_cast<unsigned char>(c[1] * 255 + 0.5),
+                                   static_cast<unsigned char>(c[2] * 255 + 0.5)},
+                                  layers[n].name,
+                                  {},
+                                  false});
+    }
+  }
   scene.compact = p.compact;
   if (p.options.show_hud) {
     scene.reserved_top_px = hudTextBlockBottomPx(hud);
@@ -550,6 +567,7 @@ void PlaybackScene::setMap(std::shared_ptr<const MapContext> map) {
   }
   // The clipping range reaches the whole map, not only the track.
   stillPropBounds(p.renderer, p.shark->actor(), p.still_bounds);
+  buildOverlays();            // the legend names the layers
   p.viewed_camera_mtime = 0;  // the next render re-plans the view
 }
 

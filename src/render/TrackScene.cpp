@@ -74,6 +74,7 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
                        {},
                        false});
   }
+  entries.insert(entries.end(), options.map_legend.begin(), options.map_legend.end());
   const bool any_excluded = geometry.excluded->GetNumberOfPoints() > 0;
   if (any_excluded && path_legend.empty()) {  // the thin line is the static view's only
     entries.push_back(

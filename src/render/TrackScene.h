@@ -61,6 +61,8 @@ struct SceneOptions {
   std::size_t max_plain_markers = 0;
   // Legend rows that explain the path, in place of the time-coloured path's row.
   std::vector<LegendEntry> path_legend;
+  // Rows after the path's: the map's user layers (PlaybackScene), each in its colour.
+  std::vector<LegendEntry> map_legend;
   // Text and overlay sizes times this (overlayScale()); a compact scene (a small video) keeps
   // only the legend's flag rows and leaves the subtitle out.
   double overlay_scale = 1.0;

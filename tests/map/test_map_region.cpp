@@ -56,12 +56,16 @@ TEST(MapRegion, TheSealsOwnSizeEachWayAcrossTheAntimeridian) {
   const LonLatBox r = mapRegionOf(t);
   const double lat_span = lat_hi - lat_lo, lon_span = lon_hi - lon_lo;
   EXPECT_GT(lat_span, 0.5);
+  // The same ground distance each way, the track's larger side (here north-south), in degrees
+  // of longitude at its highest latitude.
+  ASSERT_GT(lat_span, lon_span * std::cos(0.5 * (lat_lo + lat_hi) * kDeg));
+  const double lon_margin = lat_span / std::cos(lat_hi * kDeg);
   EXPECT_NEAR(r.lat_min_deg, lat_lo - lat_span, 1e-9);
   EXPECT_NEAR(r.lat_max_deg, lat_hi + lat_span, 1e-9);
   // Its western margin reaches past 180 W: the region crosses the antimeridian.
-  ASSERT_LT(lon_lo - lon_span, -180.0);
-  EXPECT_NEAR(r.lon_min_deg, lon_lo - lon_span + 360.0, 1e-9);
-  EXPECT_NEAR(r.lon_max_deg, lon_hi + lon_span, 1e-9);
+  ASSERT_LT(lon_lo - lon_margin, -180.0);
+  EXPECT_NEAR(r.lon_min_deg, lon_lo - lon_margin + 360.0, 1e-9);
+  EXPECT_NEAR(r.lon_max_deg, lon_hi + lon_margin, 1e-9);
   EXPECT_GT(r.lon_min_deg, r.lon_max_deg);
 }
 
@@ -69,10 +73,12 @@ TEST(MapRegion, TrackAcrossTheAntimeridian) {
   // 179.5 E, 179.8 W and 180.3 (counted 0..360): 0.8 degrees wide, not 359.3.
   const QcTable t = lonLatTable({{179.5, 10.0}, {-179.8, 10.2}, {180.3, 10.4}});
   const LonLatBox r = mapRegionOf(t);
-  EXPECT_NEAR(r.lon_min_deg, 179.5 - 0.8, 1e-9);
-  EXPECT_NEAR(r.lon_max_deg, -179.7 + 0.8, 1e-9);
-  EXPECT_NEAR(r.lat_min_deg, 9.5, 1e-9);
-  EXPECT_NEAR(r.lat_max_deg, 10.9, 1e-9);
+  // Its larger side is east-west: 0.8 degrees of longitude at 10.2 N, the margin every way.
+  const double side = 0.8 * std::cos(10.2 * kDeg), lon_margin = side / std::cos(10.4 * kDeg);
+  EXPECT_NEAR(r.lon_min_deg, 179.5 - lon_margin, 1e-9);
+  EXPECT_NEAR(r.lon_max_deg, -179.7 + lon_margin, 1e-9);
+  EXPECT_NEAR(r.lat_min_deg, 10.0 - side, 1e-9);
+  EXPECT_NEAR(r.lat_max_deg, 10.4 + side, 1e-9);
 }
 
 TEST(MapRegion, NearAPoleEveryLongitude) {
@@ -81,7 +87,8 @@ TEST(MapRegion, NearAPoleEveryLongitude) {
   EXPECT_DOUBLE_EQ(r.lon_min_deg, -180.0);
   EXPECT_DOUBLE_EQ(r.lon_max_deg, 180.0);
   EXPECT_DOUBLE_EQ(r.lat_max_deg, 90.0);
-  EXPECT_NEAR(r.lat_min_deg, 86.5, 1e-9);
+  // Its larger side: 90 degrees of longitude at 88.75 N, about 218 km.
+  EXPECT_NEAR(r.lat_min_deg, 88.0 - 90.0 * std::cos(88.75 * kDeg), 1e-9);
 }
 
 TEST(MapRegion, NoLonLatMeansTheWholeWorld) {

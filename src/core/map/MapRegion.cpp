@@ -126,8 +126,14 @@ LonLatBox mapRegionOf(const QcTable& table) {
   // A degree of longitude shrinks with the cosine of latitude: the least margin is about 55 km
   // east and west as well as north and south.
   const double lon_scale = 1.0 / std::max(std::cos(max_abs_lat * M_PI / 180.0), 0.01);
-  double lat_margin = std::max(track.lat_max_deg - track.lat_min_deg, kMinMarginDeg);
-  double lon_margin = std::max(track.lon_width_deg, kMinMarginDeg * lon_scale);
+  // The same ground distance each way, the track's larger side: a tall track framed in a wide
+  // window (the whole-track view) still has land to its sides.
+  const double mid_lat = 0.5 * (track.lat_min_deg + track.lat_max_deg);
+  const double side_deg =
+      std::max({track.lat_max_deg - track.lat_min_deg,
+                track.lon_width_deg * std::cos(mid_lat * M_PI / 180.0), kMinMarginDeg});
+  double lat_margin = side_deg;
+  double lon_margin = std::min(side_deg * lon_scale, 180.0);
   const GeoFrame& frame = table.geo_frame;
   if (frame.projection == GeoProjection::LocalCartesian) {
     const double limit_deg = kLocalMarginLimitM / kMetresPerDegree;
