@@ -35,6 +35,7 @@ nlohmann::json individualJson(const QcTable& table) {
   }
   j["duration_s"] = s.duration_s;
   j["raw_length_m"] = s.raw_length_m;
+  j["path_length_m"] = s.path_length_m;
   j["median_interval_s"] = s.median_interval_s;
   j["median_step_m"] = s.median_step_m;
   j["gap_threshold_s"] = s.gap_threshold_s;
@@ -57,8 +58,9 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
               << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
               << formatTrackTime(s.end_time_s, t.time_kind) << " (" << formatSpan(s.duration_s)
               << ")\n"
-              << "  raw length " << std::fixed << std::setprecision(1) << s.raw_length_m
-              << " m, median interval " << std::setprecision(2) << s.median_interval_s
+              << "  path length " << std::fixed << std::setprecision(1) << s.path_length_m
+              << " m (used fixes; raw, every valid fix: " << s.raw_length_m
+              << " m), median interval " << std::setprecision(2) << s.median_interval_s
               << " s, median step " << s.median_step_m << " m\n"
               << std::defaultfloat << "  QC preset " << t.options.preset << ", vmax "
               << t.options.vmax_m_s << " m/s, gap threshold " << s.gap_threshold_s << " s\n";

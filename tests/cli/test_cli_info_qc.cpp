@@ -30,6 +30,9 @@ TEST(CliInfo, JsonOnTheSealFile) {
   EXPECT_EQ(seal["end"], "2012-04-02T00:52:07Z");
   EXPECT_DOUBLE_EQ(seal["duration_s"].get<double>(), 25063017.0);  // Python datetime difference
   EXPECT_GT(seal["raw_length_m"].get<double>(), 1e6);
+  // The used fixes' track is shorter than every valid fix's: the outliers' excursions are out.
+  EXPECT_GT(seal["path_length_m"].get<double>(), 1e5);
+  EXPECT_LT(seal["path_length_m"].get<double>(), seal["raw_length_m"].get<double>());
   EXPECT_GT(seal["median_interval_s"].get<double>(), 0.0);
   EXPECT_EQ(seal["flags"]["exact_duplicate"], 1);
   EXPECT_LT(seal["used"].get<int>(), 9701);

@@ -44,6 +44,7 @@ TEST(QualityControl, CleanTrackHasNoFlags) {
   EXPECT_EQ(t.summary.used, 20u);
   for (const auto& [name, count] : t.summary.flag_counts) EXPECT_EQ(count, 0u) << name;
   EXPECT_DOUBLE_EQ(t.summary.raw_length_m, 19.0);
+  EXPECT_DOUBLE_EQ(t.summary.path_length_m, 19.0);
   EXPECT_DOUBLE_EQ(t.summary.median_interval_s, 1.0);
   EXPECT_DOUBLE_EQ(t.summary.duration_s, 19.0);
   EXPECT_TRUE(std::isnan(t.speed_m_s[0]));
@@ -219,6 +220,50 @@ TEST(QualityControl, FlagNamesRoundTrip) {
   EXPECT_EQ(qcFlagList(0), "");
   EXPECT_EQ(allQcFlags().size(), static_cast<std::size_t>(kQcFlagCount));
   for (QcFlag f : allQcFlags()) EXPECT_FALSE(qcFlagDescription(f).empty());
+}
+
+}  // namespace
+}  // namespace sharksim
+
+namespace sharksim {
+namespace {
+
+// The used track's length, the slow way: straight steps between consecutive used fixes.
+double usedLength(const QcTable& t) {
+  double total = 0.0;
+  const Fix* previous = nullptr;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!t.used[i]) continue;
+    if (previous)
+      total += std::hypot(t.fixes[i].x_m - previous->x_m, t.fixes[i].y_m - previous->y_m);
+    previous = &t.fixes[i];
+  }
+  return total;
+}
+
+TEST(QualityControl, PathLengthIsTheUsedTracksAndRawLengthEveryValidFix) {
+  // A straight 1 m/s track with one fix 500 m off to the side: raw length counts the excursion
+  // (about 1,000 m), the path length does not (the speed filter excludes the fix).
+  std::string csv = "t,x,y\n";
+  for (int i = 0; i < 20; ++i)
+    csv += std::to_string(i) + "," + std::to_string(i) + "," + (i == 10 ? "500" : "0") + "\n";
+  QcTable t = qc(csv, qcOptionsForPreset("leopard-shark-auv", CoordinateKind::LocalMetres));
+  ASSERT_EQ(t.summary.used, 19u);
+  EXPECT_DOUBLE_EQ(t.summary.path_length_m, 19.0);
+  EXPECT_NEAR(t.summary.raw_length_m, 17.0 + 2.0 * std::hypot(1.0, 500.0), 1e-9);
+  // Forcing the outlier on adds its detour; taking a fix off removes one; both as recomputed.
+  std::size_t outlier = 0;
+  while (t.fixes[outlier].y_m == 0.0) ++outlier;
+  t.setOverride(outlier, UseOverride::ForceUse);
+  EXPECT_NEAR(t.summary.path_length_m, usedLength(t), 1e-9);
+  EXPECT_NEAR(t.summary.path_length_m, 17.0 + 2.0 * std::hypot(1.0, 500.0), 1e-9);
+  t.setOverride(3, UseOverride::ForceExclude);
+  t.setOverride(0, UseOverride::ForceExclude);   // the first: no fix before it
+  t.setOverride(19, UseOverride::ForceExclude);  // the last: no fix after it
+  EXPECT_NEAR(t.summary.path_length_m, usedLength(t), 1e-9);
+  t.setOverride(outlier, UseOverride::Automatic);
+  EXPECT_NEAR(t.summary.path_length_m, usedLength(t), 1e-9);
+  EXPECT_NEAR(t.summary.path_length_m, 17.0, 1e-9);
 }
 
 }  // namespace

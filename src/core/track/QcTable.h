@@ -20,7 +20,12 @@ struct QcSummary {
   double start_time_s = 0.0;  // time of the first fix (time order), in the file's time base
   double end_time_s = 0.0;
   double duration_s = 0.0;
-  double raw_length_m = 0.0;       // consecutive valid fixes in time order (geodesic for lon/lat)
+  // Every valid fix in time order, outliers and same-time jumps included (geodesic for lon/lat;
+  // 1.5 x path_length_m and more on real Argos tracks): how far the raw data say it went.
+  double raw_length_m = 0.0;
+  // The used fixes only, in time order: the track the path is built on, by straight steps
+  // (the swum spline is a little longer). Kept up to date by QcTable::setOverride.
+  double path_length_m = 0.0;
   double median_interval_s = 0.0;  // over positive intervals between valid fixes
   double median_step_m = 0.0;
   double gap_threshold_s = 0.0;                    // the value actually applied

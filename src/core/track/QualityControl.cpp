@@ -179,8 +179,10 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
       f.flags |= kGapBefore;
     }
     if (valid[i] && previous_used) {
+      const double step_m = metric.distance_m(*previous_used, f);
       const double dt = f.time_s - previous_used->time_s;
-      if (dt > 0.0) table.speed_m_s[i] = metric.distance_m(*previous_used, f) / dt;
+      if (dt > 0.0) table.speed_m_s[i] = step_m / dt;
+      if (used) s.path_length_m += step_m;
     }
     if (valid[i]) {
       if (previous_valid) s.raw_length_m += metric.distance_m(*previous_valid, f);
