@@ -35,6 +35,7 @@
 #include "TrackSession.h"
 #include "core/sim/KinematicsSeries.h"
 #include "core/track/QcFlags.h"
+#include "core/track/QcWarnings.h"
 #include "render/PlaybackScene.h"
 #include "render/TrackScene.h"
 #include "render/ViewDefaults.h"
@@ -204,7 +205,11 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
                                .arg(path)
                                .arg(session_->file.rows_read)
                                .arg(session_->file.individuals.size()) +
-                           mapNote());
+                           mapNote() +
+                           (qcWarnings(session_->table).empty()
+                                ? QString()
+                                : tr(" - the QC preset does not fit this track (see the flag "
+                                     "counts)")));
   reportMapLayerErrors();
   emit trackLoaded(path);
   return true;
@@ -303,7 +308,12 @@ void MainWindow::showSession(bool series_ready) {
 
 void MainWindow::showTable(bool series_ready) {
   model_->setTable(&session_->table);
-  ui_->flagCountsLabel->setText(flagCountsText(session_->table));
+  QString counts = flagCountsText(session_->table);
+  // A preset that flags an implausible share of the track says so where the counts are.
+  for (const QcWarning& w : qcWarnings(session_->table))
+    counts += "\n" + tr("Warning: %1").arg(QString::fromStdString(w.message));
+  ui_->flagCountsLabel->setWordWrap(true);
+  ui_->flagCountsLabel->setText(counts);
   ui_->flagCountsLabel->setToolTip(flagCountsToolTip(session_->table));
   setWindowTitle(QString::fromStdString(session_->title()) + " - SharkSim");
   placeholder_->clear();

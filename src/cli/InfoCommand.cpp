@@ -10,6 +10,7 @@
 #include "CommonOptions.h"
 #include "core/path/Path.h"
 #include "core/track/QcCsv.h"
+#include "core/track/QcWarnings.h"
 #include "core/util/TimeText.h"
 
 namespace sharksim::cli {
@@ -41,6 +42,10 @@ nlohmann::json individualJson(const QcTable& table) {
   j["gap_threshold_s"] = s.gap_threshold_s;
   j["flags"] = s.flag_counts;
   j["qc"] = {{"preset", table.options.preset}, {"vmax_m_s", table.options.vmax_m_s}};
+  j["warnings"] = nlohmann::json::array();
+  for (const QcWarning& w : qcWarnings(table)) {
+    j["warnings"].push_back({{"code", w.code}, {"message", w.message}});
+  }
   return j;
 }
 
@@ -68,6 +73,7 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
       if (count > 0) std::cout << "  " << std::setw(16) << std::left << name << count << "\n";
     }
     std::cout << std::right;
+    for (const QcWarning& w : qcWarnings(t)) std::cout << "  warning: " << w.message << "\n";
   }
 }
 

@@ -5,6 +5,7 @@
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "core/track/QcCsv.h"
+#include "core/track/QcWarnings.h"
 #include "core/util/AtomicFile.h"
 
 namespace sharksim::cli {
@@ -42,6 +43,13 @@ Runner addQcCommand(CLI::App& app) {
     std::vector<QcTable> tables;
     for (std::size_t i : indices)
       tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis));
+    // Said on stderr, so the CSV on stdout stays clean for pipes.
+    for (const auto& t : tables) {
+      for (const QcWarning& w : qcWarnings(t)) {
+        std::cerr << "sharksim-cli: warning: " << (t.individual.empty() ? "" : t.individual + ": ")
+                  << w.message << "\n";
+      }
+    }
     if (args->out.empty()) {
       writeQcCsvHeader(std::cout);
       for (const auto& t : tables) writeQcCsvRows(std::cout, t);

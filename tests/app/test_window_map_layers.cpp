@@ -1,6 +1,7 @@
 // File > Add map layer in the window: a layer is drawn under a lon/lat track at once, kept for
 // that track when it is opened again, and a bad file is an error naming it that changes nothing.
 #include <QFile>
+#include <QLabel>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <fstream>
@@ -64,6 +65,27 @@ TEST_F(MainWindowTest, ABadMapLayerIsAnErrorNamingItAndTheMapStaysAsItWas) {
   EXPECT_FALSE(window_->addMapLayer(good));
   EXPECT_TRUE(window_->lastError().contains("local metres")) << window_->lastError().toStdString();
   QSettings().remove("map_layers");
+}
+
+}  // namespace
+}  // namespace sharksim::app
+
+namespace sharksim::app {
+namespace {
+
+using namespace window_test;
+
+// Not a map layer, but the same dock: a QC preset that does not fit the track says so beside
+// the flag counts, and the seal's does not.
+TEST_F(MainWindowTest, APresetThatDoesNotFitIsSaidBesideTheFlagCounts) {
+  ASSERT_TRUE(window_->openFile(kDataDir + "/atlantic_storm_tracks_hurdat2.csv", "Nadine_2012"));
+  auto* counts = window_->findChild<QLabel*>("flagCountsLabel");
+  ASSERT_NE(counts, nullptr);
+  EXPECT_TRUE(counts->text().contains("Warning: the argos-marine-mammal preset flags 83 of 89"))
+      << counts->text().toStdString();
+  EXPECT_TRUE(counts->text().contains("--vmax"));
+  ASSERT_TRUE(window_->openFile(kSeals));
+  EXPECT_FALSE(counts->text().contains("Warning")) << counts->text().toStdString();
 }
 
 }  // namespace

@@ -216,3 +216,34 @@ TEST(CliQc, PresetNoneAndGapOverride) {
 
 }  // namespace
 }  // namespace sharksim::testing
+
+namespace sharksim::testing {
+namespace {
+
+TEST(CliInfo, APresetThatDoesNotFitIsAWarningInTextJsonAndQc) {
+  const std::string storms = dataFile("atlantic_storm_tracks_hurdat2.csv");
+  const CliResult j = runCli({"info", storms, "--json", "--individual", "Nadine_2012"});
+  ASSERT_EQ(j.exit_status, 0) << j.err;
+  const auto storm = nlohmann::json::parse(j.out)["individuals"][0];
+  ASSERT_EQ(storm["warnings"].size(), 1u);
+  EXPECT_EQ(storm["warnings"][0]["code"], "speed_flags_implausible");
+  const std::string message = storm["warnings"][0]["message"];
+  EXPECT_NE(message.find("83 of 89 fixes"), std::string::npos) << message;
+  EXPECT_NE(message.find("--vmax"), std::string::npos) << message;
+  // The text says the same; qc says it on stderr and keeps stdout a clean CSV.
+  const CliResult text = runCli({"info", storms, "--individual", "Nadine_2012"});
+  EXPECT_NE(text.out.find("warning: " + message), std::string::npos) << text.out;
+  const CliResult qc = runCli({"qc", storms, "--individual", "Nadine_2012"});
+  ASSERT_EQ(qc.exit_status, 0);
+  EXPECT_NE(qc.err.find("warning: Nadine_2012: " + message), std::string::npos) << qc.err;
+  EXPECT_EQ(qc.out.find("warning"), std::string::npos);
+  // The seals fit their preset: an empty list, not a missing key.
+  const CliResult seal = runCli({"info", dataFile("bearded_seal_argos_alaska.csv"), "--json"});
+  for (const auto& individual : nlohmann::json::parse(seal.out)["individuals"]) {
+    ASSERT_TRUE(individual.contains("warnings"));
+    EXPECT_TRUE(individual["warnings"].empty()) << individual["id"];
+  }
+}
+
+}  // namespace
+}  // namespace sharksim::testing

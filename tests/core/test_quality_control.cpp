@@ -3,9 +3,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "TestFiles.h"
+#include "core/sim/TrackLoader.h"
 #include "core/track/CsvReader.h"
 #include "core/track/QcCsv.h"
 #include "core/track/QcFlags.h"
+#include "core/track/QcWarnings.h"
 #include "core/track/QualityControl.h"
 
 namespace sharksim {
@@ -264,6 +267,49 @@ TEST(QualityControl, PathLengthIsTheUsedTracksAndRawLengthEveryValidFix) {
   t.setOverride(outlier, UseOverride::Automatic);
   EXPECT_NEAR(t.summary.path_length_m, usedLength(t), 1e-9);
   EXPECT_NEAR(t.summary.path_length_m, 17.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace sharksim
+
+namespace sharksim {
+namespace {
+
+// A bird flying 12 m/s between fixes an hour apart, read with the seal preset (vmax 2 m/s).
+std::string fastFlyer() {
+  std::string csv = "t,x,y\n";
+  for (int i = 0; i < 60; ++i) {
+    csv += std::to_string(i * 600) + "," + std::to_string(i * 600 * 12) + ",0\n";
+  }
+  return csv;
+}
+
+TEST(QcWarnings, APresetFlaggingMostFixesAsTooFastSaysSoWithTheSpeedsTheDataShow) {
+  QcOptions seal = qcOptionsForPreset("argos-marine-mammal", CoordinateKind::Geographic);
+  seal.spike_filter = false;
+  const QcTable t = qc(fastFlyer(), seal);
+  ASSERT_GT(t.summary.flag_counts.at("speed"), 15u);  // over a quarter of 60
+  EXPECT_NEAR(sustainedSpeedP95_m_s(t), 12.0, 1e-9);
+  const auto warnings = qcWarnings(t);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].code, "speed_flags_implausible");
+  EXPECT_NE(warnings[0].message.find("argos-marine-mammal"), std::string::npos);
+  EXPECT_NE(warnings[0].message.find("12 m/s"), std::string::npos) << warnings[0].message;
+  EXPECT_NE(warnings[0].message.find("--vmax 20"), std::string::npos) << warnings[0].message;
+  EXPECT_NE(warnings[0].message.find("--preset gps"), std::string::npos);
+  // With a vmax that fits, nothing to say.
+  seal.vmax_m_s = 20.0;
+  EXPECT_TRUE(qcWarnings(qc(fastFlyer(), seal)).empty());
+}
+
+TEST(QcWarnings, TheBundledSampleAndSealsFitTheirPresets) {
+  for (const char* file : {"sample_leopard_shark_auv.csv", "bearded_seal_argos_alaska.csv"}) {
+    const AnalysisOptions options;
+    const TrackFile f = loadTrackFile(testing::dataFile(file), options);
+    for (std::size_t i = 0; i < f.individuals.size(); ++i) {
+      EXPECT_TRUE(qcWarnings(analyseIndividual(f, i, options)).empty()) << file << " " << i;
+    }
+  }
 }
 
 }  // namespace
