@@ -209,7 +209,10 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
                            (qcWarnings(session_->table).empty()
                                 ? QString()
                                 : tr(" - the QC preset does not fit this track (see the flag "
-                                     "counts)")));
+                                     "counts)")) +
+                           (session_->file.times_without_zone
+                                ? tr(" - its times carry no time zone and were read as UTC")
+                                : QString()));
   reportMapLayerErrors();
   emit trackLoaded(path);
   return true;

@@ -21,6 +21,9 @@ struct InfoArguments {
   bool json = false;
 };
 
+constexpr const char* kNoZoneWarning =
+    "time stamps carry no time zone (no Z or offset such as +02:00): they were read as UTC";
+
 nlohmann::json individualJson(const QcTable& table) {
   const QcSummary& s = table.summary;
   nlohmann::json j;
@@ -55,6 +58,7 @@ void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
             << (file.has_depth ? " with depth" : "") << ", time in "
             << (file.time_kind == TimeKind::UtcDateTime ? "UTC date-times" : "seconds") << ", "
             << file.rows_read << " fixes, " << file.individuals.size() << " individual(s)\n";
+  if (file.times_without_zone) std::cout << "warning: " << kNoZoneWarning << "\n";
   for (const QcTable& t : tables) {
     const QcSummary& s = t.summary;
     std::cout << "\n"
@@ -125,6 +129,11 @@ Runner addInfoCommand(CLI::App& app) {
     j["skipped_rows"] = nlohmann::json::array();
     for (const auto& s : file.skipped_rows) {
       j["skipped_rows"].push_back({{"line", s.line}, {"message", s.message}});
+    }
+    // What concerns the whole file; each individual has its own list too.
+    j["warnings"] = nlohmann::json::array();
+    if (file.times_without_zone) {
+      j["warnings"].push_back({{"code", "times_without_zone"}, {"message", kNoZoneWarning}});
     }
     j["individuals"] = nlohmann::json::array();
     for (const QcTable& t : tables) j["individuals"].push_back(individualJson(t));

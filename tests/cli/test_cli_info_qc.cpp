@@ -247,3 +247,35 @@ TEST(CliInfo, APresetThatDoesNotFitIsAWarningInTextJsonAndQc) {
 
 }  // namespace
 }  // namespace sharksim::testing
+
+namespace sharksim::testing {
+namespace {
+
+TEST(CliInfo, TimesWithoutAZoneAreReadAsUtcAndSaidOnce) {
+  const std::string dir = makeTempDir();
+  writeFile(
+      dir + "/plain.csv",
+      "timestamp,lon,lat\n2011-06-16 22:55:10,-163.03,66.7\n2011-06-16 23:16:53,-163.06,66.71\n");
+  writeFile(dir + "/zoned.csv",
+            "timestamp,lon,lat\n2011-06-16T22:55:10Z,-163.03,66.7\n2011-06-16T23:16:53+00:00,-163."
+            "06,66.71\n");
+  const CliResult plain = runCli({"info", dir + "/plain.csv", "--json"});
+  ASSERT_EQ(plain.exit_status, 0) << plain.err;
+  const auto j = nlohmann::json::parse(plain.out);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_EQ(j["warnings"][0]["code"], "times_without_zone");
+  EXPECT_EQ(j["individuals"][0]["start"], "2011-06-16T22:55:10Z");  // as UTC
+  const CliResult text = runCli({"info", dir + "/plain.csv"});
+  const std::string said = "warning: time stamps carry no time zone";
+  const auto first = text.out.find(said);
+  ASSERT_NE(first, std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find(said, first + 1), std::string::npos);  // once, not per fix
+  const CliResult zoned = runCli({"info", dir + "/zoned.csv", "--json"});
+  EXPECT_TRUE(nlohmann::json::parse(zoned.out)["warnings"].empty());
+  // Movebank's times are UTC by definition: the seal file says nothing.
+  const CliResult seal = runCli({"info", dataFile("bearded_seal_argos_alaska.csv"), "--json"});
+  EXPECT_TRUE(nlohmann::json::parse(seal.out)["warnings"].empty());
+}
+
+}  // namespace
+}  // namespace sharksim::testing

@@ -73,3 +73,21 @@ TEST(TimeParse, MillisecondsOnRequestForAColumnOfOneFormat) {
 
 }  // namespace
 }  // namespace sharksim
+
+namespace sharksim {
+namespace {
+
+TEST(TimeParse, SaysWhetherTheTextNamedItsZone) {
+  bool zone = false;
+  ASSERT_TRUE(parseUtcDateTime("2011-06-16T22:55:10Z", &zone));
+  EXPECT_TRUE(zone);
+  ASSERT_TRUE(parseUtcDateTime("2011-06-16T22:55:10+02:00", &zone));
+  EXPECT_TRUE(zone);
+  ASSERT_TRUE(parseUtcDateTime("2011-06-16 22:55:10.250", &zone));
+  EXPECT_FALSE(zone);
+  ASSERT_TRUE(parseUtcDateTime("2011-06-16", &zone));
+  EXPECT_FALSE(zone);
+}
+
+}  // namespace
+}  // namespace sharksim

@@ -3,6 +3,7 @@
 #include <fast_float/fast_float.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -147,6 +148,8 @@ class RowParser {
         decimal_comma_(separator == ';') {}
 
   char separator() const { return separator_; }
+  // Some date-time had no zone (read as UTC).
+  bool timesWithoutZone() const { return without_zone_.load(std::memory_order_relaxed); }
 
   // Fills `fix` from a record; throws ReadError naming line and column.
   void parse(const detail::CsvRecord& record, Fix& fix, TimeKind& time_kind,
@@ -211,13 +214,19 @@ class RowParser {
       fail(line, header_[c_.time],
            "expected seconds (a number, as in the first data row), found " + quoteForMessage(t));
     }
-    if (auto v = parseUtcDateTime(t)) return *v;
+    bool had_zone = true;
+    if (auto v = parseUtcDateTime(t, &had_zone)) {
+      if (!had_zone) without_zone_.store(true, std::memory_order_relaxed);
+      return *v;
+    }
     fail(line, header_[c_.time],
          "expected a date-time like 2011-06-16T22:55:10Z or 2011-06-16 22:55:10.000 (as in the "
          "first data row), found " +
              quoteForMessage(t));
   }
 
+  // Set by any row, on either thread of a parallel read: an atomic that is only ever set.
+  mutable std::atomic<bool> without_zone_{false};
   const std::string& path_;
   const std::vector<std::string>& header_;
   const Columns& c_;
@@ -436,6 +445,7 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
     file.rows_read = out.rows_read;
     file.time_kind = out.time_kind;
   }
+  file.times_without_zone = file.format != "movebank-csv" && parser.timesWithoutZone();
   if (file.rows_read == 0) {
     throw ReadError(
         path, header_line, "",

@@ -47,7 +47,7 @@ long long daysFromCivil(long long year, unsigned month, unsigned day) {
   return era * 146097 + static_cast<long long>(doe) - 719468;
 }
 
-std::optional<double> parseUtcDateTime(std::string_view s) {
+std::optional<double> parseUtcDateTime(std::string_view s, bool* had_zone) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
   std::size_t pos = 0;
@@ -84,6 +84,7 @@ std::optional<double> parseUtcDateTime(std::string_view s) {
     if (hour == 24 && (minute != 0 || second != 0 || fraction != 0.0)) return std::nullopt;
   }
   int offset_s = 0;
+  if (had_zone) *had_zone = pos < s.size();
   if (pos < s.size()) {
     const char c = s[pos];
     if (c == 'Z' || c == 'z') {

@@ -10,8 +10,9 @@ namespace sharksim {
 
 // Seconds since 1970-01-01T00:00:00Z, or nullopt when `text` is not a date-time.
 // Accepts "YYYY-MM-DD", then 'T' or ' ', then "hh:mm[:ss[.fff...]]", then optional "Z",
-// "+hh:mm", "+hhmm" or "+hh" (a time without a zone is UTC, as in Movebank).
-std::optional<double> parseUtcDateTime(std::string_view text);
+// "+hh:mm", "+hhmm" or "+hh" (a time without a zone is UTC, as in Movebank). `had_zone`, when
+// given, is set to whether the text named its zone (Z or an offset).
+std::optional<double> parseUtcDateTime(std::string_view text, bool* had_zone = nullptr);
 
 // "2011-06-16T22:55:10Z"; milliseconds ("...10.250Z") when the time is not whole seconds, or
 // always with `always_milliseconds` ("...10.000Z"): a column must keep one format, since pandas

@@ -28,7 +28,10 @@ struct TrackFile {
   std::string format;  // "csv", "movebank-csv", "mat-v5", "mat-v7.3"
   CoordinateKind coordinates = CoordinateKind::LocalMetres;
   TimeKind time_kind = TimeKind::Seconds;
-  bool has_depth = false;          // a z or depth column was present
+  bool has_depth = false;  // a z or depth column was present
+  // Some date-time named no zone (no Z, no offset) and was read as UTC. Movebank files say UTC by
+  // definition and never set it.
+  bool times_without_zone = false;
   std::int64_t rows_read = 0;      // data rows turned into fixes (all individuals)
   std::vector<Track> individuals;  // in order of first appearance in the file
   std::vector<SkippedRow> skipped_rows;
