@@ -119,9 +119,9 @@ class MainWindow : public QMainWindow {
   void showTrackViewToolTip();
   void buildMenus();
   void buildMapLayerMenu();
-  QString mapNote() const;       // " - no land: ..." for the status bar, or ""
+  QString mapNote() const;      // " - no land: ..." for the status bar, or ""
   void reportMapLayerErrors();  // the layers a load left out, in one dialog
-  void updateActions();  // exports enabled only with something to export
+  void updateActions();         // exports enabled only with something to export
   void connectActions();
   void connectExports();
   void reportError(const QString& action, const QString& message);

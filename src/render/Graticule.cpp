@@ -345,7 +345,7 @@ void Graticule::placeLabels() {
     const double s = font_scale_;
     const double left_x = 6.0 * s, bottom_y = 6.0 * s;
     const double y_lo = 110.0 * s, y_hi = h - 110.0 * s;
-    const double x_lo = 260.0 * s, x_hi = w - 60.0 * s;
+    const double x_lo = 260.0 * s, x_hi = w - std::max(60.0 * s, bottom_right_reserved_px_);
     double last_x = -1e9, last_y = -1e9;
     for (const Line& line : lines_) {
       double ax = 0, ay = 0;

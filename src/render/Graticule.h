@@ -57,6 +57,8 @@ class Graticule {
   // Rebuilds the lines when the plan changes, and places the labels for the camera as it is.
   void show(const GraticulePlan& plan);
   void hide();
+  // Pixels at the bottom-right that the HUD's note uses: no meridian label goes there.
+  void setBottomRightReserved(double width_px) { bottom_right_reserved_px_ = width_px; }
   const GraticulePlan& plan() const { return plan_; }
   bool visible() const;
   vtkActor* actor() const;
@@ -78,6 +80,7 @@ class Graticule {
   Labels parallel_labels_, meridian_labels_;
   GeoFrame frame_;
   double font_scale_ = 1.0;
+  double bottom_right_reserved_px_ = 0.0;
   GraticulePlan plan_;
   // Each line as built, plane coordinates: where its label goes is where it leaves the view.
   struct Line {

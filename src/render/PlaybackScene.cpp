@@ -456,6 +456,14 @@ void PlaybackScene::updateView() {
   }
   if (p.graticule.actor() && map_view) {
     p.grid.show(ViewGridPlan{});
+    // Meridian labels stay clear of the HUD's note at the bottom right ("27 excluded fixes
+    // outside the frame"), measured in the note's own font.
+    const std::string note = hudReadout().note;
+    OverlayFont note_font;
+    note_font.size_px = scaledFontPx(13, p.overlay_scale);
+    note_font.italic = true;
+    p.graticule.setBottomRightReserved(
+        note.empty() ? 0.0 : textWidthPx(note, note_font) + 50.0 * p.overlay_scale);
     p.graticule.show(planGraticule(p.table->geo_frame, view.focal.x, view.focal.y, m_per_px,
                                    reach_m, p.map_z_m));
   } else {

@@ -1,5 +1,7 @@
 #include "RenderTestSupport.h"
 
+#include "render/OffscreenView.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -105,6 +107,25 @@ bool haveDisplay() {
     return false;
   }
   return true;
+}
+
+RgbImage renderAndRead(OffscreenView& view) {
+  view.render();
+  std::vector<std::uint8_t> rgb;
+  view.readRgb(rgb);
+  RgbImage image;
+  image.width = view.width();
+  image.height = view.height();
+  image.pixels.resize(rgb.size() / 3);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i)
+    image.pixels[i] = {rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]};
+  return image;
+}
+
+SimulationOptions smallShark() {
+  SimulationOptions options;
+  options.mesh_vertices = 4000;
+  return options;
 }
 
 }  // namespace sharksim::render::test

@@ -6,8 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
 #include "render/FlagStyle.h"
+
+namespace sharksim::render {
+class OffscreenView;
+}
 
 namespace sharksim::render::test {
 
@@ -29,6 +34,12 @@ struct RgbImage {
 };
 
 RgbImage readPng(const std::string& path);
+
+// What the view shows now: rendered, then read back.
+RgbImage renderAndRead(OffscreenView& view);
+
+// The simulation options of the scene tests: a 4,000-vertex shark, quick to skin.
+SimulationOptions smallShark();
 
 // A directory for this test's renders (created), so a human can look at them afterwards.
 std::string renderOutputPath(const std::string& file_name);

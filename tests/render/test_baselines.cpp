@@ -33,16 +33,7 @@ test::RgbImage renderScene(const BaselineScene& scene) {
   if (scene.map) options.map = buildMapContext(table, MapContextOptions{});
   playback.build(sim, table, view.renderer(), options);
   playback.setTime(scene.t_s);
-  view.render();
-  std::vector<std::uint8_t> rgb;
-  view.readRgb(rgb);
-  test::RgbImage image;
-  image.width = view.width();
-  image.height = view.height();
-  image.pixels.resize(rgb.size() / 3);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i)
-    image.pixels[i] = {rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]};
-  return image;
+  return test::renderAndRead(view);
 }
 
 class Baseline : public ::testing::TestWithParam<BaselineScene> {};

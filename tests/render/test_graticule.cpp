@@ -87,8 +87,7 @@ TEST(Graticule, AViewOfAPoleGetsEveryMeridian) {
 TEST(Graticule, TheSealsWholeTrackViewIsLabelledWithItsParallels) {
   if (!test::haveDisplay()) return;
   const QcTable table = test::loadDataTable("bearded_seal_argos_alaska.csv", "EB2011_3000");
-  SimulationOptions sim_options;
-  sim_options.mesh_vertices = 4000;
+  const SimulationOptions sim_options = test::smallShark();
   Simulation sim(table, sim_options);
   OffscreenView view(1280, 720);
   PlaybackScene scene;

@@ -18,24 +18,7 @@
 namespace sharksim::render {
 namespace {
 
-SimulationOptions smallShark() {
-  SimulationOptions options;
-  options.mesh_vertices = 4000;
-  return options;
-}
-
-test::RgbImage grab(OffscreenView& view) {
-  view.render();
-  std::vector<std::uint8_t> rgb;
-  view.readRgb(rgb);
-  test::RgbImage image;
-  image.width = view.width();
-  image.height = view.height();
-  image.pixels.resize(rgb.size() / 3);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i)
-    image.pixels[i] = {rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]};
-  return image;
-}
+using test::smallShark;
 
 // Where a lon/lat point is drawn: its plane position through the camera, viewport pixels from
 // the bottom-left; false when off the view.
@@ -88,7 +71,7 @@ TEST(MapLayers, TheSealsWholeTrackViewShowsAlaskasLandWhereItIs) {
   options.map = map;
   scene.build(sim, table, view.renderer(), options);
   scene.setTime(1e6);
-  const test::RgbImage image = grab(view);
+  const test::RgbImage image = test::renderAndRead(view);
   EXPECT_GT(scene.mapLayers().landTriangles(), 1000u);
   // Inland Alaska (the Seward Peninsula, near Nome's hills) and Chukotka are land; the Bering
   // Strait's middle and the Chukchi Sea are not.
@@ -125,7 +108,7 @@ TEST(MapLayers, AUsersLayerIsDrawnAsAreasLinesAndLabelledPoints) {
   options.map = map;
   scene.build(sim, table, view.renderer(), options);
   scene.setTime(1e6);
-  const test::RgbImage image = grab(view);
+  const test::RgbImage image = test::renderAndRead(view);
   EXPECT_EQ(scene.mapLayers().userFeatures(), 3u);
   const auto c = userLayerColour(0);
   const Rgb8 layer_colour{static_cast<std::uint8_t>(c[0] * 255 + 0.5),
