@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package SharkSim needs to build, test and run.
 # Idempotent: skips apt entirely when everything is already installed.
+# Usage: scripts/setup.sh [--fuzz]   (--fuzz: also clang and libFuzzer, for scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,7 @@ packages=(
   qgis-common  # Natural Earth 1:10m countries (world_map.gpkg): the land under lon/lat tracks
   xvfb xauth libgl1-mesa-dri mesa-utils ffmpeg imagemagick
 )
+if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "Commands.h"
@@ -61,45 +62,104 @@ nlohmann::json individualJson(const QcTable& table) {
   return j;
 }
 
-void printText(const TrackFile& file, const std::vector<QcTable>& tables) {
+void printTextHead(const TrackFile& file) {
   std::cout << file.path << ": " << file.format << ", "
             << (file.coordinates == CoordinateKind::Geographic ? "lon/lat" : "local metres")
             << (file.has_depth ? " with depth" : "") << ", time in "
             << (file.time_kind == TimeKind::UtcDateTime ? "UTC date-times" : "seconds") << ", "
             << file.rows_read << " fixes, " << file.individuals.size() << " individual(s)\n";
   if (file.times_without_zone) std::cout << "warning: " << kNoZoneWarning << "\n";
-  for (const QcTable& t : tables) {
-    const QcSummary& s = t.summary;
-    std::cout << "\n"
-              << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes << " fixes, "
-              << s.used << " used\n"
-              << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
-              << formatTrackTime(s.end_time_s, t.time_kind) << " (" << formatSpan(s.duration_s)
-              << ")\n"
-              << "  path length " << std::fixed << std::setprecision(1) << s.path_length_m
-              << " m (used fixes; raw, every valid fix: " << s.raw_length_m
-              << " m), median interval " << std::setprecision(2) << s.median_interval_s
-              << " s, median step " << s.median_step_m << " m\n"
-              << std::defaultfloat << std::setprecision(6) << "  QC preset " << t.options.preset
-              << (t.options.preset_reason.empty() ? ""
-                                                  : " (auto, from " + t.options.preset_reason + ")")
-              << ", " << speedFilterName(t.options.speed_filter) << " speed filter, vmax "
-              << t.options.vmax_m_s << " m/s, gap threshold " << s.gap_threshold_s << " s\n";
-    if (t.hasStations()) {
-      std::cout << "  " << t.station_names.size() << " receivers, detection range "
-                << t.options.detection_range_m << " m";
-      if (t.options.false_detection_window_s) {
-        std::cout << ", false-detection window " << *t.options.false_detection_window_s << " s";
-      }
-      std::cout << "\n";
-    }
-    for (const auto& [name, count] : s.flag_counts) {
-      if (count > 0) std::cout << "  " << std::setw(20) << std::left << name << count << "\n";
-    }
-    std::cout << std::right;
-    for (const QcWarning& w : qcWarnings(t)) std::cout << "  warning: " << w.message << "\n";
-  }
 }
+
+void printTextIndividual(const QcTable& t) {
+  const QcSummary& s = t.summary;
+  std::cout << "\n"
+            << (t.individual.empty() ? "(no id)" : t.individual) << ": " << s.fixes << " fixes, "
+            << s.used << " used\n"
+            << "  from " << formatTrackTime(s.start_time_s, t.time_kind) << " to "
+            << formatTrackTime(s.end_time_s, t.time_kind) << " (" << formatSpan(s.duration_s)
+            << ")\n"
+            << "  path length " << std::fixed << std::setprecision(1) << s.path_length_m
+            << " m (used fixes; raw, every valid fix: " << s.raw_length_m << " m), median interval "
+            << std::setprecision(2) << s.median_interval_s << " s, median step " << s.median_step_m
+            << " m\n"
+            << std::defaultfloat << std::setprecision(6) << "  QC preset " << t.options.preset
+            << (t.options.preset_reason.empty() ? ""
+                                                : " (auto, from " + t.options.preset_reason + ")")
+            << ", " << speedFilterName(t.options.speed_filter) << " speed filter, vmax "
+            << t.options.vmax_m_s << " m/s, gap threshold " << s.gap_threshold_s << " s\n";
+  if (t.hasStations()) {
+    std::cout << "  " << t.station_names.size() << " receivers, detection range "
+              << t.options.detection_range_m << " m";
+    if (t.options.false_detection_window_s) {
+      std::cout << ", false-detection window " << *t.options.false_detection_window_s << " s";
+    }
+    std::cout << "\n";
+  }
+  for (const auto& [name, count] : s.flag_counts) {
+    if (count > 0) std::cout << "  " << std::setw(20) << std::left << name << count << "\n";
+  }
+  std::cout << std::right;
+  for (const QcWarning& w : qcWarnings(t)) std::cout << "  warning: " << w.message << "\n";
+}
+
+nlohmann::json fileJson(const TrackFile& file) {
+  nlohmann::json j;
+  j["file"] = file.path;
+  j["format"] = file.format;
+  j["coordinates"] = file.coordinates == CoordinateKind::Geographic ? "lonlat" : "local";
+  j["time"] = file.time_kind == TimeKind::UtcDateTime ? "utc" : "seconds";
+  j["has_depth"] = file.has_depth;
+  j["fixes"] = file.rows_read;
+  j["skipped_rows"] = nlohmann::json::array();
+  for (const auto& s : file.skipped_rows) {
+    j["skipped_rows"].push_back({{"line", s.line}, {"message", s.message}});
+  }
+  // What concerns the whole file; each individual has its own list too.
+  j["warnings"] = nlohmann::json::array();
+  if (file.times_without_zone) {
+    j["warnings"].push_back({{"code", "times_without_zone"}, {"message", kNoZoneWarning}});
+  }
+  return j;
+}
+
+// Ids and file names are bytes from the file system and the file: bytes that are not UTF-8
+// become U+FFFD rather than an exception (JSON must be UTF-8).
+std::string dumpJson(const nlohmann::json& j) {
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+// An object's members as they appear inside it, indented by `indent` more spaces.
+std::string jsonMembers(const nlohmann::json& object, const std::string& indent) {
+  const std::string text = dumpJson(object);  // "{\n  ...\n}"
+  const std::string inner = text.substr(2, text.size() - 4);
+  std::string out = indent;
+  for (char c : inner) {
+    out += c;
+    if (c == '\n') out += indent;
+  }
+  return out;
+}
+
+// One JSON document written an individual at a time: a 1 MB file of 100,000 one-fix
+// individuals held as one document took 670 MB (docs/reliability.md, the memory rule).
+class StreamedInfoJson {
+ public:
+  explicit StreamedInfoJson(const TrackFile& file) {
+    std::cout << "{\n" << jsonMembers(fileJson(file), "") << ",\n  \"individuals\": [";
+  }
+  void add(const QcTable& table) {
+    std::cout << (first_ ? "\n" : ",\n") << "    {\n"
+              << jsonMembers(individualJson(table), "    ") << "\n    }";
+    first_ = false;
+  }
+  void finish(const nlohmann::json& tail) {
+    std::cout << "\n  ],\n" << jsonMembers(tail, "") << "\n}\n";
+  }
+
+ private:
+  bool first_ = true;
+};
 
 }  // namespace
 
@@ -116,57 +176,46 @@ Runner addInfoCommand(CLI::App& app) {
     PipelineTimings timings;
     TrackFile file = loadTrackFile(args->track.file, args->track.analysis, &timings);
     reportSkippedRows(file);
-    std::vector<QcTable> tables;
+    std::vector<std::size_t> chosen;
     if (!args->track.individual.empty()) {
-      const std::size_t index = selectIndividual(file, args->track.individual);
-      tables.push_back(takeAndAnalyseIndividual(file, index, args->track.analysis, &timings));
+      chosen.push_back(selectIndividual(file, args->track.individual));
     } else {
-      for (std::size_t i = 0; i < file.individuals.size(); ++i) {
-        tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis, &timings));
+      for (std::size_t i = 0; i < file.individuals.size(); ++i) chosen.push_back(i);
+    }
+    std::optional<StreamedInfoJson> json;
+    if (args->json) {
+      json.emplace(file);
+    } else {
+      printTextHead(file);
+    }
+    // Each individual is analysed, reported and dropped before the next, so memory follows
+    // the largest individual, not the number of them.
+    PathTimings path_timings;  // the path stages too, so their cost shows beside parsing and QC
+    for (const std::size_t index : chosen) {
+      const QcTable table = takeAndAnalyseIndividual(file, index, args->track.analysis, &timings);
+      if (table.summary.used > 0) {
+        PathTimings one;
+        const Path path(table, SpaceCurveOptions{}, &one);
+        path_timings.time_curve_ms += one.time_curve_ms;
+        path_timings.space_curve_ms += one.space_curve_ms;
+        path_timings.arc_length_ms += one.arc_length_ms;
+      }
+      if (json) {
+        json->add(table);
+      } else {
+        printTextIndividual(table);
       }
     }
-    // The path stages too, so their cost shows beside parsing and QC.
-    PathTimings path_timings;
-    for (const QcTable& t : tables) {
-      if (t.summary.used == 0) continue;
-      PathTimings one;
-      const Path path(t, SpaceCurveOptions{}, &one);
-      path_timings.time_curve_ms += one.time_curve_ms;
-      path_timings.space_curve_ms += one.space_curve_ms;
-      path_timings.arc_length_ms += one.arc_length_ms;
+    if (json) {
+      json->finish({{"timings_ms",
+                     {{"parse", timings.parse_ms},
+                      {"georef", timings.georef_ms},
+                      {"qc", timings.qc_ms},
+                      {"time_curve", path_timings.time_curve_ms},
+                      {"space_curve", path_timings.space_curve_ms},
+                      {"arc_length", path_timings.arc_length_ms}}},
+                    {"peak_rss_mb", peakRssMb()}});
     }
-    if (!args->json) {
-      printText(file, tables);
-      return kExitOk;
-    }
-    nlohmann::json j;
-    j["file"] = file.path;
-    j["format"] = file.format;
-    j["coordinates"] = file.coordinates == CoordinateKind::Geographic ? "lonlat" : "local";
-    j["time"] = file.time_kind == TimeKind::UtcDateTime ? "utc" : "seconds";
-    j["has_depth"] = file.has_depth;
-    j["fixes"] = file.rows_read;
-    j["skipped_rows"] = nlohmann::json::array();
-    for (const auto& s : file.skipped_rows) {
-      j["skipped_rows"].push_back({{"line", s.line}, {"message", s.message}});
-    }
-    // What concerns the whole file; each individual has its own list too.
-    j["warnings"] = nlohmann::json::array();
-    if (file.times_without_zone) {
-      j["warnings"].push_back({{"code", "times_without_zone"}, {"message", kNoZoneWarning}});
-    }
-    j["individuals"] = nlohmann::json::array();
-    for (const QcTable& t : tables) j["individuals"].push_back(individualJson(t));
-    j["timings_ms"] = {{"parse", timings.parse_ms},
-                       {"georef", timings.georef_ms},
-                       {"qc", timings.qc_ms},
-                       {"time_curve", path_timings.time_curve_ms},
-                       {"space_curve", path_timings.space_curve_ms},
-                       {"arc_length", path_timings.arc_length_ms}};
-    j["peak_rss_mb"] = peakRssMb();
-    // Ids and file names are bytes from the file system and the file: bytes that are not UTF-8
-    // become U+FFFD rather than an exception (JSON must be UTF-8).
-    std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return kExitOk;
   };
 }

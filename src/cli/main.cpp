@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <new>
 
 #include "Commands.h"
 #include "CommonOptions.h"
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "sharksim-cli: error: not enough memory for this input and command\n";
+    return kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";
     return kExitInternal;

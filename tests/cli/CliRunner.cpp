@@ -1,5 +1,6 @@
 #include "CliRunner.h"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -46,7 +47,7 @@ std::string makeTempDir() {
   return pattern;
 }
 
-CliResult runCli(const std::vector<std::string>& args) {
+CliResult runCli(const std::vector<std::string>& args, std::size_t address_space_bytes) {
   const std::string dir = makeTempDir();
   const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
   const pid_t pid = ::fork();
@@ -68,12 +69,18 @@ CliResult runCli(const std::vector<std::string>& args) {
       const std::string options = std::string(asan ? asan : "") + ":detect_leaks=0";
       ::setenv("ASAN_OPTIONS", options.c_str(), 1);
     }
+    if (address_space_bytes > 0) {
+      const rlimit limit{address_space_bytes, address_space_bytes};
+      if (::setrlimit(RLIMIT_AS, &limit) != 0) _exit(127);
+    }
     ::execv(program.c_str(), argv.data());
     _exit(127);
   }
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
   CliResult result;
+  result.peak_rss_kb = usage.ru_maxrss;
   result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   result.out = readFile(out_path);
   result.err = readFile(err_path);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "CliRunner.h"
@@ -188,6 +189,32 @@ TEST(CliHostileInput, ANulByteAnywhereIsNamedByLine) {
   EXPECT_EQ(info.exit_status, 2);
   EXPECT_NE(info.err.find(dir + "/nul.csv:8002: NUL byte at character 11"), std::string::npos)
       << info.err;
+}
+
+// Finding 7: out of memory was a bare std::bad_alloc, or std::terminate when one half of the
+// two-thread parse failed. A machine too small for the file (here an address space of 350 MB,
+// where the sample needs about 250 MB and this 3,000,000-fix file about 600 MB) gets the file
+// named, exit 2, and no output.
+TEST(CliHostileInput, AFileLargerThanMemoryIsNamedNotACrash) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: RLIMIT_AS cannot apply";
+#else
+  const std::string dir = makeTempDir();
+  {
+    std::ofstream out(dir + "/big.csv");
+    out << "t,x,y\n";
+    for (int k = 0; k < 3000000; ++k) out << k << ',' << 0.5 * k << ',' << (k % 100) * 0.3 << '\n';
+  }
+  const std::size_t limit = 350u << 20;
+  const CliResult sample = runCli({"info", dataFile("sample_leopard_shark_auv.csv")}, limit);
+  ASSERT_EQ(sample.exit_status, 0) << "the limit leaves room to start: " << sample.err;
+  const CliResult qc = runCli({"qc", dir + "/big.csv", "--out", dir + "/qc.csv"}, limit);
+  EXPECT_EQ(qc.exit_status, 2);
+  EXPECT_NE(qc.err.find(dir + "/big.csv: not enough memory to read this file"), std::string::npos)
+      << qc.err;
+  EXPECT_EQ(qc.err.find("terminate"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/qc.csv"));
+#endif
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <thread>
+#include "core/util/ParallelHalves.h"
 
 namespace sharksim {
 namespace {
@@ -173,13 +173,7 @@ ArcLengthTable::ArcLengthTable(const SpaceCurve& curve, BigVector<SegmentMetric>
           measureSegment(SegmentSpeed(curve.segment(i), metricOf(i)), levels_[i]);
     }
   };
-  if (segments >= 100000 && std::thread::hardware_concurrency() > 1) {
-    std::thread worker(measureRange, segments / 2, segments);
-    measureRange(0, segments / 2);
-    worker.join();
-  } else {
-    measureRange(0, segments);
-  }
+  forRangeInTwoHalves(segments, 100000, measureRange);
   for (std::size_t i = 1; i < cumulative_m_.size(); ++i) cumulative_m_[i] += cumulative_m_[i - 1];
 }
 

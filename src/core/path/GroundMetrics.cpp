@@ -1,8 +1,8 @@
 #include "core/path/GroundMetrics.h"
 
 #include <cmath>
-#include <thread>
 #include <vector>
+#include "core/util/ParallelHalves.h"
 
 #include "core/track/GroundMap.h"
 
@@ -29,17 +29,6 @@ SegmentMetric mix(const SegmentMetric& a, const SegmentMetric& b, double f) {
   return m;
 }
 
-template <typename Body>
-void forRange(std::size_t count, Body body) {
-  if (count >= 50000 && std::thread::hardware_concurrency() > 1) {
-    std::thread worker(body, count / 2, count);
-    body(0, count / 2);
-    worker.join();
-  } else {
-    body(0, count);
-  }
-}
-
 }  // namespace
 
 BigVector<SegmentMetric> groundMetrics(const SpaceCurve& space, const GeoFrame& frame) {
@@ -61,7 +50,7 @@ BigVector<SegmentMetric> groundMetrics(const SpaceCurve& space, const GeoFrame& 
       exact.push_back(k + 1);
     }
   }
-  forRange(exact.size(), [&](std::size_t begin, std::size_t end) {
+  forRangeInTwoHalves(exact.size(), 50000, [&](std::size_t begin, std::size_t end) {
     for (std::size_t e = begin; e < end; ++e) {
       metrics[2 * exact[e]] = metricAt(frame, space.knot(exact[e]));
     }
@@ -75,7 +64,7 @@ BigVector<SegmentMetric> groundMetrics(const SpaceCurve& space, const GeoFrame& 
       metrics[2 * k] = mix(metrics[2 * a], metrics[2 * b], f);
     }
   }
-  forRange(segments, [&](std::size_t begin, std::size_t end) {
+  forRangeInTwoHalves(segments, 50000, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       metrics[2 * k + 1] = chord_m[k + 1] - chord_m[k] >= kExactSpacing_m
                                ? metricAt(frame, space.segment(k).position(0.5))

@@ -8,7 +8,7 @@
 #include <complex>
 #include <iterator>
 #include <stdexcept>
-#include <thread>
+#include "core/util/ParallelHalves.h"
 
 namespace sharksim {
 namespace {
@@ -213,13 +213,7 @@ PhaseTable::PhaseTable(const Path& path, const LocomotionOptions& options, doubl
       f0 = v[4];
     }
   };
-  if (n >= 100000 && std::thread::hardware_concurrency() > 1) {
-    std::thread worker(fill, n / 2, n);
-    fill(0, n / 2);
-    worker.join();
-  } else {
-    fill(0, n);
-  }
+  forRangeInTwoHalves(n, 100000, fill);
   // The same sum, in the same order, that cellStart_rad() continues: bit-identical phases at
   // block boundaries whichever way a time is reached.
   block_rad_.resize((n + kBlock - 1) / kBlock);

@@ -17,6 +17,7 @@
 #include "core/track/QcFlags.h"
 #include "core/track/ReadError.h"
 #include "core/track/TimeParse.h"
+#include "core/util/ParallelHalves.h"
 
 namespace sharksim {
 namespace {
@@ -372,30 +373,35 @@ bool parseInTwoHalves(char* data, std::size_t size, std::size_t body, std::int64
   const std::size_t split = static_cast<std::size_t>(mid - data) + 1;
   const ReadOptions strict;
   RecordsOut first, second;
-  std::exception_ptr second_error;
-  std::thread worker([&] {
-    try {
-      const std::int64_t line =
-          body_line + static_cast<std::int64_t>(std::count(data + body, data + split, '\n'));
-      detail::CsvTokenizer tokenizer(data, size, parser.separator(), split, line);
-      parseRecords(tokenizer, parser, columns, strict, path,
-                   static_cast<std::size_t>(std::count(data + split, data + size, '\n') + 1),
-                   second);
-    } catch (...) {
-      second_error = std::current_exception();
-    }
-  });
-  bool ok = true;
-  try {
-    detail::CsvTokenizer tokenizer(data, split, parser.separator(), body, body_line);
-    // The first half's vector takes the second half too, so it is reserved for the whole file.
-    parseRecords(tokenizer, parser, columns, strict, path,
-                 static_cast<std::size_t>(std::count(data + body, data + size, '\n') + 1), first);
-  } catch (const ReadError&) {
-    ok = false;
-  }
-  worker.join();
-  if (!ok || second_error || first.rows_read == 0) return false;
+  // A ReadError in either half means "irregular": the sequential parse reports it exactly.
+  // Anything else (out of memory) propagates, after both halves have stopped.
+  bool ok = true, second_ok = true;
+  runConcurrently(
+      [&] {
+        try {
+          detail::CsvTokenizer tokenizer(data, split, parser.separator(), body, body_line);
+          // The first half's vector takes the second half too, so it is reserved for the whole
+          // file.
+          parseRecords(tokenizer, parser, columns, strict, path,
+                       static_cast<std::size_t>(std::count(data + body, data + size, '\n') + 1),
+                       first);
+        } catch (const ReadError&) {
+          ok = false;
+        }
+      },
+      [&] {
+        try {
+          const std::int64_t line =
+              body_line + static_cast<std::int64_t>(std::count(data + body, data + split, '\n'));
+          detail::CsvTokenizer tokenizer(data, size, parser.separator(), split, line);
+          parseRecords(tokenizer, parser, columns, strict, path,
+                       static_cast<std::size_t>(std::count(data + split, data + size, '\n') + 1),
+                       second);
+        } catch (const ReadError&) {
+          second_ok = false;
+        }
+      });
+  if (!ok || !second_ok || first.rows_read == 0) return false;
   if (second.time_known && second.time_kind != first.time_kind) return false;
   file.individuals = std::move(first.individuals);
   file.rows_read = first.rows_read + second.rows_read;

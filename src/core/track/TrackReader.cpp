@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
+#include <new>
 #include <optional>
 
 #include "core/track/CsvReader.h"
@@ -12,7 +13,9 @@
 namespace sharksim {
 using detail::MappedFile;
 
-TrackFile readTrackFile(const std::string& path, const ReadOptions& options) {
+namespace {
+
+TrackFile readAnyTrackFile(const std::string& path, const ReadOptions& options) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) {
@@ -58,6 +61,23 @@ TrackFile readTrackFile(const std::string& path, const ReadOptions& options) {
     return readCsvBuffer(path, copy.data(), copy.size(), options);
   }
   return readCsvBuffer(path, mapped->data(), mapped->size(), options);
+}
+
+}  // namespace
+
+TrackFile readTrackFile(const std::string& path, const ReadOptions& options) {
+  // The size checks keep hostile files from asking for memory (docs/reliability.md); a file
+  // that is simply larger than the machine still deserves its name in the message.
+  try {
+    return readAnyTrackFile(path, options);
+  } catch (const std::bad_alloc&) {
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    throw ReadError(path, 0, "",
+                    "not enough memory to read this file" +
+                        (ec ? std::string() : " (" + std::to_string(bytes) + " bytes)") +
+                        "; expected a track that fits in this machine's memory");
+  }
 }
 
 }  // namespace sharksim

@@ -1,5 +1,8 @@
 #include "core/util/AtomicFile.h"
 
+#include <dirent.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -39,6 +42,45 @@ bool isProtected(const std::string& target, const std::string& extra) {
   return false;
 }
 
+constexpr const char* kTemporaryPrefix = ".sharksim-";
+// A temporary younger than this is never swept: another writer may have made it with mkstemp
+// and not yet locked it.
+constexpr time_t kSweepAge_s = 60;
+
+// Removes temporaries that writers killed mid-write left behind (SIGKILL, power loss: nothing
+// ran their destructor). A live writer holds an exclusive flock on its temporary for as long as
+// it exists, and the kernel drops the lock when the process dies, so a temporary whose lock we
+// can take, and that is older than a minute, has no writer.
+void sweepAbandonedTemporaries(const std::filesystem::path& directory) {
+  const std::string dir = directory.empty() ? std::string(".") : directory.string();
+  DIR* listing = ::opendir(dir.c_str());
+  if (listing == nullptr) return;
+  const time_t now = ::time(nullptr);
+  while (const dirent* entry = ::readdir(listing)) {
+    const std::string name = entry->d_name;
+    if (name.size() != std::strlen(kTemporaryPrefix) + 6 || name.rfind(kTemporaryPrefix, 0) != 0)
+      continue;
+    const int fd = ::openat(::dirfd(listing), name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) continue;
+    struct stat info {};
+    if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_uid == ::geteuid() &&
+        now - info.st_mtime > kSweepAge_s && ::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      ::unlinkat(::dirfd(listing), name.c_str(), 0);
+    }
+    ::close(fd);
+  }
+  ::closedir(listing);
+}
+
+// Makes the rename durable: without it a crash soon after could leave the old file, or none.
+void syncDirectory(const std::filesystem::path& directory) {
+  const std::string dir = directory.empty() ? std::string(".") : directory.string();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
 }  // namespace
 
 void protectInputFile(const std::string& path) {
@@ -67,20 +109,22 @@ AtomicFile::AtomicFile(std::string target, const std::string& protected_input)
   // file system and is atomic. The name is short and fixed, so any legal output name works
   // (appending to a 250-byte name overflowed NAME_MAX).
   const fs::path parent = fs::path(target_).parent_path();
-  const std::string pattern =
-      (parent.empty() ? fs::path(".sharksim-XXXXXX") : parent / ".sharksim-XXXXXX").string();
+  sweepAbandonedTemporaries(parent);
+  const std::string pattern = (parent / (std::string(kTemporaryPrefix) + "XXXXXX")).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0) {
+  lock_fd_ = ::mkostemp(name.data(), O_CLOEXEC);
+  if (lock_fd_ < 0) {
     throw OutputError(target_ + ": cannot write: " + std::strerror(errno));
   }
-  ::close(fd);
+  ::flock(lock_fd_, LOCK_EX);  // held until commit or destruction: see sweepAbandonedTemporaries
   temporary_ = name.data();
   out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) {
+    const int error = errno;
     std::remove(temporary_.c_str());
-    throw OutputError(target_ + ": cannot write: " + std::strerror(errno));
+    ::close(lock_fd_);
+    throw OutputError(target_ + ": cannot write: " + std::strerror(error));
   }
 }
 
@@ -89,13 +133,15 @@ AtomicFile::~AtomicFile() {
     out_.close();
     std::remove(temporary_.c_str());
   }
+  if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 void AtomicFile::commit() {
   out_.flush();
   const bool ok = static_cast<bool>(out_);
   out_.close();
-  if (!ok || out_.fail()) {
+  // fsync before the rename, so the name never points at data still only in the page cache.
+  if (!ok || out_.fail() || ::fsync(lock_fd_) != 0) {
     throw OutputError(target_ + ": write failed (disk full?)");
   }
   // mkstemp creates 0600; outputs should be readable like any file the user writes.
@@ -107,6 +153,7 @@ void AtomicFile::commit() {
     throw OutputError(target_ + ": cannot write: " + std::strerror(errno));
   }
   committed_ = true;
+  syncDirectory(std::filesystem::path(target_).parent_path());
 }
 
 }  // namespace sharksim

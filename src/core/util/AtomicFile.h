@@ -1,5 +1,6 @@
 // Output files that appear whole or not at all: written to a temporary file beside the target,
-// then renamed over it, so a failure never leaves a half-written file behind.
+// fsync-ed, then renamed over it, so a failure never leaves a half-written file behind. A
+// temporary left by a killed writer is removed by the next AtomicFile in that directory.
 #pragma once
 
 #include <fstream>
@@ -39,6 +40,7 @@ class AtomicFile {
   std::string target_;
   std::string temporary_;
   std::ofstream out_;
+  int lock_fd_ = -1;  // the temporary, open and flock-ed while this object lives
   bool committed_ = false;
 };
 
