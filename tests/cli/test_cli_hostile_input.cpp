@@ -217,5 +217,38 @@ TEST(CliHostileInput, AFileLargerThanMemoryIsNamedNotACrash) {
 #endif
 }
 
+// The memory rule (docs/reliability.md): no input under 1 MB takes the process past 300 MB.
+// The densest 1 MB CSVs: the most fixes (6 bytes a row), the most individuals (one fix each;
+// info held them all as one JSON document, 672 MB), the widest header (refused: a line is at
+// most 64 KiB).
+TEST(CliHostileInput, NoInputUnderAMegabyteTakesThreeHundredMegabytes) {
+  const std::string dir = makeTempDir();
+  std::string rows = "t,x,y\n", ids = "t,x,y,id\n", wide = "t,x,y";
+  for (int k = 0; rows.size() < 1000000 - 16; ++k) rows += std::to_string(k) + ",1,0\n";
+  for (int k = 0; ids.size() < 1000000 - 16; ++k) ids += "0,0,0," + std::to_string(k) + "\n";
+  for (int k = 0; wide.size() < 1000000 - 32; ++k) wide += ",c" + std::to_string(k);
+  wide += "\n0,0,0\n1,1,1\n";
+  const std::vector<std::string> files = {dir + "/rows.csv", dir + "/ids.csv", dir + "/wide.csv"};
+  writeFile(files[0], rows);
+  writeFile(files[1], ids);
+  writeFile(files[2], wide);
+  for (const std::string& file : files) {
+    const int expected_status = file == files[2] ? 2 : 0;
+    const std::vector<std::vector<std::string>> commands = {
+        {"info", file, "--json"},
+        {"qc", file, "--out", dir + "/qc.csv"},
+        {"kinematics", file, "--out", dir + "/k.csv"},
+        {"render", file, "--out", dir + "/r.png", "--size", "320x240"}};
+    for (const auto& command : commands) {
+      const CliResult result = runCli(command);
+      EXPECT_EQ(result.exit_status, expected_status)
+          << command[0] << " " << file << ": " << result.err;
+#if !defined(__SANITIZE_ADDRESS__)  // the sanitizers' shadow memory is not the product's
+      EXPECT_LT(result.peak_rss_kb, 300 * 1024) << command[0] << " " << file;
+#endif
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sharksim::testing

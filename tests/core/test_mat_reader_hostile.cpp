@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -159,6 +160,42 @@ TEST(MatReaderHostile, DamagedFilesCostNoMemory) {
   EXPECT_THROW(readWith(path), ReadError);
   getrusage(RUSAGE_SELF, &after);
   EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+}
+
+// The memory rule (docs/formats.md): what a .mat's variables hold as doubles may be at most
+// 16 MiB plus 8 times the file's size. A 2.5 KB v7.3 file whose HDF5 chunks were never written
+// declares 3 x 100,000,000 doubles, which HDF5 reads as fill values: 12 GB and 47 s before.
+TEST(MatReaderHostile, AV73FileOfUnwrittenChunksIsRefusedBeforeHdf5ReadsIt) {
+  const std::string path = std::string(SHARKSIM_TEST_DATA_DIR) +
+                           "/../fuzz/corpus/mat/v73_unwritten_chunks_asks_12gb.mat";
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  const std::string error = errorOf(path);
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_NE(error.find("column 't': holds more than SharkSim reads from a file of 2456 bytes"),
+            std::string::npos)
+      << error;
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+}
+
+// zlib compresses zeros about 1000:1, so 3,000,000 fixes of zeros fit in 70 KB; below the
+// budget the same data reads (16 MiB + 8 x 11 KB holds 500,000 fixes of t, x, y).
+TEST(MatReaderHostile, ACompressedFileIsReadUpToTheBudgetAndRefusedBeyondIt) {
+  auto zeros = [](std::size_t fixes, const std::string& name) {
+    std::vector<double> t(fixes);
+    for (std::size_t i = 0; i < fixes; ++i) t[i] = static_cast<double>(i % 2);  // compresses too
+    return writeMat(name, kV5Zlib,
+                    vars(testing::column("t", t), testing::column("x", std::vector<double>(fixes)),
+                         testing::column("y", std::vector<double>(fixes))));
+  };
+  const std::string small = zeros(500000, "zeros_500k.mat");
+  const std::string large = zeros(3000000, "zeros_3m.mat");
+  EXPECT_LT(std::filesystem::file_size(large), 1u << 20);
+  EXPECT_EQ(readWith(small).individuals.at(0).fixes.size(), 500000u);
+  const std::string error = errorOf(large);
+  EXPECT_NE(error.find("holds more than SharkSim reads from a file of"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("at most 16 MiB plus 8 times the file's size"), std::string::npos);
 }
 
 }  // namespace

@@ -22,6 +22,9 @@
 namespace sharksim {
 namespace {
 
+constexpr std::uint64_t kReadBudgetBase = 16u << 20;
+constexpr std::uint64_t kReadBudgetPerFileByte = 8;
+
 using namespace detail;  // MatVariables.h: this reader's own helpers
 
 constexpr double kDatenumOfUnixEpoch = 719529.0;  // datenum(1970, 1, 1)
@@ -143,7 +146,9 @@ class Reader {
     }
     std::fclose(probe);
     std::error_code size_error;
-    if (std::filesystem::file_size(path_, size_error) == 0 && !size_error) {
+    file_bytes_ = std::filesystem::file_size(path_, size_error);
+    if (size_error) file_bytes_ = 0;
+    if (file_bytes_ == 0 && !size_error) {
       fail("",
            "not a MATLAB .mat file: the file is empty (0 bytes); expected a MAT v5, v7 or v7.3 "
            "file");
@@ -178,6 +183,25 @@ class Reader {
   }
 
   matvar_t& load(const matvar_t& info) {
+    if (info.class_type == MAT_C_SPARSE) {
+      fail(info.name, "is sparse; expected a full numeric array (save full(...) instead)");
+    }
+    // The memory rule (docs/formats.md): the variables read may hold at most 16 MiB plus 8
+    // bytes per byte of the file as doubles. An uncompressed file always passes (8 is int8
+    // widened to double); a compressed one passes at 8:1 and more for small files, while a
+    // 1 MB file of zeros declaring 100 million fixes (zlib compresses 1032:1), or a v7.3
+    // dataset whose chunks were never written (HDF5 reads them as fill values), does not.
+    const std::uint64_t budget = kReadBudgetBase + kReadBudgetPerFileByte * file_bytes_;
+    const std::uint64_t bytes = bytesOnceRead(info, budget);
+    if (bytes > budget - read_bytes_) {
+      fail(info.name,
+           "holds more than SharkSim reads from a file of " + std::to_string(file_bytes_) +
+               " bytes (" + dimsText(info) + ", " + std::to_string(bytes >> 20) +
+               " MiB as doubles; at most 16 MiB plus 8 times the file's size in all: "
+               "docs/formats.md); expected a track whose data compress less than 8:1, or "
+               "save it uncompressed with save(..., '-v6')");
+    }
+    read_bytes_ += bytes;
     VarPtr var(Mat_VarRead(mat_.get(), info.name));
     if (!var) fail(info.name, "could not be read (damaged file or unsupported data)");
     loaded_.push_back(std::move(var));
@@ -404,6 +428,8 @@ class Reader {
   MatPtr mat_;
   std::vector<VarPtr> infos_;   // every top-level variable's header, in file order
   std::vector<VarPtr> loaded_;  // variables read in full; Columns are built while these live
+  std::uint64_t file_bytes_ = 0;
+  std::uint64_t read_bytes_ = 0;  // what loaded_ holds, as bytesOnceRead counts it
 };
 
 }  // namespace

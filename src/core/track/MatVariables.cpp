@@ -1,5 +1,6 @@
 #include "core/track/MatVariables.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdint>
@@ -101,6 +102,57 @@ std::size_t elementCount(const matvar_t& var) {
   std::size_t count = 1;
   for (int i = 0; i < var.rank; ++i) count *= var.dims[i];
   return count;
+}
+
+namespace {
+
+std::uint64_t saturatingAdd(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t sum = 0;
+  return __builtin_add_overflow(a, b, &sum) ? UINT64_MAX : sum;
+}
+
+std::uint64_t saturatingMultiply(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t product = 0;
+  return __builtin_mul_overflow(a, b, &product) ? UINT64_MAX : product;
+}
+
+std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above, int depth) {
+  constexpr std::uint64_t kPerVariable = sizeof(matvar_t) + 64;  // matio's bookkeeping
+  std::uint64_t count = 1;
+  for (int i = 0; i < info.rank && info.dims != nullptr; ++i) {
+    count = saturatingMultiply(count, info.dims[i]);
+  }
+  if (info.rank <= 0 || info.dims == nullptr) count = 0;
+  if (depth > 32) return UINT64_MAX;        // deeper than any track; MatV5Check refuses it too
+  auto& var = const_cast<matvar_t&>(info);  // matio's getters take non-const pointers
+  std::uint64_t total = kPerVariable;
+  if (info.class_type == MAT_C_STRUCT) {
+    const unsigned fields = Mat_VarGetNumberOfFields(&var);
+    total = saturatingAdd(total, saturatingMultiply(saturatingMultiply(count, fields), 8));
+    for (std::uint64_t e = 0; e < count && total <= stop_above; ++e) {
+      for (unsigned f = 0; f < fields; ++f) {
+        const matvar_t* field = Mat_VarGetStructFieldByIndex(&var, f, static_cast<std::size_t>(e));
+        if (field != nullptr)
+          total = saturatingAdd(total, bytesOnceRead(*field, stop_above, depth + 1));
+      }
+    }
+  } else if (info.class_type == MAT_C_CELL) {
+    total = saturatingAdd(total, saturatingMultiply(count, 8));
+    for (std::uint64_t e = 0; e < count && e < INT32_MAX && total <= stop_above; ++e) {
+      const matvar_t* cell = Mat_VarGetCell(&var, static_cast<int>(e));
+      if (cell != nullptr)
+        total = saturatingAdd(total, bytesOnceRead(*cell, stop_above, depth + 1));
+    }
+  } else {
+    total = saturatingAdd(total, saturatingMultiply(count, sizeof(double)));
+  }
+  return total;
+}
+
+}  // namespace
+
+std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above) {
+  return bytesOnceRead(info, stop_above, 0);
 }
 
 bool isVector(const matvar_t& var) {

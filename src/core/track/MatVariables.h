@@ -6,6 +6,7 @@
 #include <matio.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -45,6 +46,11 @@ bool isNumeric(const matvar_t& var);
 // What could be meant as a matrix of numbers, so that it earns a specific error, not a skip.
 bool isMatrixLike(const matvar_t& var);
 std::size_t elementCount(const matvar_t& var);
+// What reading `info` will hold once its values are doubles (the reader widens every class),
+// fields and cells included; saturates instead of overflowing (a damaged file may declare
+// dimensions whose product does not fit in 64 bits), and stops counting once past `stop_above`
+// (a cell may declare billions of elements).
+std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above);
 bool isVector(const matvar_t& var);          // 2-D with one row or one column (or none)
 std::string dimsText(const matvar_t& var);   // "3x4"
 std::string className(const matvar_t& var);  // "complex double 3x4"
