@@ -10,6 +10,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/ui)
 # Everything but main() in a library, so the GUI tests build the same window.
 add_library(sharksim_app STATIC
   AboutText.cpp
+  AtomicSave.cpp
   AppSettings.cpp
   DialogInput.cpp
   Exports.cpp

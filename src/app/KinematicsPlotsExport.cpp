@@ -1,12 +1,13 @@
 // The kinematics plots written to PNG and SVG: a copy laid out at the file's size, with the
 // file and individual as a title above the plots, saved atomically.
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
+#include "AtomicSave.h"
 #include "KinematicsPlots.h"
 
 namespace sharksim::app {
@@ -17,15 +18,16 @@ bool fail(QString* error, const QString& message) {
   return false;
 }
 
-// QSaveFile writes beside the target and renames on commit: the file appears whole or not at all.
+// Encoded in memory, then written whole by AtomicFile (AtomicSave.h).
 template <typename Write>
 bool saveAtomically(const QString& path, QString* error, Write write) {
-  QSaveFile file(path);
-  if (file.open(QIODevice::WriteOnly) && write(file) && file.commit()) return true;
-  const QString why =
-      file.errorString().isEmpty() ? QObject::tr("cannot encode the drawing") : file.errorString();
-  file.cancelWriting();
-  return fail(error, QObject::tr("cannot write %1: %2").arg(path, why));
+  QBuffer buffer;
+  buffer.open(QIODevice::WriteOnly);
+  if (!write(buffer)) {
+    return fail(error, QObject::tr("cannot write %1: cannot encode the drawing").arg(path));
+  }
+  buffer.close();
+  return saveBytesAtomically(path, buffer.data(), error);
 }
 
 }  // namespace
@@ -56,14 +58,14 @@ bool KinematicsPlots::exportPng(const QString& path, QSize size, QString* error)
   QImage image(size, QImage::Format_RGB32);
   image.fill(Qt::white);
   offscreenCopy(size)->render(&image);
-  return saveAtomically(path, error, [&](QSaveFile& file) { return image.save(&file, "PNG"); });
+  return saveAtomically(path, error, [&](QBuffer& file) { return image.save(&file, "PNG"); });
 }
 
 bool KinematicsPlots::exportSvg(const QString& path, QString* error) const {
   if (!series_) return fail(error, tr("no track to plot"));
   const QSize size = width() >= 200 && height() >= 150 ? this->size() : QSize(1200, 600);
   const std::unique_ptr<KinematicsPlots> copy = offscreenCopy(size);
-  return saveAtomically(path, error, [&](QSaveFile& file) {
+  return saveAtomically(path, error, [&](QBuffer& file) {
     QSvgGenerator generator;
     generator.setOutputDevice(&file);
     generator.setSize(size);

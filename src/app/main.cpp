@@ -1,6 +1,7 @@
 // sharksim: the desktop application. Command line: sharksim [FILE] [--individual ID]
 // [--screenshot PATH] [--version] [--help].
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
@@ -11,6 +12,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "AtomicSave.h"
 #include "GlSetup.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
@@ -37,19 +39,17 @@ struct Options {
       "window-size", "Window size in pixels, WIDTHxHEIGHT (default 1440x900).", "WxH", "1440x900"};
 };
 
-// The window grabbed whole (3D view, dock, toolbar), written via a temporary file and a rename.
-bool saveWindowPng(sharksim::app::MainWindow& window, const QString& path) {
+// The window grabbed whole (3D view, dock, toolbar), written as every output is (AtomicSave.h):
+// never over the track it shows, a device or a FIFO.
+bool saveWindowPng(sharksim::app::MainWindow& window, const QString& path, QString* error) {
   const QImage image = window.grabWindow();
-  const QString temporary = path + ".tmp.png";
-  if (image.isNull() || !image.save(temporary, "PNG")) {
-    QFile::remove(temporary);
+  QBuffer png;
+  png.open(QIODevice::WriteOnly);
+  if (image.isNull() || !image.save(&png, "PNG")) {
+    *error = path + ": cannot encode the window as PNG";
     return false;
   }
-  if (std::rename(QFile::encodeName(temporary).constData(), QFile::encodeName(path).constData())) {
-    QFile::remove(temporary);
-    return false;
-  }
-  return true;
+  return sharksim::app::saveBytesAtomically(path, png.data(), error);
 }
 
 }  // namespace
@@ -153,8 +153,9 @@ int main(int argc, char** argv) {
     // The widgets (plots, table) lay themselves out on posted events; the 3D view needs no
     // waiting: grabWindow draws its current frame and reads it back from VTK.
     QApplication::processEvents();
-    if (!saveWindowPng(window, screenshot)) {
-      std::cerr << "sharksim: error: " << screenshot.toStdString() << ": cannot write\n";
+    QString error;
+    if (!saveWindowPng(window, screenshot, &error)) {
+      std::cerr << "sharksim: error: " << error.toStdString() << "\n";
       QApplication::exit(kExitInternal);
       return;
     }

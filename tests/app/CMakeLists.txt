@@ -5,7 +5,8 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
 add_executable(sharksim_app_tests app_test_main.cpp test_main_window.cpp test_window_grab.cpp
                                   test_window_playback.cpp test_window_layout.cpp
-                                  test_kinematics_export.cpp test_window_map_layers.cpp)
+                                  test_kinematics_export.cpp test_window_map_layers.cpp
+                                  test_window_hostile_input.cpp)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 target_link_libraries(sharksim_app_tests PRIVATE sharksim_app Qt5::Test GTest::gtest)
 add_dependencies(sharksim_app_tests sharksim-cli sharksim)

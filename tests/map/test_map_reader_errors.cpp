@@ -1,6 +1,7 @@
 // Files readMapLayerFile cannot use: each is a MapLayerError naming the file, never a crash and
 // never GDAL's own printing on stderr.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,21 @@ TEST(MapLayerErrors, MissingFile) {
   TempDir dir;
   const std::string path = dir.path() + "/absent.shp";
   EXPECT_EQ(errorOf(path), path + ": no such file");
+}
+
+// Issue 14: GDAL's fopen of a FIFO without a writer blocked the window for ever.
+TEST(MapLayerErrors, FifosAndDevicesAreRefusedBeforeGdalOpensThem) {
+  TempDir dir;
+  const std::string fifo = dir.path() + "/layer.gpkg";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& path : {fifo, std::string("/dev/zero")}) {
+    EXPECT_EQ(errorOf(path), path +
+                                 ": is not a regular file (a FIFO, device or socket); "
+                                 "expected a map layer file or a folder of shapefiles");
+  }
+  const std::string named_csv = dir.path() + "/stations.csv";
+  ASSERT_EQ(::mkfifo(named_csv.c_str(), 0600), 0);
+  expectStartsWith(errorOf(named_csv), named_csv + ": is not a regular file");
 }
 
 TEST(MapLayerErrors, EmptyFile) {

@@ -165,6 +165,13 @@ MapLayer readMapLayerFile(const std::string& path) {
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) fail(path, "no such file");
   const bool directory = fs::is_directory(status);
+  // Opening a FIFO without a writer blocks for ever (GDAL's fopen did, in the window), and a
+  // device never ends: as for tracks, only files and folders are read.
+  if (!directory && !fs::is_regular_file(status)) {
+    fail(path,
+         "is not a regular file (a FIFO, device or socket); expected a map layer file or a "
+         "folder of shapefiles");
+  }
   if (!directory && lowerExtension(path) == ".csv") return readStationCsv(path);
   if (fs::is_regular_file(status) && fs::file_size(path, ec) == 0 && !ec) {
     fail(path, "empty file, not a map layer");
