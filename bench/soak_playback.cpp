@@ -3,10 +3,11 @@
 // (offscreen, Mesa) every `--render-every` frames. Per rate it reports whether memory stays
 // flat, whether the clock keeps the requested rate, and whether frame times grow: the median
 // of each simulated minute, first against last. Exit 1 when memory grows by more than 5 % after
-// the first pass or the clock drifts by more than a microsecond per clock hour.
+// ten simulated minutes or the clock drifts by more than a microsecond per clock hour.
 // Usage (needs DISPLAY: xvfb-run -a -s "-screen 0 1920x1080x24"):
 //   sharksim_soak [--track FILE | --million] [--hours H] [--rates 1,100,top,fit]
-//                 [--render-every N] [--size WxH]
+//                 [--render-every N] [--size WxH] [--trace FILE.csv]
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -39,6 +40,12 @@ double residentMb() {
          (1024.0 * 1024.0);
 }
 
+// What malloc has handed out and not had back: flat while RSS grows means freed memory glibc
+// keeps (fragmentation), not a leak.
+double heapInUseMb() {
+  return static_cast<double>(mallinfo2().uordblks) / (1024.0 * 1024.0);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
@@ -49,19 +56,22 @@ double msSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+constexpr std::size_t kWarmUpMinutes = 10;
+
 struct Options {
   std::string track;  // empty: the million-fix random walk
   double hours = 1.0;
   std::vector<std::string> rates{"1", "100", "top", "fit"};
   int render_every = 60;
   int width = 960, height = 540;
+  std::string trace;  // a CSV of every simulated minute: rate, minute, step and draw medians, RSS
 };
 
 struct RateResult {
   std::string rate_name;
   double rate = 0.0;
   long frames = 0, renders = 0, passes = 0;
-  double rss_after_first_pass_mb = 0.0, rss_max_mb = 0.0, rss_end_mb = 0.0;
+  double rss_warm_mb = 0.0, rss_max_mb = 0.0, rss_end_mb = 0.0;
   double max_clock_error_s = 0.0;  // |clock - (pass start + frames x dt x rate)|
   double clock_s_played = 0.0;
   double first_step_ms = 0.0, last_step_ms = 0.0, max_step_ms = 0.0;        // minute medians
@@ -75,7 +85,7 @@ double rateFor(const std::string& name, const PlaybackClock& clock) {
 }
 
 RateResult soak(Simulation& sim, const QcTable& table, const std::string& rate_name,
-                const Options& options) {
+                const Options& options, std::FILE* trace) {
   render::OffscreenView view(options.width, options.height);
   render::PlaybackScene scene;
   render::PlaybackOptions scene_options;
@@ -107,7 +117,6 @@ RateResult soak(Simulation& sim, const QcTable& table, const std::string& rate_n
     if (!clock.playing()) {  // the end: as the user pressing play again, from the start
       r.clock_s_played += clock.time_s() - before_s;
       ++r.passes;
-      if (r.passes == 1) r.rss_after_first_pass_mb = residentMb();
       clock.play();
       pass_start_s = clock.time_s();
       pass_frames = 0;
@@ -134,12 +143,19 @@ RateResult soak(Simulation& sim, const QcTable& table, const std::string& rate_n
       step_ms.clear();
       render_ms.clear();
       const double rss = residentMb();
-      r.rss_max_mb = std::max(r.rss_max_mb, rss);
-      // A pass longer than the soak: memory is measured from the first simulated minute.
-      if (r.passes == 0 && step_minutes.size() == 1) r.rss_after_first_pass_mb = rss;
+      // Memory is judged after a warm-up of kWarmUpMinutes (or the whole soak, if shorter):
+      // allocator pools and caches settle within it (docs/performance.md, "Soak").
+      const std::size_t minute = step_minutes.size();
+      if (minute <= kWarmUpMinutes || r.rss_warm_mb == 0.0) r.rss_warm_mb = rss;
+      if (minute >= kWarmUpMinutes) r.rss_max_mb = std::max(r.rss_max_mb, rss);
+      if (trace != nullptr) {
+        std::fprintf(trace, "%s,%zu,%.4f,%.3f,%.1f,%.1f\n", rate_name.c_str(), step_minutes.size(),
+                     step_minutes.back(), render_minutes.back(), rss, heapInUseMb());
+      }
     }
   }
   r.rss_end_mb = residentMb();
+  if (r.rss_max_mb == 0.0) r.rss_max_mb = r.rss_warm_mb;  // a soak shorter than the warm-up
   if (!step_minutes.empty()) {
     r.first_step_ms = step_minutes.front();
     r.last_step_ms = step_minutes.back();
@@ -165,6 +181,8 @@ bool parse(int argc, char** argv, Options& options) {
       options.render_every = std::max(1, std::atoi(value().c_str()));
     } else if (arg == "--size") {
       if (std::sscanf(value().c_str(), "%dx%d", &options.width, &options.height) != 2) return false;
+    } else if (arg == "--trace") {
+      options.trace = value();
     } else if (arg == "--rates") {
       options.rates.clear();
       std::stringstream list(value());
@@ -183,7 +201,7 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, options)) {
     std::fprintf(stderr,
                  "usage: %s [--track FILE | --million] [--hours H] [--rates 1,100,top,fit] "
-                 "[--render-every N] [--size WxH]\n",
+                 "[--render-every N] [--size WxH] [--trace FILE.csv]\n",
                  argv[0]);
     return 2;
   }
@@ -207,19 +225,21 @@ int main(int argc, char** argv) {
       table.fixes.size(), sim.endTime_s() - sim.startTime_s(), rss_loaded_mb, options.hours,
       options.width, options.height, options.render_every);
   std::printf("%-6s %10s %8s %6s %9s %9s %9s %8s %13s %17s %17s\n", "rate", "x", "frames", "passes",
-              "rss0_MB", "rssmax_MB", "rssend_MB", "growth", "clock_err_s", "step_ms first/last",
+              "rss10_MB", "rssmax_MB", "rssend_MB", "growth", "clock_err_s", "step_ms first/last",
               "draw_ms first/last");
+  std::FILE* trace = options.trace.empty() ? nullptr : std::fopen(options.trace.c_str(), "w");
+  if (trace != nullptr) std::fprintf(trace, "rate,minute,step_ms,draw_ms,rss_mb,heap_in_use_mb\n");
   bool ok = true;
   for (const std::string& rate : options.rates) {
-    const RateResult r = soak(sim, table, rate, options);
-    const double growth = r.rss_max_mb / r.rss_after_first_pass_mb - 1.0;
+    const RateResult r = soak(sim, table, rate, options, trace);
+    const double growth = r.rss_max_mb / r.rss_warm_mb - 1.0;
     // The clock's error allowed: a microsecond per hour of clock played, and at least one.
     const double allowed_error_s = std::max(1e-6, 1e-6 * r.clock_s_played / 3600.0);
     std::printf(
         "%-6s %10.4g %8ld %6ld %9.1f %9.1f %9.1f %7.2f%% %13.3g %8.3f/%-8.3f %8.2f/%-8.2f\n",
-        r.rate_name.c_str(), r.rate, r.frames, r.passes, r.rss_after_first_pass_mb, r.rss_max_mb,
-        r.rss_end_mb, 100.0 * growth, r.max_clock_error_s, r.first_step_ms, r.last_step_ms,
-        r.first_render_ms, r.last_render_ms);
+        r.rate_name.c_str(), r.rate, r.frames, r.passes, r.rss_warm_mb, r.rss_max_mb, r.rss_end_mb,
+        100.0 * growth, r.max_clock_error_s, r.first_step_ms, r.last_step_ms, r.first_render_ms,
+        r.last_render_ms);
     std::fflush(stdout);
     if (growth > 0.05) {
       std::fprintf(stderr, "soak: memory grew by %.1f %% at rate %s\n", 100.0 * growth,
@@ -232,5 +252,6 @@ int main(int argc, char** argv) {
       ok = false;
     }
   }
+  if (trace != nullptr) std::fclose(trace);
   return ok ? 0 : 1;
 }
