@@ -5,7 +5,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 Interacti
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTOUIC ON)
 set(CMAKE_AUTORCC ON)
-set(CMAKE_AUTOUIC_SEARCH_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/ui)
+set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
 # Everything but main() in a library, so the GUI tests build the same window.
 add_library(sharksim_app STATIC
@@ -31,7 +31,7 @@ add_library(sharksim_app STATIC
   RecentFiles.cpp
   SettingsDialog.cpp
   TrackSession.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/resources/resources.qrc)
+  ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
 target_include_directories(sharksim_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sharksim_app PUBLIC sharksim_render Qt5::Widgets Qt5::Charts Qt5::Svg
                                            Qt5::Concurrent
@@ -43,11 +43,11 @@ target_link_libraries(sharksim PRIVATE sharksim_app)
 
 include(GNUInstallDirs)
 install(TARGETS sharksim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/resources/sharksim.desktop
+install(FILES ${PROJECT_SOURCE_DIR}/resources/sharksim.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/resources/sharksim.svg
+install(FILES ${PROJECT_SOURCE_DIR}/resources/sharksim.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/resources/sharksim-256.png
+install(FILES ${PROJECT_SOURCE_DIR}/resources/sharksim-256.png
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/256x256/apps RENAME sharksim.png)
-install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/resources/sharksim-64.png
+install(FILES ${PROJECT_SOURCE_DIR}/resources/sharksim-64.png
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/64x64/apps RENAME sharksim.png)
