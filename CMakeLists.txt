@@ -16,6 +16,8 @@ option(SHARKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHARKSIM_BUILD_BENCH "Build the Google Benchmark targets" ON)
 # The libFuzzer targets of tests/fuzz: clang, the core only, ASan + UBSan (scripts/fuzz.sh).
 option(SHARKSIM_FUZZ "Build only the core library and its libFuzzer targets (clang)" OFF)
+# CI builds with warnings as errors (.ci/run sets SHARKSIM_WERROR=ON for scripts/build.sh).
+option(SHARKSIM_WERROR "Treat compiler warnings as errors" OFF)
 
 if(SHARKSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -30,6 +32,9 @@ elseif(SHARKSIM_SANITIZE)
 endif()
 
 add_compile_options(-Wall -Wextra)
+if(SHARKSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 find_package(GeographicLib REQUIRED)

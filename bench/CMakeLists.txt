@@ -17,6 +17,7 @@ endif()
 
 # The desktop window loading and playing a large file (needs an X display and the app).
 if(TARGET sharksim_app)
+  find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
   add_executable(sharksim_app_bench bench_app_load.cpp)
   target_link_libraries(sharksim_app_bench PRIVATE sharksim_app)
   vtk_module_autoinit(TARGETS sharksim_app_bench MODULES ${VTK_LIBRARIES})

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds SharkSim. Usage: scripts/build.sh [--asan] [BUILD_DIR]
 # --asan builds with AddressSanitizer + UBSan (default directory build-asan).
+# SHARKSIM_WERROR=ON in the environment makes warnings errors (CI does).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 sanitize=OFF
@@ -17,6 +18,6 @@ generator=()
 if command -v ninja >/dev/null 2>&1; then generator=(-G Ninja); fi
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE="$build_type" \
-    -DSHARKSIM_SANITIZE="$sanitize"
+    -DSHARKSIM_SANITIZE="$sanitize" -DSHARKSIM_WERROR="${SHARKSIM_WERROR:-OFF}"
 fi
 cmake --build "$build_dir" --parallel "$(nproc)"

@@ -22,12 +22,6 @@ SpaceCurveOptions kind(SplineKind k) {
 const SplineKind kAllKinds[] = {SplineKind::Thesis, SplineKind::CatmullRom,
                                 SplineKind::Centripetal};
 
-Knots zigZag() {
-  Knots k;
-  for (int i = 0; i < 12; ++i) k.emplace_back(i * 1.5, (i % 2) * 1.2, 0.0);
-  return k;
-}
-
 Knots randomWalk(unsigned seed, int n) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> step(0.2, 3.0), turn(-2.5, 2.5);

@@ -1,8 +1,8 @@
-/* Writes a MATLAB v7.3 (HDF5) file whose variables t, x and y each declare 1 x 100,000,000
- * doubles in chunks that were never written: a few kilobytes on disk that HDF5 reads as 2.4 GB
- * of fill values (12 GB and 47 s before the rule). A fixture of issue 14 (the .mat reader's memory rule, docs/formats.md).
- * Build: HDF5_CC=gcc h5cc -o make_v73_unwritten make_v73_unwritten.c  (libhdf5-dev)
- * Run:   ./make_v73_unwritten v73_unwritten_chunks_asks_12gb.mat */
+// Writes a MATLAB v7.3 (HDF5) file whose variables t, x and y each declare 100,000,000 doubles
+// in chunks that were never written: 2.5 KB on disk that HDF5 reads as 2.4 GB of fill values
+// (12 GB and 47 s before the .mat memory rule of docs/formats.md). A fixture of issue 14.
+//   build: HDF5_CC=gcc h5cc -o make_v73_unwritten make_v73_unwritten.c   (libhdf5-dev)
+//   run:   ./make_v73_unwritten v73_unwritten_chunks_asks_12gb.mat
 #include <hdf5.h>
 #include <stdio.h>
 #include <string.h>

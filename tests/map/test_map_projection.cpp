@@ -14,7 +14,7 @@ using testing::lonLatTable;
 
 MapFeature feature(MapFeatureKind kind, std::vector<std::vector<LonLat>> parts,
                    std::string label = "") {
-  return MapFeature{kind, std::move(parts), std::move(label)};
+  return MapFeature{kind, std::move(parts), std::move(label), {}};
 }
 
 MapLayer layerOf(std::vector<MapFeature> features) {

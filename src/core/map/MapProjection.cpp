@@ -115,7 +115,8 @@ PlaneLayer projectLayer(const MapLayer& layer, const GeoFrame& frame, const LonL
         // A line is cut where it leaves the plane's faithful disc; each piece is its own feature.
         std::vector<PlanePoint> run;
         auto flush = [&] {
-          if (run.size() >= 2) out.features.push_back({MapFeatureKind::Line, {run}, feature.label});
+          if (run.size() >= 2)
+            out.features.push_back({MapFeatureKind::Line, {run}, feature.label, {}});
           run.clear();
         };
         for (const LonLat& p : densified(feature.parts.front(), false, max_edge_deg)) {

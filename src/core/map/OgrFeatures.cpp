@@ -71,8 +71,10 @@ void appendFeatures(const OGRGeometry& geometry, const std::string& label,
   switch (wkbFlatten(geometry.getGeometryType())) {
     case wkbPoint: {
       const auto& point = *geometry.toPoint();
-      out.push_back(
-          {MapFeatureKind::Point, {{LonLat{wrapLongitude(point.getX()), point.getY()}}}, label});
+      out.push_back({MapFeatureKind::Point,
+                     {{LonLat{wrapLongitude(point.getX()), point.getY()}}},
+                     label,
+                     {}});
       return;
     }
     case wkbLineString:
