@@ -1,4 +1,5 @@
 #include "render/CameraFit.h"
+#include "core/util/Angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +9,7 @@
 #include <vtkRenderer.h>
 
 namespace sharksim::render {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 // Perspective makes one pan-and-dolly step inexact; a few converge.
 void fitCameraToBox(vtkRenderer* renderer, const double b[6], const ViewBox& free) {

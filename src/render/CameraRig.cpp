@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include "core/util/Angles.h"
 #include "render/CameraFit.h"
 
 namespace sharksim::render {
@@ -36,7 +37,6 @@ CameraMode cameraModeFromName(const std::string& name) {
 }
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 const glm::dvec3 kUp{0.0, 0.0, 1.0};
 const glm::dvec3 kNorth{0.0, 1.0, 0.0};

@@ -11,6 +11,7 @@
 #include "core/path/NearbyCurve.h"
 #include "core/sim/Simulation.h"
 #include "core/track/QcFlags.h"
+#include "core/util/Angles.h"
 #include "render/CameraRig.h"
 #include "render/Hud.h"
 #include "render/PathLod.h"
@@ -18,9 +19,7 @@
 #include "render/TrackScene.h"
 
 namespace sharksim::render {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}
+namespace {}
 
 std::shared_ptr<const CloseUpIndex> makeCloseUpIndex(const Simulation& sim,
                                                      const QcTable& display_table) {

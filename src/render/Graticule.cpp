@@ -20,13 +20,13 @@
 #include <vtkStringArray.h>
 #include <vtkTextProperty.h>
 
+#include "core/util/Angles.h"
 #include "render/Overlay2D.h"
 
 namespace sharksim::render {
 namespace {
 
 constexpr double kMetresPerDegree = 111195.0;  // of latitude, near enough to pick a step
-constexpr double kPi = 3.14159265358979323846;
 // Round steps, coarsest first: degrees, then minutes, then seconds of arc.
 constexpr std::array<double, 19> kSteps_deg{
     30.0,         20.0,         10.0,         5.0,          2.0,         1.0,         0.5,

@@ -15,12 +15,12 @@
 #include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
 #include "core/track/TimeParse.h"
+#include "core/util/Angles.h"
 #include "render/GridPlane.h"
 
 namespace sharksim::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTextLeftPx = 12.0;
 constexpr double kBarHeightPx = 6.0;
 // Below sin(10 deg) north is within 10 degrees of the view direction: the arrow would spin with

@@ -1,5 +1,6 @@
 #include "render/Overlay2D.h"
 
+#include "core/util/Angles.h"
 #include "core/util/NiceStep.h"
 
 #include <algorithm>
@@ -20,7 +21,6 @@
 namespace sharksim::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kCircleSides = 40;
 
 void applyFont(vtkTextProperty* p, const OverlayFont& font) {

@@ -23,6 +23,7 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 
+#include "core/util/Angles.h"
 #include "render/CloseUp.h"
 #include "render/FixMarkers.h"
 #include "render/Graticule.h"
@@ -500,11 +501,10 @@ void PlaybackScene::placeAnimal() {
   const CameraPose pose = poseOf(camera);
   const glm::dvec3 forward = glm::normalize(pose.focal - pose.position);
   const double depth_m = glm::dot(root - pose.position, forward);
-  const double px_m =
-      pose.parallel
-          ? 2.0 * pose.parallel_scale / height_px
-          : 2.0 * std::max(depth_m, 1e-9) *
-                std::tan(0.5 * pose.view_angle_deg * 3.14159265358979323846 / 180.0) / height_px;
+  const double px_m = pose.parallel
+                          ? 2.0 * pose.parallel_scale / height_px
+                          : 2.0 * std::max(depth_m, 1e-9) *
+                                std::tan(radiansFromDegrees(0.5 * pose.view_angle_deg)) / height_px;
   const double body_px = p.target.body_length_m / px_m;
   const double factor = p.options.true_size ? 1.0 : glyphFactor(body_px, 32.0 * p.overlay_scale);
   p.shark->setDisplayScale(factor);
@@ -529,7 +529,7 @@ void PlaybackScene::placeAnimal() {
   const glm::dvec2 at = toDisplay(root);
   const glm::dvec2 ahead =
       toDisplay(root + headingDirection(p.target.heading_deg) * p.target.body_length_m) - at;
-  const double heading_deg = std::atan2(-ahead.x, ahead.y) * 180.0 / 3.14159265358979323846;
+  const double heading_deg = degreesFromRadians(std::atan2(-ahead.x, ahead.y));
   p.mark.show(at.x, at.y, heading_deg, body_px * factor);
 }
 

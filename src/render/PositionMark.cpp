@@ -9,12 +9,12 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkRenderer.h>
 
+#include "core/util/Angles.h"
 #include "render/Overlay2D.h"
 
 namespace sharksim::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Rgba8 kInk{25, 28, 35, 255};
 const Rgba8 kHalo{255, 255, 255, 255};
 

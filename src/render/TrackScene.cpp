@@ -19,6 +19,7 @@
 #include <vtkTextProperty.h>
 
 #include "core/track/QcFlags.h"
+#include "core/util/Angles.h"
 #include "core/util/TimeText.h"
 #include "render/CameraFit.h"
 #include "render/FixMarkers.h"
@@ -32,7 +33,6 @@ namespace sharksim::render {
 namespace {
 
 constexpr double kViewElevationDeg = 60.0;  // above the horizon, looking north
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 vtkSmartPointer<vtkActor> makeLineActor(vtkPolyData* lines, double width_px,

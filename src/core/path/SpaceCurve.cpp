@@ -1,4 +1,5 @@
 #include "core/path/SpaceCurve.h"
+#include "core/util/Angles.h"
 
 #include <glm/geometric.hpp>
 
@@ -8,8 +9,6 @@
 
 namespace sharksim {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Below this, two directions count as parallel (|A x B| relative to |A||B|).
 constexpr double kParallelSine = 1e-9;

@@ -8,12 +8,12 @@
 #include <complex>
 #include <iterator>
 #include <stdexcept>
+#include "core/util/Angles.h"
 #include "core/util/ParallelHalves.h"
 
 namespace sharksim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 constexpr std::size_t kBlock = 16;               // grid points per stored cumulative phase
 constexpr std::size_t kMaxGridPoints = 1 << 23;  // caps the table near 70 MB on huge tracks

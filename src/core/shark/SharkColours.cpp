@@ -8,11 +8,10 @@
 #include <vector>
 
 #include "core/shark/MeshDraft.h"
+#include "core/util/Angles.h"
 
 namespace sharksim::detail {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Colour {
   double r, g, b;

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "core/shark/MeshDraft.h"
+#include "core/util/Angles.h"
 
 namespace sharksim::detail {
 namespace {
@@ -81,7 +82,7 @@ double thickness(const anatomy::FinOutline& outline, Fin fin, double u, double t
     const double ratio = anatomy::bodySection(s).half_width / anatomy::bodySection(0.74).half_width;
     chord = std::clamp(ratio, 0.0, 1.0);
   } else {
-    chord = std::sqrt(std::sin(3.14159265358979323846 * u));
+    chord = std::sqrt(std::sin(kPi * u));
   }
   return outline.edge_thickness + (outline.root_thickness - outline.edge_thickness) * span * chord;
 }

@@ -10,13 +10,13 @@
 #include "core/shark/MeshDraft.h"
 #include "core/shark/Skeleton.h"
 #include "core/shark/SkinWeights.h"
+#include "core/util/Angles.h"
 
 namespace sharksim {
 namespace {
 
 using detail::MeshDraft;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr anatomy::Fin kFins[anatomy::kFinCount] = {
     anatomy::Fin::PectoralLeft, anatomy::Fin::PectoralRight, anatomy::Fin::PelvicLeft,
     anatomy::Fin::PelvicRight,  anatomy::Fin::FirstDorsal,   anatomy::Fin::SecondDorsal,

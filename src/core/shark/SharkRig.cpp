@@ -1,4 +1,5 @@
 #include "core/shark/SharkRig.h"
+#include "core/util/Angles.h"
 
 #include <glm/geometric.hpp>
 
@@ -7,7 +8,7 @@
 namespace sharksim {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+constexpr double kRadPerDeg = kPi / 180.0;
 
 glm::dquat about(double angle_deg, const glm::dvec3& axis) {
   return glm::angleAxis(angle_deg * kRadPerDeg, axis);

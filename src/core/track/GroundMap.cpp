@@ -1,4 +1,5 @@
 #include "core/track/GroundMap.h"
+#include "core/util/Angles.h"
 
 #include <GeographicLib/AzimuthalEquidistant.hpp>
 #include <GeographicLib/Geodesic.hpp>
@@ -9,7 +10,7 @@
 
 namespace sharksim {
 namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = kPi / 180.0;
 }
 
 double GroundMap::length_m(double dx_m, double dy_m) const {
