@@ -2,14 +2,16 @@
 
 #include <QFileInfo>
 #include <QStringList>
+#include <string_view>
+
+#include "core/util/PixelSize.h"
 
 namespace sharksim::app {
 
 QSize parseSize(const QString& text) {
-  const QStringList parts = text.toLower().split('x');
-  const int w = parts.size() == 2 ? parts[0].trimmed().toInt() : 0;
-  const int h = parts.size() == 2 ? parts[1].trimmed().toInt() : 0;
-  return w > 0 && h > 0 && w <= 16384 && h <= 16384 ? QSize(w, h) : QSize();
+  const QByteArray utf8 = text.toUtf8();
+  const auto size = parsePixelSize(std::string_view(utf8.constData(), utf8.size()));
+  return size ? QSize(size->width, size->height) : QSize();
 }
 
 QString baseName(const std::string& path) {

@@ -13,6 +13,7 @@
 #include <iostream>
 
 #include "AtomicSave.h"
+#include "DialogInput.h"
 #include "GlSetup.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
@@ -89,10 +90,9 @@ int main(int argc, char** argv) {
     std::cerr << "sharksim: error: one FILE at most, got " << files.size() << "\n";
     return kExitBadInput;
   }
-  const QStringList size = parser.value(options.window_size).split('x');
-  const int width = size.size() == 2 ? size[0].toInt() : 0;
-  const int height = size.size() == 2 ? size[1].toInt() : 0;
-  if (width <= 0 || height <= 0) {
+  const QSize size = sharksim::app::parseSize(parser.value(options.window_size));
+  const int width = size.width(), height = size.height();
+  if (size.isEmpty()) {
     std::cerr << "sharksim: error: --window-size: expected WIDTHxHEIGHT, found '"
               << parser.value(options.window_size).toStdString() << "'\n";
     return kExitBadInput;

@@ -5,6 +5,7 @@
 
 #include "core/map/MapLayerReader.h"
 #include "core/util/AtomicFile.h"
+#include "core/util/PixelSize.h"
 #include "render/GltfSharkLoader.h"
 #include "render/Screenshot.h"
 #include "render/ViewDefaults.h"
@@ -46,20 +47,14 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
 }
 
 void parseSize(const std::string& text, const std::string& option, int& width, int& height) {
-  const auto x = text.find_first_of("xX");
-  auto number = [&](std::string_view part, int& value) {
-    const auto r = std::from_chars(part.data(), part.data() + part.size(), value);
-    return r.ec == std::errc() && r.ptr == part.data() + part.size() && value > 0;
-  };
-  const std::string_view all(text);
-  if (x == std::string::npos || !number(all.substr(0, x), width) ||
-      !number(all.substr(x + 1), height)) {
-    throw UsageError(option + ": expected WIDTHxHEIGHT in pixels (e.g. 1920x1080), found '" + text +
-                     "'");
+  const auto size = parsePixelSize(text);
+  if (!size) {
+    throw UsageError(option +
+                     ": expected WIDTHxHEIGHT in pixels (e.g. 1920x1080), each side 1 to " +
+                     std::to_string(kMaxImageSide_px) + ", found '" + text + "'");
   }
-  if (width > 16384 || height > 16384) {
-    throw UsageError(option + ": " + text + " is over the 16384-pixel limit");
-  }
+  width = size->width;
+  height = size->height;
 }
 
 void finishSceneArguments(SceneArguments& args) {

@@ -13,6 +13,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include "core/util/AtomicFile.h"
+#include "core/util/PixelSize.h"
 #include "render/Screenshot.h"
 
 namespace sharksim::render {
@@ -22,9 +23,10 @@ OffscreenView::OffscreenView(int width, int height) : width_(width), height_(hei
     throw std::invalid_argument("image size must be positive, got " + std::to_string(width) + "x" +
                                 std::to_string(height));
   }
-  if (width > 16384 || height > 16384) {
+  if (width > kMaxImageSide_px || height > kMaxImageSide_px) {
     throw std::invalid_argument("image size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " is over the 16384 px limit");
+                                std::to_string(height) + " is over the " +
+                                std::to_string(kMaxImageSide_px) + " px limit");
   }
   requireRenderDisplay();
   window_ = vtkSmartPointer<vtkRenderWindow>::New();
