@@ -109,7 +109,7 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
         case kSpeedColumn:
           return number(table_->speed_m_s[i], 3);
         case kSeverityColumn:
-          return qcSeverityName(qcSeverity(*table_, i));
+          return qcSeverityText(qcSeverity(*table_, i));
         case kFlagsColumn:
           return flagFamiliesText(fix.flags);
         case kUsedColumn:
@@ -132,7 +132,7 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
         case kSpeedColumn:
           return std::isfinite(table_->speed_m_s[i]) ? table_->speed_m_s[i] : -1.0;
         case kSeverityColumn:
-          return qcSeverity(*table_, i);
+          return static_cast<int>(qcSeverity(*table_, i));
         case kFlagsColumn:
           return QString::fromStdString(qcFlagList(fix.flags));
         case kUsedColumn:
@@ -218,23 +218,8 @@ void QcTableModel::refresh() {
   emit dataChanged(index(0, 0), index(static_cast<int>(rows_.size()) - 1, kColumnCount - 1));
 }
 
-int qcSeverity(const QcTable& table, std::size_t i) {
-  const std::uint32_t flags = table.fixes[i].flags;
-  if (flags == 0) return 0;
-  if (flags & kExcludingFlags) return table.used[i] ? 2 : 3;
-  return 1;
-}
-
-QString qcSeverityName(int severity) {
-  switch (severity) {
-    case 3:
-      return QObject::tr("excluded");
-    case 2:
-      return QObject::tr("check");
-    case 1:
-      return QObject::tr("note");
-  }
-  return QString();
+QString qcSeverityText(QcSeverity severity) {
+  return QObject::tr(qcSeverityName(severity));
 }
 
 QString flagFamiliesText(std::uint32_t flags) {

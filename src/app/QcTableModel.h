@@ -6,6 +6,7 @@
 #include <QString>
 #include <vector>
 
+#include "core/track/QcSeverity.h"
 #include "core/track/QcTable.h"
 
 namespace sharksim::app {
@@ -67,10 +68,8 @@ class QcTableModel : public QAbstractTableModel {
   std::vector<std::size_t> rows_;
 };
 
-// 3 excluded by a flag, 2 used against an excluding flag (the user's override), 1 with a flag
-// that only informs (gap, time reversal), 0 unflagged.
-int qcSeverity(const QcTable& table, std::size_t fix_index);
-QString qcSeverityName(int severity);
+// The severity column's text (core/track/QcSeverity.h), translatable.
+QString qcSeverityText(QcSeverity severity);
 
 // "11 of 678 fixes flagged, 669 used: exact_duplicate 3, ..." for the dock's label.
 QString flagCountsText(const QcTable& table);
