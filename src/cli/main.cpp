@@ -3,12 +3,26 @@
 
 #include <iostream>
 #include <new>
+#include <stdexcept>
 
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "core/Version.h"
 #include "core/track/ReadError.h"
 #include "core/util/AtomicFile.h"
+
+namespace {
+
+// What the user can fix (exit 2): the input, an output path, the command line. Anything else
+// is SharkSim's fault (exit 1).
+bool isBadInput(const std::exception& e) {
+  return dynamic_cast<const sharksim::ReadError*>(&e) != nullptr ||
+         dynamic_cast<const sharksim::OutputError*>(&e) != nullptr ||
+         dynamic_cast<const sharksim::cli::UsageError*>(&e) != nullptr ||
+         dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace sharksim::cli;
@@ -40,23 +54,11 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return render();
     if (app.got_subcommand("video")) return video();
     return kExitBadInput;
-  } catch (const sharksim::ReadError& e) {
-    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const sharksim::OutputError& e) {
-    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const UsageError& e) {
-    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "sharksim-cli: error: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "sharksim-cli: error: not enough memory for this input and command\n";
     return kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "sharksim-cli: error: " << e.what() << "\n";
-    return kExitInternal;
+    return isBadInput(e) ? kExitBadInput : kExitInternal;
   }
 }
