@@ -9,5 +9,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 file(GLOB SHARKSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sharksim_render STATIC ${SHARKSIM_RENDER_SOURCES})
-target_link_libraries(sharksim_render PUBLIC sharksim_core sharksim_map ${VTK_LIBRARIES})
+target_link_libraries(sharksim_render PUBLIC sharksim_core sharksim_map ${VTK_LIBRARIES}
+                                      PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS sharksim_render MODULES ${VTK_LIBRARIES})
