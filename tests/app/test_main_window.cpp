@@ -222,11 +222,23 @@ TEST_F(MainWindowTest, SmokeOpenPlaySeekSelectToggleExport) {
   PlaybackBar* bar = window_->playbackBar();
   bar->setRate(20.0);
   bar->togglePlay();
-  QTest::qWait(600);
+  // Played by the timer until the clock passes 5 s: a condition, not a wall-clock duration
+  // compared with what the clock did (which a loaded machine broke).
+  QElapsedTimer waited;
+  waited.start();
+  while (bar->clock().time_s() <= 5.0 && waited.elapsed() < 20000) QTest::qWait(10);
   bar->togglePlay();
   const double played_to = bar->clock().time_s();
-  EXPECT_GT(played_to, 5.0);  // 0.6 s at x20, less what the first frames took
+  EXPECT_GT(played_to, 5.0);
   EXPECT_NEAR(window_->scene()->frame().t_s, played_to, 1e-9);
+  // Steps of the simulated clock: a second each, or a hundredth of a long track (the sample's
+  // 2,097 s: 20.97 s), and the scene follows each exactly.
+  const double step_s = std::max(1.0, bar->clock().duration_s() / 100.0);
+  for (int k = 1; k <= 3; ++k) {
+    bar->stepForward();
+    EXPECT_NEAR(bar->clock().time_s(), played_to + k * step_s, 1e-9);
+    EXPECT_NEAR(window_->scene()->frame().t_s, played_to + k * step_s, 1e-9);
+  }
 
   KinematicsPlots* plots = window_->plots();
   QWidget* viewport = plots->speedView()->viewport();
