@@ -15,7 +15,7 @@
 namespace sharksim::detail {
 namespace {
 
-constexpr std::uint32_t kMiInt32 = 5, kMiUint32 = 6, kMiMatrix = 14, kMiCompressed = 15;
+constexpr std::uint32_t kMiMatrix = 14, kMiCompressed = 15;
 constexpr std::uint32_t kMxCellClass = 1, kMxStructClass = 2, kMxSparseClass = 5;
 constexpr std::uint64_t kZlibMaxRatio = 1032;
 constexpr std::size_t kInflatePrefix = 64 * 1024;
