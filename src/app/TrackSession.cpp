@@ -1,7 +1,5 @@
 #include "TrackSession.h"
 
-#include <filesystem>
-
 #include "core/util/AtomicFile.h"
 
 namespace sharksim::app {
@@ -69,9 +67,7 @@ std::vector<std::string> TrackSession::individualIds() const {
 }
 
 std::string TrackSession::title() const {
-  std::string title = std::filesystem::path(path).filename().string();
-  if (!table.individual.empty()) title += " - " + table.individual;
-  return title;
+  return trackTitle(path, table.individual);
 }
 
 }  // namespace sharksim::app

@@ -84,11 +84,8 @@ std::unique_ptr<OffscreenPlayback> buildOffscreenPlayback(SceneArguments& args) 
   playback->view = std::make_unique<render::OffscreenView>(args.width, args.height);
   render::PlaybackOptions options;
   options.title = args.title;
-  if (options.title.empty()) {
-    const auto slash = args.track.file.find_last_of('/');
-    options.title = args.track.file.substr(slash == std::string::npos ? 0 : slash + 1);
-    if (file.individuals.size() > 1) options.title += " - " + playback->table.individual;
-  }
+  if (options.title.empty())
+    options.title = trackTitle(args.track.file, playback->table.individual);
   options.show_legend = !args.no_legend;
   options.colouring = render::pathColouringFromName(args.colour);  // --colour checked the name
   options.camera = args.view == "auto"

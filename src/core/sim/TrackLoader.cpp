@@ -83,4 +83,11 @@ std::size_t selectIndividual(const TrackFile& file, const std::string& id) {
   throw std::invalid_argument(file.path + ": no individual '" + id + "'; the file has: " + known);
 }
 
+std::string trackTitle(const std::string& path, const std::string& individual) {
+  const auto slash = path.find_last_of('/');
+  std::string title = path.substr(slash == std::string::npos ? 0 : slash + 1);
+  if (!individual.empty()) title += " - " + individual;
+  return title;
+}
+
 }  // namespace sharksim

@@ -52,4 +52,9 @@ QcTable takeAndAnalyseIndividual(TrackFile& file, std::size_t individual_index,
 // Index of an individual by id; "" means the first. Throws std::invalid_argument listing the ids.
 std::size_t selectIndividual(const TrackFile& file, const std::string& id);
 
+// What the window's title bar, screenshots, videos and plots call a shown individual: the file's
+// name, then " - ID" whenever the file names the animal (one rule: the CLI left the id out of
+// single-animal files, the window did not; a picture should say which animal it shows).
+std::string trackTitle(const std::string& path, const std::string& individual);
+
 }  // namespace sharksim
