@@ -9,6 +9,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 file(GLOB SHARKSIM_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sharksim_render STATIC ${SHARKSIM_RENDER_SOURCES})
+find_package(X11 REQUIRED)  # RenderDisplay.cpp connects before VTK would abort on a refusal
 target_link_libraries(sharksim_render PUBLIC sharksim_core sharksim_map ${VTK_LIBRARIES}
-                                      PRIVATE nlohmann_json::nlohmann_json)
+                                      PRIVATE nlohmann_json::nlohmann_json X11::X11)
 vtk_module_autoinit(TARGETS sharksim_render MODULES ${VTK_LIBRARIES})

@@ -10,15 +10,6 @@
 
 namespace sharksim::render {
 
-void requireRenderDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  if (display == nullptr || *display == '\0') {
-    throw std::runtime_error(
-        "no X display to render with (DISPLAY is not set); run under an X session or "
-        "xvfb-run -a -s \"-screen 0 1920x1080x24\"");
-  }
-}
-
 void renderTableToPng(const QcTable& table, const std::string& title, int width, int height,
                       const std::string& png_path, const SceneOptions& options) {
   if (width <= 0 || height <= 0) {
