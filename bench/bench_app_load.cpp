@@ -11,19 +11,14 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "EventLoop.h"
 #include "GlSetup.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
 
 namespace {
 
-// Runs the event loop for `ms` as QApplication::exec() would: waiting, not spinning (a loop of
-// processEvents() calls would take a core from llvmpipe's rasterizer threads).
-void runEventLoop_ms(int ms) {
-  QEventLoop loop;
-  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
-  loop.exec();
-}
+using sharksim::bench::runEventLoop_ms;
 
 // The longest wait between two ticks of a 10 ms timer while `run` executes.
 template <class Run>

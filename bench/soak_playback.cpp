@@ -8,19 +8,18 @@
 //   sharksim_soak [--track FILE | --million] [--hours H] [--rates 1,100,top,fit]
 //                 [--render-every N] [--size WxH] [--trace FILE.csv]
 #include <malloc.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "BenchTracks.h"
+#include "ResidentMemory.h"
 #include "core/sim/PlaybackClock.h"
 #include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
@@ -31,14 +30,7 @@ namespace {
 
 using namespace sharksim;
 using Clock = std::chrono::steady_clock;
-
-double residentMb() {
-  std::ifstream statm("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  statm >> pages_total >> pages_resident;
-  return static_cast<double>(pages_resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) /
-         (1024.0 * 1024.0);
-}
+using bench::residentMb;
 
 // What malloc has handed out and not had back: flat while RSS grows means freed memory glibc
 // keeps (fragmentation), not a leak.
@@ -191,7 +183,8 @@ bool parse(int argc, char** argv, Options& options) {
       return false;
     }
   }
-  return options.hours > 0 && !options.rates.empty();
+  // At least a simulated minute: memory and frame times are judged per minute.
+  return options.hours >= 1.0 / 60.0 && !options.rates.empty();
 }
 
 }  // namespace
@@ -200,7 +193,8 @@ int main(int argc, char** argv) {
   Options options;
   if (!parse(argc, argv, options)) {
     std::fprintf(stderr,
-                 "usage: %s [--track FILE | --million] [--hours H] [--rates 1,100,top,fit] "
+                 "usage: %s [--track FILE | --million] [--hours H (a minute at least)] [--rates "
+                 "1,100,top,fit] "
                  "[--render-every N] [--size WxH] [--trace FILE.csv]\n",
                  argv[0]);
     return 2;

@@ -3,8 +3,6 @@
 // and the frames drawn counted. Prints the samples and, after the first minute (shaders,
 // caches, the first pass), the lowest and highest RSS. Exit 1 when they differ by more than 5 %.
 // Usage: xvfb-run -a -s "-screen 0 1920x1080x24" sharksim_window_soak TRACK [MINUTES] [RATE|fit]
-#include <unistd.h>
-
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -12,28 +10,18 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
 
+#include "EventLoop.h"
 #include "GlSetup.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
+#include "ResidentMemory.h"
 
 namespace {
 
-double residentMb() {
-  std::ifstream statm("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  statm >> pages_total >> pages_resident;
-  return static_cast<double>(pages_resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) /
-         (1024.0 * 1024.0);
-}
-
-void runEventLoop_ms(int ms) {
-  QEventLoop loop;
-  QTimer::singleShot(ms, &loop, &QEventLoop::quit);
-  loop.exec();
-}
+using sharksim::bench::residentMb;
+using sharksim::bench::runEventLoop_ms;
 
 }  // namespace
 
@@ -43,6 +31,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double minutes = argc > 2 ? std::atof(argv[2]) : 30.0;
+  if (!(minutes >= 2.0)) {  // memory is judged after the first minute
+    std::fprintf(stderr, "%s: MINUTES must be at least 2\n", argv[0]);
+    return 2;
+  }
   const std::string rate = argc > 3 ? argv[3] : "fit";
   sharksim::app::setUpOpenGl();
   QApplication app(argc, argv);

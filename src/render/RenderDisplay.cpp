@@ -20,9 +20,9 @@ void requireRenderDisplay() {
         "no X display to render with (DISPLAY is not set); run under an X session or "
         "xvfb-run -a -s \"-screen 0 1920x1080x24\"");
   }
-  // VTK aborts the process when its own XOpenDisplay fails. A busy Xvfb refuses a connection
-  // now and then (seen once in a CI run of 534 tests), so connect first, retrying for a
-  // second, and say what is wrong instead of aborting.
+  // VTK aborts the process when its own XOpenDisplay fails: connect first, retrying for a
+  // second, so a display that is gone or refusing is a message, not an abort. It cannot stop
+  // a refusal of VTK's own connection just after this one (CI has seen that: scripts/test.sh).
   for (int attempt = 0; attempt < 20; ++attempt) {
     if (Display* connection = XOpenDisplay(display)) {
       XCloseDisplay(connection);
