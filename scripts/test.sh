@@ -15,8 +15,7 @@ else
   "$root/scripts/build.sh" "$build_dir"
 fi
 cd "$build_dir"
-# A test that fails is run once more before it counts as failed: Xvfb now and then refuses an X
-# connection under load (Qt's "could not connect to display", VTK's "bad X server connection"),
-# 2 of 534 tests in one clean-clone run; a real failure fails both times.
-xvfb-run -a -s "-screen 0 1920x1080x24" ctest --output-on-failure --timeout 600 -j "$(nproc)" \
-  --repeat until-pass:2
+# -noreset: an X server resets when its last client leaves and refuses connections meanwhile;
+# test processes come and go, so without it one can meet the reset (docs/build.md).
+xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --output-on-failure --timeout 600 \
+  -j "$(nproc)"

@@ -18,6 +18,7 @@
 #include "MainWindow.h"
 #include "PlaybackBar.h"
 #include "core/Version.h"
+#include "render/RenderDisplay.h"
 
 namespace {
 
@@ -107,6 +108,14 @@ int main(int argc, char** argv) {
   if (display == nullptr || *display == '\0') {
     std::cerr << "sharksim: error: no X display (DISPLAY is not set); run it in a desktop "
                  "session, or headless as xvfb-run -a -s \"-screen 0 1920x1080x24\" sharksim ...\n";
+    return kExitInternal;
+  }
+  // Connects with retries and keeps the connection, so Qt's own connection, which aborts when
+  // refused, never meets an X server resetting after its last client left.
+  try {
+    sharksim::render::requireRenderDisplay();
+  } catch (const std::exception& error) {
+    std::cerr << "sharksim: error: " << error.what() << "\n";
     return kExitInternal;
   }
 

@@ -14,7 +14,7 @@
 
 #include "core/util/AtomicFile.h"
 #include "core/util/PixelSize.h"
-#include "render/Screenshot.h"
+#include "render/RenderDisplay.h"
 
 namespace sharksim::render {
 

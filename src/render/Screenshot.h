@@ -9,10 +9,6 @@
 
 namespace sharksim::render {
 
-// Throws std::runtime_error when there is no X display to render with: Debian's VTK is built
-// for X11 only and would abort the whole process instead.
-void requireRenderDisplay();
-
 // Renders `table` at exactly width x height pixels and writes `png_path` atomically (a temporary
 // file beside it, then a rename): the file appears whole or not at all. Throws
 // std::invalid_argument for a non-positive size, std::runtime_error when it cannot render or

@@ -8,10 +8,12 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <cstdlib>
+#include <iostream>
 #include <memory>
 
 #include "GlSetup.h"
 #include "WindowTestSupport.h"
+#include "render/RenderDisplay.h"
 
 namespace sharksim::app::window_test {
 
@@ -56,7 +58,7 @@ bool waitForRenderer(MainWindow& window) {
 
 void MainWindowTest::SetUp() {
   if (qApp == nullptr) {
-    FAIL() << "no X display (DISPLAY is not set): run as "
+    FAIL() << "no X display (DISPLAY is not set, or its server does not answer): run as "
               "xvfb-run -a -s \"-screen 0 1920x1080x24\" ctest";
   }
   window_ = std::make_unique<MainWindow>();
@@ -73,7 +75,16 @@ int main(int argc, char** argv) {
   std::unique_ptr<QApplication> app;
   std::unique_ptr<QTemporaryDir> settings;
   const char* display = std::getenv("DISPLAY");
+  bool connected = false;
   if (display != nullptr && *display != '\0') {
+    try {
+      sharksim::render::requireRenderDisplay();  // held, so Qt never meets a resetting server
+      connected = true;
+    } catch (const std::exception& error) {
+      std::cerr << error.what() << "\n";  // every test then fails: no QApplication
+    }
+  }
+  if (connected) {
     sharksim::app::setUpOpenGl();
     app = std::make_unique<QApplication>(argc, argv);
     // Settings (the recent-files list) go to a throw-away folder, never the user's.
