@@ -337,7 +337,7 @@ LoadedShark loadGltfShark(const std::string& path, double body_length_m) {
     mesh.normal_x[i] = v.x, mesh.normal_y[i] = v.y, mesh.normal_z[i] = v.z;
   }
   mesh.body_length_m = body_length_m;
-  mesh.part.assign(n, MeshPart::Body);
+  mesh.part.assign(n, MeshPart::body());
   mesh.t.assign(n, 0.0f);
   return out;
 }

@@ -38,7 +38,7 @@ double luminance(const SharkMesh& m, std::size_t i) {
   return 0.2126 * m.rgb[3 * i] + 0.7152 * m.rgb[3 * i + 1] + 0.0722 * m.rgb[3 * i + 2];
 }
 bool isBody(const SharkMesh& m, std::size_t i) {
-  return m.part[i] == MeshPart::Body;
+  return m.part[i] == MeshPart::body();
 }
 // Angle around the body of a body vertex: sin = +1 on the dorsal midline, -1 on the belly.
 double heightOnSection(const SharkMesh& m, std::size_t i) {
@@ -107,11 +107,13 @@ TEST(SharkModel, BodyProportions) {
     it->second.second = std::max<double>(it->second.second, m.x_m[i]);
   }
   ASSERT_EQ(range.size(), 9u);
-  EXPECT_GT(range[MeshPart::FirstDorsal].first, range[MeshPart::PectoralLeft].first);
-  EXPECT_LT(range[MeshPart::FirstDorsal].second, range[MeshPart::PelvicLeft].first);
-  EXPECT_LT(range[MeshPart::SecondDorsal].first, range[MeshPart::Anal].first);
-  EXPECT_GT(range[MeshPart::SecondDorsal].second, range[MeshPart::Anal].first);
-  EXPECT_GT(range[MeshPart::Caudal].first, range[MeshPart::Anal].second);
+  EXPECT_GT(range[MeshPart::of(Fin::FirstDorsal)].first,
+            range[MeshPart::of(Fin::PectoralLeft)].first);
+  EXPECT_LT(range[MeshPart::of(Fin::FirstDorsal)].second,
+            range[MeshPart::of(Fin::PelvicLeft)].first);
+  EXPECT_LT(range[MeshPart::of(Fin::SecondDorsal)].first, range[MeshPart::of(Fin::Anal)].first);
+  EXPECT_GT(range[MeshPart::of(Fin::SecondDorsal)].second, range[MeshPart::of(Fin::Anal)].first);
+  EXPECT_GT(range[MeshPart::of(Fin::Caudal)].first, range[MeshPart::of(Fin::Anal)].second);
 }
 
 TEST(SharkModel, ClosedConsistentMesh) {
@@ -236,16 +238,17 @@ TEST(SharkModel, FinsFollowTheirBones) {
   const auto lower = [&](std::size_t a, std::size_t b) { return m.y_m[a] < m.y_m[b]; };
   const auto lefter = [&](std::size_t a, std::size_t b) { return m.z_m[a] > m.z_m[b]; };
   const auto righter = [&](std::size_t a, std::size_t b) { return m.z_m[a] < m.z_m[b]; };
-  EXPECT_EQ(dominant(tipOf(MeshPart::FirstDorsal, higher)), bones::kFirstDorsal);
-  EXPECT_EQ(dominant(tipOf(MeshPart::SecondDorsal, higher)), bones::kSecondDorsal);
-  EXPECT_EQ(dominant(tipOf(MeshPart::Anal, lower)), bones::kAnal);
-  EXPECT_EQ(dominant(tipOf(MeshPart::Caudal, lower)), bones::kCaudalLower);
-  EXPECT_EQ(dominant(tipOf(MeshPart::PelvicLeft, lefter)), bones::kPelvic[bones::kLeft]);
-  EXPECT_EQ(dominant(tipOf(MeshPart::PelvicRight, righter)), bones::kPelvic[bones::kRight]);
-  const std::size_t pec = tipOf(MeshPart::PectoralLeft, lefter);
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::FirstDorsal), higher)), bones::kFirstDorsal);
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::SecondDorsal), higher)), bones::kSecondDorsal);
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::Anal), lower)), bones::kAnal);
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::Caudal), lower)), bones::kCaudalLower);
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::PelvicLeft), lefter)), bones::kPelvic[bones::kLeft]);
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::PelvicRight), righter)),
+            bones::kPelvic[bones::kRight]);
+  const std::size_t pec = tipOf(MeshPart::of(Fin::PectoralLeft), lefter);
   const int j = dominant(pec);
   EXPECT_TRUE(j == bones::kPectoralAlpha[0] || j == bones::kPectoralCentre[0]) << j;
-  EXPECT_EQ(dominant(tipOf(MeshPart::PectoralRight, righter)) - 4, j) << "mirrored";
+  EXPECT_EQ(dominant(tipOf(MeshPart::of(Fin::PectoralRight), righter)) - 4, j) << "mirrored";
 }
 
 TEST(SharkModel, WeightsChangeSmoothlyAlongTheBack) {

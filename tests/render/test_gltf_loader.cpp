@@ -175,7 +175,7 @@ TEST_F(GltfLoader, RoundTripKeepsTheGeometry) {
                        m.normal_z[i] * mesh_->normal_z[i];
     ASSERT_GT(dot, 1.0 - 1e-6) << i;
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(m.rgb[3 * i + c], mesh_->rgb[3 * i + c], 1) << i;
-    ASSERT_EQ(m.part[i], MeshPart::Body);
+    ASSERT_EQ(m.part[i], MeshPart::body());
     ASSERT_FLOAT_EQ(m.u[i], m.x_m[i] / 1.2f);
     ASSERT_EQ(m.t[i], 0.0f);
   }

@@ -47,8 +47,6 @@ std::size_t finVertexCount(anatomy::Fin fin, double scale);
 // half-thickness, joined by a rim along the whole outline.
 void addFin(MeshDraft& draft, anatomy::Fin fin, double scale);
 
-MeshPart meshPart(anatomy::Fin fin);
-
 // The leopard shark's colours (SharkColours.cpp): grey-bronze back, pale belly, dark saddles
 // across the back and dark spots on the flanks. theta: angle around the body, 0 = left flank,
 // pi/2 = dorsal midline.

@@ -10,6 +10,8 @@
 
 #include <vector>
 
+#include "core/shark/Fin.h"
+
 namespace sharksim::anatomy {
 
 // Cross-section of the body at s: an ellipse around (x, centre_y), with different upper and
@@ -30,16 +32,7 @@ double bodyRadiusRatio(const glm::dvec3& p);
 // head swings freely and the motion is subcarangiform rather than eel-like.
 constexpr double kRootS = 0.30;
 
-enum class Fin {
-  PectoralLeft,
-  PectoralRight,
-  PelvicLeft,
-  PelvicRight,
-  FirstDorsal,
-  SecondDorsal,
-  Anal,
-  Caudal
-};
+using sharksim::Fin;
 constexpr int kFinCount = 8;
 
 // A fin as a Coons patch over (u, t) in [0,1]^2 in the fin's plane: point = plane_origin +

@@ -89,28 +89,6 @@ double thickness(const anatomy::FinOutline& outline, Fin fin, double u, double t
 
 }  // namespace
 
-MeshPart meshPart(Fin fin) {
-  switch (fin) {
-    case Fin::PectoralLeft:
-      return MeshPart::PectoralLeft;
-    case Fin::PectoralRight:
-      return MeshPart::PectoralRight;
-    case Fin::PelvicLeft:
-      return MeshPart::PelvicLeft;
-    case Fin::PelvicRight:
-      return MeshPart::PelvicRight;
-    case Fin::FirstDorsal:
-      return MeshPart::FirstDorsal;
-    case Fin::SecondDorsal:
-      return MeshPart::SecondDorsal;
-    case Fin::Anal:
-      return MeshPart::Anal;
-    case Fin::Caudal:
-      return MeshPart::Caudal;
-  }
-  return MeshPart::Body;
-}
-
 FinGrid finGrid(Fin fin, double scale) {
   const FinGrid g = baseGrid(fin);
   return {std::max(3, static_cast<int>(std::lround(g.chord * scale))),
@@ -139,7 +117,7 @@ void addFin(MeshDraft& draft, Fin fin, double scale) {
            ((1 - u) * (1 - t) * p00 + u * (1 - t) * p10 + (1 - u) * t * p01 + u * t * p11);
   };
   const glm::dvec3 normal = glm::normalize(glm::cross(outline.plane_p, outline.plane_q));
-  const MeshPart which = meshPart(fin);
+  const MeshPart which = MeshPart::of(fin);
 
   // Mid-surface grid, then the two faces.
   std::vector<glm::dvec3> mid;

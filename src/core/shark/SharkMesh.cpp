@@ -46,8 +46,9 @@ std::vector<double> ringPositions(int rings) {
 // The fusiform body: elliptical rings around the vertebral axis, closed by one vertex at the
 // snout tip and one at the tip of the upper caudal lobe.
 void addBody(MeshDraft& draft, int rings, int around) {
-  const std::uint32_t nose = draft.add({0.0, anatomy::bodySection(0.0).centre_y, 0.0},
-                                       MeshPart::Body, 0.0, 0.25, detail::bodyColour(0.0, kPi / 2));
+  const std::uint32_t nose =
+      draft.add({0.0, anatomy::bodySection(0.0).centre_y, 0.0}, MeshPart::body(), 0.0, 0.25,
+                detail::bodyColour(0.0, kPi / 2));
   const std::uint32_t first = nose + 1;
   for (double s : ringPositions(rings)) {
     const anatomy::BodySection b = anatomy::bodySection(s);
@@ -56,12 +57,13 @@ void addBody(MeshDraft& draft, int rings, int around) {
       const double sin_t = std::sin(theta);
       const double half_height = sin_t >= 0 ? b.half_height_top : b.half_height_bottom;
       const glm::dvec3 p{s, b.centre_y + half_height * sin_t, b.half_width * std::cos(theta)};
-      draft.add(p, MeshPart::Body, s, static_cast<double>(j) / around,
+      draft.add(p, MeshPart::body(), s, static_cast<double>(j) / around,
                 detail::bodyColour(s, theta));
     }
   }
-  const std::uint32_t tail = draft.add({1.0, anatomy::bodySection(1.0).centre_y, 0.0},
-                                       MeshPart::Body, 1.0, 0.25, detail::bodyColour(1.0, kPi / 2));
+  const std::uint32_t tail =
+      draft.add({1.0, anatomy::bodySection(1.0).centre_y, 0.0}, MeshPart::body(), 1.0, 0.25,
+                detail::bodyColour(1.0, kPi / 2));
   auto at = [&](int ring, int j) {
     return first + static_cast<std::uint32_t>(ring * around + (j % around));
   };

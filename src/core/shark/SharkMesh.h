@@ -8,24 +8,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/shark/Fin.h"
 #include "core/util/BigVector.h"
 
 namespace sharksim {
 
 class Skeleton;
-
-// Which surface a vertex belongs to; with (u, t) it says where on that surface it lies.
-enum class MeshPart : std::uint8_t {
-  Body,  // u = x / L of its ring, t = angle around the body / 2 pi (0 left flank, 0.25 back)
-  PectoralLeft,
-  PectoralRight,
-  PelvicLeft,
-  PelvicRight,
-  FirstDorsal,
-  SecondDorsal,
-  Anal,
-  Caudal,  // fins: u along the chord (0 front), t from the base (0, inside the body) outward
-};
 
 // Linear blend skinning data (SPEC 8), laid out as glTF's JOINTS_0 and WEIGHTS_0: 4 influences
 // per vertex, weights in [0, 1] summing to 1, unused slots joint 0 with weight 0.
@@ -41,6 +29,9 @@ struct SharkMesh {
   BigVector<float> x_m, y_m, z_m;
   BigVector<float> normal_x, normal_y, normal_z;  // unit; smooth on the body
   BigVector<std::uint8_t> rgb;                    // 3 per vertex, sRGB
+  // Which surface each vertex is on; (u, t) say where on it. Body: u = x / L of its ring, t = angle
+  // around the body / 2 pi (0 left flank, 0.25 back). Fins: u along the chord (0 front), t from
+  // the base (0, inside the body) outward.
   BigVector<MeshPart> part;
   BigVector<float> u, t;
   std::vector<std::uint32_t> triangles;  // 3 per triangle, counter-clockwise seen from outside

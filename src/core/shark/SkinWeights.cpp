@@ -78,14 +78,14 @@ void addSpine(Influences& w, double s, double scale) {
   }
 }
 
-void finWeights(Influences& w, MeshPart part, double s, double y, double u, double outside) {
+void finWeights(Influences& w, Fin part, double s, double y, double u, double outside) {
   using namespace bones;
   switch (part) {
-    case MeshPart::PectoralLeft:
-    case MeshPart::PectoralRight: {
+    case Fin::PectoralLeft:
+    case Fin::PectoralRight: {
       // The root follows the connecting bone; beyond the body the alpha, centre and beta bones
       // share the chord, so the alpha plane (front) and beta plane (back) can tilt apart.
-      const int side = part == MeshPart::PectoralLeft ? kLeft : kRight;
+      const int side = part == Fin::PectoralLeft ? kLeft : kRight;
       const double fin = smoothstep(0.95, 1.45, outside);
       w.add(kPectoralConnect[side], 1.0 - fin);
       w.add(kPectoralAlpha[side], fin * std::max(0.0, 1.0 - 2.0 * u));
@@ -93,7 +93,7 @@ void finWeights(Influences& w, MeshPart part, double s, double y, double u, doub
       w.add(kPectoralBeta[side], fin * std::max(0.0, 2.0 * u - 1.0));
       return;
     }
-    case MeshPart::Caudal: {
+    case Fin::Caudal: {
       // The upper lobe holds the end of the vertebral column: spine bones. The lower lobe, the
       // only part reaching more than 3% L below the axis, has its own bone (thesis 4.3.1).
       const double depth = anatomy::bodySection(s).centre_y - y;
@@ -107,10 +107,10 @@ void finWeights(Influences& w, MeshPart part, double s, double y, double u, doub
   }
   int bone = kAnal;
   double from = 0.95, to = 1.6;  // the fin bone takes over within 0.6 body radii of the wall
-  if (part == MeshPart::PelvicLeft) bone = kPelvic[kLeft], to = 1.45;
-  if (part == MeshPart::PelvicRight) bone = kPelvic[kRight], to = 1.45;
-  if (part == MeshPart::FirstDorsal) bone = kFirstDorsal;
-  if (part == MeshPart::SecondDorsal) bone = kSecondDorsal;
+  if (part == Fin::PelvicLeft) bone = kPelvic[kLeft], to = 1.45;
+  if (part == Fin::PelvicRight) bone = kPelvic[kRight], to = 1.45;
+  if (part == Fin::FirstDorsal) bone = kFirstDorsal;
+  if (part == Fin::SecondDorsal) bone = kSecondDorsal;
   const double fin = smoothstep(from, to, outside);
   addSpine(w, s, 1.0 - fin);
   w.add(bone, fin);
@@ -130,10 +130,10 @@ void bindSkin(SharkMesh& mesh, const Skeleton& skeleton) {
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dvec3 p = glm::dvec3(mesh.x_m[i], mesh.y_m[i], mesh.z_m[i]) / L;
     Influences w;
-    if (mesh.part[i] == MeshPart::Body) {
+    if (mesh.part[i].isBody()) {
       addSpine(w, p.x, 1.0);
     } else {
-      finWeights(w, mesh.part[i], p.x, p.y, mesh.u[i], anatomy::bodyRadiusRatio(p));
+      finWeights(w, mesh.part[i].fin(), p.x, p.y, mesh.u[i], anatomy::bodyRadiusRatio(p));
     }
     w.store(&mesh.skin.joints[4 * i], &mesh.skin.weights[4 * i]);
   }
