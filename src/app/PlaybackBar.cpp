@@ -230,20 +230,18 @@ double PlaybackBar::timeAtSlider(int value) const {
 
 QString PlaybackBar::timeText(double t_s) const {
   const double span_s = clock_.duration_s();
-  if (time_kind_ == TimeKind::UtcDateTime)
-    return text(formatUtcDate(epoch_start_s_ + t_s, dateDetailForSpan(span_s))) + " UTC";
-  QString shown = QString("t = %1 s").arg(epoch_start_s_ + t_s, 0, 'f', 1);
+  QString shown =
+      text(formatClockTime(time_kind_, epoch_start_s_ + t_s, dateDetailForSpan(span_s)));
   // Past an hour, seconds alone are hard to read: "t = 259200.0 s (3.0 days)".
-  if (span_s >= 3600.0) shown += " (" + text(formatSpan(t_s - clock_.start_s())) + ")";
+  if (time_kind_ == TimeKind::Seconds && span_s >= 3600.0)
+    shown += " (" + text(formatSpan(t_s - clock_.start_s())) + ")";
   return shown;
 }
 
 QString PlaybackBar::sliderText(int value) const {
   if (!has_track_) return tr("Timeline: drag to scrub");
   const double t_s = timeAtSlider(value);
-  const QString when = time_kind_ == TimeKind::UtcDateTime
-                           ? text(formatUtcDate(epoch_start_s_ + t_s, DateDetail::Minute)) + " UTC"
-                           : QString("t = %1 s").arg(epoch_start_s_ + t_s, 0, 'f', 1);
+  const QString when = text(formatClockTime(time_kind_, epoch_start_s_ + t_s, DateDetail::Minute));
   return tr("%1, %2 after the first fix (of %3)")
       .arg(when, text(formatSpan(t_s - clock_.start_s())), text(formatSpan(clock_.duration_s())));
 }

@@ -14,8 +14,8 @@
 
 #include "core/sim/Simulation.h"
 #include "core/track/QcTable.h"
-#include "core/track/TimeParse.h"
 #include "core/util/Angles.h"
+#include "core/util/TimeText.h"
 #include "render/GridPlane.h"
 
 namespace sharksim::render {
@@ -91,19 +91,6 @@ NorthOnScreen northOnScreen(vtkCamera* camera) {
   north.visible = std::hypot(dx, dy);
   north.angle_deg = std::atan2(-dx, dy) * 180.0 / kPi;
   return north;
-}
-
-std::string formatHudTime(TimeKind kind, double time_s) {
-  if (!std::isfinite(time_s)) return "";
-  char text[64];
-  if (kind == TimeKind::UtcDateTime) {
-    std::string iso = formatUtcDateTime(std::floor(time_s));  // "2013-06-14T10:32:05Z"
-    if (iso.size() > 11 && iso[10] == 'T') iso[10] = ' ';
-    if (!iso.empty() && iso.back() == 'Z') iso.pop_back();
-    return iso + " UTC";
-  }
-  std::snprintf(text, sizeof text, "t = %.1f s", time_s);
-  return text;
 }
 
 std::string formatSpeedReadout(double speed_m_s, double body_length_m, double tail_beat_hz,
@@ -287,7 +274,8 @@ void Hud::update(vtkRenderer* renderer, const HudReadout& readout) {
   north_ = northOnScreen(camera);
   if (arrow_) updateNorthArrow();
   if (time_text_) {
-    const std::string time = formatHudTime(readout.time_kind, readout.start_time_s + readout.t_s);
+    const std::string time =
+        formatClockTime(readout.time_kind, readout.start_time_s + readout.t_s, DateDetail::Second);
     const std::string speed = formatSpeedReadout(readout.speed_m_s, readout.body_length_m,
                                                  readout.tail_beat_hz, readout.tail_beat_slowed);
     // Setting the same text again would re-rasterise it every frame.

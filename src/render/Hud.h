@@ -41,10 +41,6 @@ struct NorthOnScreen {
 };
 NorthOnScreen northOnScreen(vtkCamera* camera);
 
-// "2013-06-14 10:32:05 UTC" (whole seconds, rounded down so the stamp ticks with the clock) for
-// date-time data, "t = 123.4 s" for data in plain seconds. `time_s` is in the data's own base.
-std::string formatHudTime(TimeKind kind, double time_s);
-
 // "0.62 m/s  (0.62 L/s)  tail beat 0.9 Hz"; the L/s part only with a positive body length, and
 // "tail beat 1.0 Hz (shown slowed)" when the drawn beat is slower than the playback rate's
 // (BeatDisplay.h): the number is always the true frequency.

@@ -80,6 +80,26 @@ TEST(TimeText, Dates) {
   EXPECT_EQ(dateDetailForSpan(290.0 * kDay_s), DateDetail::Minute);
 }
 
+// The HUD and the playback bar read the clock through this one rule.
+TEST(TimeText, ClockReadingInTheDataTimeBase) {
+  EXPECT_EQ(formatClockTime(TimeKind::UtcDateTime, 1371205925.0, DateDetail::Second),
+            "2013-06-14 10:32:05 UTC");
+  EXPECT_EQ(formatClockTime(TimeKind::UtcDateTime, 1371205925.97, DateDetail::Second),
+            "2013-06-14 10:32:05 UTC");
+  EXPECT_EQ(formatClockTime(TimeKind::UtcDateTime, 0.0, DateDetail::Second),
+            "1970-01-01 00:00:00 UTC");
+  EXPECT_EQ(formatClockTime(TimeKind::Seconds, 123.44, DateDetail::Second), "t = 123.4 s");
+  EXPECT_EQ(formatClockTime(TimeKind::Seconds, std::nan(""), DateDetail::Second), "");
+}
+
+TEST(TimeText, ClockReadingKeepsTheDetailAsked) {
+  EXPECT_EQ(formatClockTime(TimeKind::UtcDateTime, 1371205925.0, DateDetail::Minute),
+            "2013-06-14 10:32 UTC");
+  EXPECT_EQ(formatClockTime(TimeKind::UtcDateTime, 1371205925.0, DateDetail::Day),
+            "2013-06-14 UTC");
+  EXPECT_EQ(formatClockTime(TimeKind::Seconds, 3600.04, DateDetail::Minute), "t = 3600.0 s");
+}
+
 TEST(TimeText, Rates) {
   EXPECT_EQ(formatRate(0.25), "x0.25");
   EXPECT_EQ(formatRate(1.0), "x1");

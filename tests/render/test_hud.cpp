@@ -89,14 +89,6 @@ TEST(HudNorthArrow, GreyedWhenNorthPointsAlongTheView) {
   EXPECT_EQ(hud.scaleBarLength_m(), 0.0);  // no viewport size yet: nothing to measure
 }
 
-TEST(HudText, TimeStampInTheDataTimeBase) {
-  EXPECT_EQ(formatHudTime(TimeKind::UtcDateTime, 1371205925.0), "2013-06-14 10:32:05 UTC");
-  EXPECT_EQ(formatHudTime(TimeKind::UtcDateTime, 1371205925.97), "2013-06-14 10:32:05 UTC");
-  EXPECT_EQ(formatHudTime(TimeKind::UtcDateTime, 0.0), "1970-01-01 00:00:00 UTC");
-  EXPECT_EQ(formatHudTime(TimeKind::Seconds, 123.44), "t = 123.4 s");
-  EXPECT_EQ(formatHudTime(TimeKind::Seconds, std::nan("")), "");
-}
-
 TEST(HudText, SpeedInMetresAndBodyLengths) {
   EXPECT_EQ(formatSpeedReadout(0.62, 1.0, 0.9), "0.62 m/s  (0.62 L/s)  tail beat 0.9 Hz");
   EXPECT_EQ(formatSpeedReadout(1.24, 2.0, 1.25), "1.24 m/s  (0.62 L/s)  tail beat 1.2 Hz");

@@ -82,6 +82,14 @@ std::string formatUtcDate(double epoch_s, DateDetail detail) {
   return text;
 }
 
+std::string formatClockTime(TimeKind kind, double time_s, DateDetail detail) {
+  if (!std::isfinite(time_s)) return "";
+  if (kind == TimeKind::UtcDateTime) return formatUtcDate(time_s, detail) + " UTC";
+  char text[64];
+  std::snprintf(text, sizeof text, "t = %.1f s", time_s);
+  return text;
+}
+
 DateDetail dateDetailForSpan(double span_s) {
   return span_s < kDay_s ? DateDetail::Second : DateDetail::Minute;
 }

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "core/track/Track.h"
+
 namespace sharksim {
 
 // A span of time, rounded to what its size needs:
@@ -28,6 +30,11 @@ SpanUnit chooseSpanUnit(double span_s);
 // "2011-10-05 14:22:05" (rounded down, so a clock's read-out ticks with it). "" if not finite.
 enum class DateDetail { Day, Minute, Second };
 std::string formatUtcDate(double epoch_s, DateDetail detail);
+
+// The clock's read-out, one rule for the HUD and the playback bar: "2013-06-14 10:32:05 UTC"
+// (at `detail`, rounded down) on tracks with dates, "t = 123.4 s" on tracks in seconds; "" if
+// not finite.
+std::string formatClockTime(TimeKind kind, double time_s, DateDetail detail);
 
 // The detail a clock's read-out needs on a track of this span: seconds on tracks under a day
 // (the AUV's), minutes on longer ones, where seconds would only flicker.
