@@ -9,7 +9,26 @@
 #include <vtkRenderer.h>
 
 namespace sharksim::render {
-namespace {}
+
+ProjectedBox projectBox(vtkMatrix4x4* clip, const double b[6]) {
+  ProjectedBox box;
+  for (int corner = 0; corner < 8; ++corner) {
+    const double world[4] = {b[corner & 1], b[2 + ((corner >> 1) & 1)], b[4 + ((corner >> 2) & 1)],
+                             1.0};
+    double q[4];
+    clip->MultiplyPoint(world, q);
+    box.behind += q[3] <= 1e-9;
+    for (int a = 0; a < 2; ++a) {
+      box.outside[2 * a] += q[a] < -q[3];
+      box.outside[2 * a + 1] += q[a] > q[3];
+      if (q[3] > 1e-9) {
+        box.lo[a] = std::min(box.lo[a], q[a] / q[3]);
+        box.hi[a] = std::max(box.hi[a], q[a] / q[3]);
+      }
+    }
+  }
+  return box;
+}
 
 // Perspective makes one pan-and-dolly step inexact; a few converge.
 void fitCameraToBox(vtkRenderer* renderer, const double b[6], const ViewBox& free) {
@@ -20,18 +39,9 @@ void fitCameraToBox(vtkRenderer* renderer, const double b[6], const ViewBox& fre
   vtkCamera* camera = renderer->GetActiveCamera();
   for (int iteration = 0; iteration < 6; ++iteration) {
     vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
-    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
-    for (int corner = 0; corner < 8; ++corner) {
-      const double world[4] = {b[corner & 1], b[2 + ((corner >> 1) & 1)],
-                               b[4 + ((corner >> 2) & 1)], 1.0};
-      double clip[4];
-      m->MultiplyPoint(world, clip);
-      if (clip[3] <= 0.0) return;  // behind the camera: leave the sphere fit alone
-      for (int c = 0; c < 2; ++c) {
-        lo[c] = std::min(lo[c], clip[c] / clip[3]);
-        hi[c] = std::max(hi[c], clip[c] / clip[3]);
-      }
-    }
+    const ProjectedBox projected = projectBox(m, b);
+    if (projected.behind > 0) return;  // behind the camera: leave the sphere fit alone
+    const double *lo = projected.lo, *hi = projected.hi;
     const double scale = std::max((hi[0] - lo[0]) / (x_hi - x_lo), (hi[1] - lo[1]) / (y_hi - y_lo));
     const double shift_x = 0.5 * (lo[0] + hi[0]) - 0.5 * (x_lo + x_hi);
     const double shift_y = 0.5 * (lo[1] + hi[1]) - 0.5 * (y_lo + y_hi);

@@ -15,7 +15,9 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+
 #include <vtkTypeInt32Array.h>
+#include "render/CameraFit.h"
 
 namespace sharksim::render::detail {
 namespace {
@@ -138,23 +140,13 @@ std::unique_ptr<Piece> makePiece(const Samples& s, double line_width_px, int fir
 // The box's corners in clip coordinates: out of view when all 8 lie beyond one side plane.
 double wantedPoints(const Piece& piece, vtkMatrix4x4* clip, double width_px, double height_px,
                     double points_per_px) {
-  int outside[5] = {0, 0, 0, 0, 0};  // left, right, bottom, top, behind the eye
-  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};  // normalised device x, y
-  for (int c = 0; c < 8; ++c) {
-    const double p[4] = {piece.bounds[c & 1], piece.bounds[2 + ((c >> 1) & 1)],
-                         piece.bounds[4 + ((c >> 2) & 1)], 1.0};
-    double q[4];
-    clip->MultiplyPoint(p, q);
-    outside[4] += q[3] <= 1e-9;
-    for (int a = 0; a < 2; ++a) {
-      outside[2 * a] += q[a] < -q[3];
-      outside[2 * a + 1] += q[a] > q[3];
-      if (q[3] > 1e-9) lo[a] = std::min(lo[a], q[a] / q[3]), hi[a] = std::max(hi[a], q[a] / q[3]);
-    }
-  }
-  if (std::any_of(outside, outside + 5, [](int n) { return n == 8; })) return -1.0;
+  const ProjectedBox box = projectBox(clip, piece.bounds);
+  if (box.behind == 8 ||
+      std::any_of(std::begin(box.outside), std::end(box.outside), [](int n) { return n == 8; }))
+    return -1.0;
   // A corner behind the eye: the camera is in or at the piece, which wants every point.
-  if (outside[4] > 0) return std::numeric_limits<double>::infinity();
+  if (box.behind > 0) return std::numeric_limits<double>::infinity();
+  const double *lo = box.lo, *hi = box.hi;
   return points_per_px *
          std::max((hi[0] - lo[0]) * 0.5 * width_px, (hi[1] - lo[1]) * 0.5 * height_px);
 }

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include <vtkActor.h>
+#include <vtkBoundingBox.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -63,20 +64,15 @@ namespace {
 
 // The union of the bounds of the renderer's 3D props, visible or not, except `skip`.
 void stillPropBounds(vtkRenderer* renderer, vtkProp* skip, double out[6]) {
-  double all[6] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
-                   VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN};
+  vtkBoundingBox all;
   vtkPropCollection* props = renderer->GetViewProps();
   vtkCollectionSimpleIterator it;
   props->InitTraversal(it);
   while (vtkProp* prop = props->GetNextProp(it)) {
     const double* b = prop == skip ? nullptr : prop->GetBounds();
-    if (b == nullptr || !(b[0] <= b[1])) continue;  // 2D, or empty
-    for (int k = 0; k < 6; k += 2) {
-      all[k] = std::min(all[k], b[k]);
-      all[k + 1] = std::max(all[k + 1], b[k + 1]);
-    }
+    if (b != nullptr && b[0] <= b[1]) all.AddBounds(b);  // not 2D, not empty
   }
-  std::copy(std::begin(all), std::end(all), out);
+  all.GetBounds(out);
 }
 
 }  // namespace

@@ -113,11 +113,6 @@ void addDashes(const Fix& a, const Fix& b, double dash_length_m, PointSet& set) 
 
 }  // namespace
 
-bool hasPosition(const Fix& fix) {
-  return (fix.flags & kInvalid) == 0 && std::isfinite(fix.x_m) && std::isfinite(fix.y_m) &&
-         std::isfinite(fix.z_m);
-}
-
 FixMarkerSets buildFixMarkerSets(const QcTable& table, double seconds_per_unit,
                                  const glm::dvec3& origin, std::size_t plain_stride,
                                  const std::vector<std::size_t>* only) {
@@ -168,19 +163,8 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
 
   PointSet raw(origin);
   std::vector<vtkIdType> raw_ids;
-  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-                  std::numeric_limits<double>::max()};
-  double hi[3] = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(),
-                  std::numeric_limits<double>::lowest()};
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    const Fix& fix = table.fixes[i];
-    if (!hasPosition(fix)) continue;
-    const double p[3] = {fix.x_m, fix.y_m, fix.z_m};
-    for (int c = 0; c < 3; ++c) {
-      lo[c] = std::min(lo[c], p[c]);
-      hi[c] = std::max(hi[c], p[c]);
-    }
-    raw_ids.push_back(raw.point(p[0], p[1], p[2]));
+  for (const Fix& fix : table.fixes) {
+    if (hasPosition(fix)) raw_ids.push_back(raw.point(fix.x_m, fix.y_m, fix.z_m));
   }
   if (raw_ids.size() >= 2) {
     raw.cells->InsertNextCell(static_cast<vtkIdType>(raw_ids.size()), raw_ids.data());
@@ -190,13 +174,9 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
   geometry.plain_fixes = markers.plain;
   geometry.flagged_used = markers.flagged_used;
   geometry.excluded = markers.excluded;
-  geometry.has_bounds = !raw_ids.empty();
-  if (geometry.has_bounds) {
-    for (int c = 0; c < 3; ++c) {
-      geometry.bounds[2 * c] = lo[c];
-      geometry.bounds[2 * c + 1] = hi[c];
-    }
-  }
+  const Box3 box = positionBox(table);
+  geometry.has_bounds = !box.empty();
+  if (geometry.has_bounds) box.toBounds(geometry.bounds);
   return geometry;
 }
 

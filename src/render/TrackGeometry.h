@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include "core/track/PositionBox.h"
 #include "core/track/QcTable.h"
 
 class vtkPolyData;
@@ -51,8 +52,5 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
 FixMarkerSets buildFixMarkerSets(const QcTable& table, double seconds_per_unit,
                                  const glm::dvec3& origin, std::size_t plain_stride = 1,
                                  const std::vector<std::size_t>* only = nullptr);
-
-// Whether a fix has a position to draw (invalid fixes have NaN or out-of-range coordinates).
-bool hasPosition(const Fix& fix);
 
 }  // namespace sharksim::render

@@ -342,19 +342,8 @@ std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
   SceneMetrics& m = prep->metrics;
   m.time_axis = chooseTimeAxis(table.summary.duration_s);
   // The extent first: gap dashes and marker sizes are fractions of its diagonal.
-  double extent[6] = {0, 0, 0, 0, 0, 0};
-  {
-    bool first = true;
-    for (const Fix& fix : table.fixes) {
-      if (!hasPosition(fix)) continue;
-      const double xyz[3] = {fix.x_m, fix.y_m, fix.z_m};
-      for (int c = 0; c < 3; ++c) {
-        extent[2 * c] = first ? xyz[c] : std::min(extent[2 * c], xyz[c]);
-        extent[2 * c + 1] = first ? xyz[c] : std::max(extent[2 * c + 1], xyz[c]);
-      }
-      first = false;
-    }
-  }
+  double extent[6];
+  positionBox(table).toBounds(extent);  // zeros without a position
   m.diagonal_m = std::hypot(extent[1] - extent[0], extent[3] - extent[2], extent[5] - extent[4]);
   if (!(m.diagonal_m > 0.0)) m.diagonal_m = 1.0;
   const std::size_t plain_stride =
@@ -368,19 +357,11 @@ std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
   prep->geometry = buildTrackGeometry(table, m.time_axis.seconds_per_unit, m.diagonal_m / 160.0,
                                       plain_stride, centre);
   std::copy(std::begin(extent), std::end(extent), std::begin(m.bounds));
-  std::copy(std::begin(extent), std::end(extent), std::begin(m.used_bounds));
-  {
-    bool first = true;
-    for (std::size_t i = 0; i < table.size(); ++i) {
-      const Fix& fix = table.fixes[i];
-      if (!table.used[i] || !hasPosition(fix)) continue;
-      const double xyz[3] = {fix.x_m, fix.y_m, fix.z_m};
-      for (int c = 0; c < 3; ++c) {
-        m.used_bounds[2 * c] = first ? xyz[c] : std::min(m.used_bounds[2 * c], xyz[c]);
-        m.used_bounds[2 * c + 1] = first ? xyz[c] : std::max(m.used_bounds[2 * c + 1], xyz[c]);
-      }
-      first = false;
-    }
+  const Box3 used = positionBox(table, true);
+  if (used.empty()) {
+    std::copy(std::begin(extent), std::end(extent), std::begin(m.used_bounds));
+  } else {
+    used.toBounds(m.used_bounds);
   }
   m.marker_radius_m = chooseMarkerRadius_m(table.summary.median_step_m, m.diagonal_m);
   if (prep->geometry.has_bounds) m.grid_spacing_m = planGrid(m.bounds).spacing_m;

@@ -9,23 +9,6 @@
 
 namespace sharksim {
 
-void Box3::add(const glm::dvec3& p) {
-  lo = glm::min(lo, p);
-  hi = glm::max(hi, p);
-}
-
-void Box3::add(const Box3& b) {
-  if (b.empty()) return;
-  add(b.lo);
-  add(b.hi);
-}
-
-double Box3::distanceTo(const glm::dvec3& p) const {
-  if (empty()) return std::numeric_limits<double>::infinity();
-  const glm::dvec3 nearest = glm::clamp(p, lo, hi);
-  return glm::length(p - nearest);
-}
-
 RunBoxIndex::RunBoxIndex(std::size_t count, const std::function<Box3(std::size_t)>& box_of)
     : count_(count) {
   runs_.resize((count + kRun - 1) / kRun);

@@ -11,17 +11,9 @@
 #include <functional>
 #include <vector>
 
-namespace sharksim {
+#include "core/util/Box3.h"
 
-struct Box3 {
-  glm::dvec3 lo{1e300};
-  glm::dvec3 hi{-1e300};
-  bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z); }
-  void add(const glm::dvec3& p);
-  void add(const Box3& b);
-  // Distance from `p` to the nearest point of the box (0 inside); infinity when empty.
-  double distanceTo(const glm::dvec3& p) const;
-};
+namespace sharksim {
 
 class RunBoxIndex {
  public:
