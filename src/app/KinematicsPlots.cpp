@@ -101,7 +101,7 @@ KinematicsPlots::Plot KinematicsPlots::makePlot(const QString& y_title, bool tim
   plot.view->setRenderHint(QPainter::Antialiasing);
   plot.view->setFrameShape(QFrame::NoFrame);
   plot.view->setMinimumHeight(120);
-  // Thousands of fix markers move on every range change; a BSP index would be rebuilt each time.
+  // Thousands of fix glyphs move on every range change; a BSP index would be rebuilt each time.
   plot.view->scene()->setItemIndexMethod(QGraphicsScene::NoIndex);
   plot.view->viewport()->setCursor(Qt::CrossCursor);
   plot.view->viewport()->installEventFilter(this);

@@ -68,7 +68,7 @@ void MainWindow::warmUpRenderer() {
     emit rendererReady();  // a track came first: its first frame compiled the shaders
     return;
   }
-  // Ten level fixes with one of each kind of marker (excluded rings for a speed outlier and for
+  // Ten level fixes with one of each kind of glyph (excluded rings for a speed outlier and for
   // both duplicates, a note for a gap, whose dashes are drawn too): every shader the scene uses
   // is then compiled here, not in the first file's first frame (the sample's took 70 ms).
   QcTable tiny;

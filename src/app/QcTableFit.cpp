@@ -21,7 +21,7 @@ constexpr int kFloor_px = 12;
 int minimumChars(int column) {
   switch (column) {
     case QcTableModel::kFlagsColumn:
-      return 8;  // after the marker icon: "speed", "duplicate"
+      return 8;  // after the glyph icon: "speed", "duplicate"
     case QcTableModel::kTimeColumn:
       return 10;  // "2011-06-16" or "1031.100"
     case QcTableModel::kSeverityColumn:
@@ -100,7 +100,7 @@ void QcTableFit::fit() {
     const int icon_px = c == QcTableModel::kFlagsColumn ? view_->iconSize().width() + 8 : 0;
     minimum[c] = std::min(natural[c], icon_px + minimumChars(c) * char_px + 8);
   }
-  // The severity reads from the marker icon too (a ring: excluded), so it goes before the time.
+  // The severity reads from the glyph icon too (a ring: excluded), so it goes before the time.
   const std::vector<int> give_way = {QcTableModel::kFlagsColumn, QcTableModel::kSeverityColumn,
                                      QcTableModel::kTimeColumn,  QcTableModel::kYColumn,
                                      QcTableModel::kXColumn,     QcTableModel::kTSecondsColumn};

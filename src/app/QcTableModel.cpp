@@ -16,7 +16,7 @@ namespace sharksim::app {
 namespace {
 
 // The same colour and shape the 3D view marks the fix with: a ring when it is not used.
-QIcon markerIcon(render::FlagFamily family, bool used) {
+QIcon glyphIcon(render::FlagFamily family, bool used) {
   static std::map<std::pair<int, bool>, QIcon> cache;
   const auto key = std::make_pair(static_cast<int>(family), used);
   auto found = cache.find(key);
@@ -144,8 +144,8 @@ QVariant QcTableModel::data(const QModelIndex& index, int role) const {
       return {};
     case Qt::DecorationRole:
       if (index.column() == kFlagsColumn) {
-        if (const auto family = render::markerFamily(fix.flags)) {
-          return markerIcon(*family, used || *family == render::FlagFamily::Invalid);
+        if (const auto family = render::glyphFamily(fix.flags)) {
+          return glyphIcon(*family, used || *family == render::FlagFamily::Invalid);
         }
       }
       return {};

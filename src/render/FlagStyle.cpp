@@ -38,7 +38,7 @@ const FlagFamilyStyle& flagFamilyStyle(FlagFamily family) {
   throw std::logic_error("flagFamilyStyle: unknown family");
 }
 
-std::optional<FlagFamily> markerFamily(std::uint32_t flags) {
+std::optional<FlagFamily> glyphFamily(std::uint32_t flags) {
   if (flags & kInvalid) return FlagFamily::Invalid;  // no position: nothing to mark
   for (const auto& style : flagFamilyStyles()) {
     if (flags & style.bits) return style.family;

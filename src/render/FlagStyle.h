@@ -34,14 +34,14 @@ struct FlagFamilyStyle {
   bool drawn;  // invalid fixes have no position and are never drawn
 };
 
-// Every family, in marker priority order: a fix with several flags is marked in the colour of
+// Every family, in glyph priority order: a fix with several flags is marked in the colour of
 // the first family it belongs to (the reason it is excluded wins over the informative flags).
 const std::vector<FlagFamilyStyle>& flagFamilyStyles();
 
 const FlagFamilyStyle& flagFamilyStyle(FlagFamily family);
 
 // The family whose colour marks a fix with these flags; nullopt when none applies.
-std::optional<FlagFamily> markerFamily(std::uint32_t flags);
+std::optional<FlagFamily> glyphFamily(std::uint32_t flags);
 
 // Number of fixes carrying at least one flag of each family, indexed like flagFamilyStyles().
 std::vector<std::size_t> countFlagFamilies(const QcTable& table);

@@ -26,7 +26,7 @@
 
 #include "core/util/Angles.h"
 #include "render/CloseUp.h"
-#include "render/FixMarkers.h"
+#include "render/FixGlyphs.h"
 #include "render/Graticule.h"
 #include "render/Hud.h"
 #include "render/MapLayerActors.h"
@@ -109,7 +109,7 @@ struct PlaybackScene::Parts {
   CloseUp close_up;
   vtkSmartPointer<vtkLightKit> lights;
   SimFrame frame;
-  // Every render first brings the view-dependent parts up to date (clipping planes, marker
+  // Every render first brings the view-dependent parts up to date (clipping planes, glyph
   // sizes, levels of detail, scale bar), whoever moved the camera: the clock, the camera rig,
   // or VTK's own interactor in the free view.
   vtkSmartPointer<vtkCallbackCommand> before_render;
@@ -183,7 +183,7 @@ SceneOptions sceneOptions(const PlaybackOptions& options) {
   scene.show_path = false;  // PathLod draws the swum spline, across gaps too
   scene.show_gaps = false;
   scene.show_grid = false;  // ViewGrid plans one for each view
-  scene.max_plain_markers = options.max_plain_markers;
+  scene.max_plain_glyphs = options.max_plain_glyphs;
   scene.path_legend = pathLegend(options.colouring);
   return scene;
 }
@@ -231,7 +231,7 @@ void PlaybackScene::buildOverlays() {
   p.track.build(p.sim->liftsDisplay() ? p.prep->display_table : *p.table, p.renderer,
                 p.options.title, scene, p.prep->track);
   p.renderer->GetActiveCamera()->DeepCopy(camera);
-  p.path->hideNear();  // the close-up's fixes went with the old markers: it starts again
+  p.path->hideNear();  // the close-up's fixes went with the old glyphs: it starts again
   p.close_up.reset();
   p.overview.reset();
   if (p.options.show_hud) {
@@ -253,9 +253,9 @@ void PlaybackScene::applyColouring() {
     p.speed_bar = p.path->makeSpeedBar();
     p.renderer->AddViewProp(p.speed_bar);
   }
-  // Plain markers: by time in the time colouring (as the path), else a neutral grey so the
+  // Plain glyphs: by time in the time colouring (as the path), else a neutral grey so the
   // path's colours read on their own.
-  p.track.setPlainMarkerStyle(p.options.colouring == PathColouring::Time, {0.35, 0.35, 0.38});
+  p.track.setPlainGlyphStyle(p.options.colouring == PathColouring::Time, {0.35, 0.35, 0.38});
 }
 
 void PlaybackScene::setColouring(PathColouring colouring) {
@@ -425,16 +425,16 @@ void PlaybackScene::updateView() {
   }
   const DepthRange range = chooseDepthRange(poseOf(camera), still, animal, depth);
   camera->SetClippingRange(range.near_m, range.far_m);
-  // Markers about 4 px across at the shark, never larger than the overview's.
+  // Glyphs about 4 px across at the shark, never larger than the overview's.
   const double m_per_px = metresPerPixel(camera, p.renderer->GetSize()[1]);
-  const double base = p.track.metrics().marker_radius_m;
+  const double base = p.track.metrics().glyph_radius_m;
   const double ui = p.overlay_scale;
-  p.track.setMarkerScale(std::min(1.0, 2.5 * ui * m_per_px / std::max(base, 1e-9)));
+  p.track.setGlyphScale(std::min(1.0, 2.5 * ui * m_per_px / std::max(base, 1e-9)));
   // Plain fixes are beads of at most 2.5 px, a third of their spacing on screen; where they
   // would crowd into a solid line (under 1 px) they are hidden and the path shows instead.
   const double spacing_px = p.table->summary.median_step_m / std::max(m_per_px, 1e-12);
   const double bead_px = std::min(2.5 * ui, spacing_px / 3.0);
-  p.track.setPlainMarkerScale(bead_px >= 1.0 ? bead_px * m_per_px / std::max(base, 1e-9) : 0.0);
+  p.track.setPlainGlyphScale(bead_px >= 1.0 ? bead_px * m_per_px / std::max(base, 1e-9) : 0.0);
   p.path->update(p.renderer);
   const auto& b = p.track.metrics().bounds;
   const double reach_m = std::min(view.radius_m, range.far_m + glm::length(view.focal - view.eye));

@@ -1,4 +1,4 @@
-// The playback view (SPEC 4, 10): the QC scene's markers, gaps, grid and legend, the swum path
+// The playback view (SPEC 4, 10): the QC scene's glyphs, gaps, grid and legend, the swum path
 // coloured per frame, the skinned shark, and its read-outs, all stepped by one clock time. The
 // desktop window, screenshots, videos and the frame benchmark draw this same scene.
 #pragma once
@@ -31,8 +31,8 @@ struct PlaybackOptions {
   std::string title;  // top-left; empty for none
   bool show_legend = true;
   bool show_hud = true;  // time stamp, speed, scale bar, north arrow
-  // Plain fix markers are thinned to about this many (flagged fixes never are).
-  std::size_t max_plain_markers = 20000;
+  // Plain fix glyphs are thinned to about this many (flagged fixes never are).
+  std::size_t max_plain_glyphs = 20000;
   CameraMode camera = CameraMode::Follow;
   PathColouring colouring = PathColouring::Knots;
   // The animal at its true size in every view; else drawn enlarged where it would be shorter
@@ -105,7 +105,7 @@ class PlaybackScene {
   double graticuleStep_deg() const;
   std::vector<std::string> graticuleLabels() const;
   const MapLayerActors& mapLayers() const;
-  // Path (and plain marker) colours; rebuilds the legend.
+  // Path (and plain glyph) colours; rebuilds the legend.
   void setColouring(PathColouring colouring);
   PathColouring colouring() const;
   const PathLod& pathLod() const;
@@ -113,7 +113,7 @@ class PlaybackScene {
   const CloseUp& closeUp() const;
 
  private:
-  // The track's markers, legend and title, the HUD and the position mark, at the overlay
+  // The track's glyphs, legend and title, the HUD and the position mark, at the overlay
   // scale of the renderer's size.
   void buildOverlays();
   void applyColouring();

@@ -1,6 +1,6 @@
 // The animal's current position on screen: a ring with a pointer along its heading, drawn over
 // everything else, so it is found at a glance in a whole-track or map view among thousands of
-// fix markers (whose rings it must not resemble: it is dark, haloed, and points).
+// fix glyphs (whose rings it must not resemble: it is dark, haloed, and points).
 #pragma once
 
 #include <vtkSmartPointer.h>

@@ -22,7 +22,7 @@ Rgba8 opaque(const Rgb8& c) {
 }
 
 void drawGlyph(OverlayShapes& shapes, const LegendEntry& entry, double x0, double cy,
-               double marker_r, double s) {
+               double glyph_r, double s) {
   const double x1 = x0 + kGlyphWidthPx * s, cx = 0.5 * (x0 + x1);
   const Rgba8 outline{30, 30, 30, 255};
   switch (entry.glyph) {
@@ -43,18 +43,18 @@ void drawGlyph(OverlayShapes& shapes, const LegendEntry& entry, double x0, doubl
       break;
     case LegendGlyph::TimeDisc: {
       const Rgb8 c = timeColour(0.5);
-      shapes.disc(cx, cy, marker_r * 0.6,
+      shapes.disc(cx, cy, glyph_r * 0.6,
                   {Rgba8::value_type(c[0] * 0.55), Rgba8::value_type(c[1] * 0.55),
                    Rgba8::value_type(c[2] * 0.55), 255});
-      shapes.disc(cx, cy, marker_r * 0.6 * 0.67, opaque(c));
+      shapes.disc(cx, cy, glyph_r * 0.6 * 0.67, opaque(c));
       break;
     }
     case LegendGlyph::Disc:
-      shapes.disc(cx, cy, marker_r, outline);
-      shapes.disc(cx, cy, marker_r * 0.74, opaque(entry.colour));
+      shapes.disc(cx, cy, glyph_r, outline);
+      shapes.disc(cx, cy, glyph_r * 0.74, opaque(entry.colour));
       break;
     case LegendGlyph::Ring:
-      shapes.ring(cx, cy, marker_r, marker_r * 0.63, opaque(entry.colour));
+      shapes.ring(cx, cy, glyph_r, glyph_r * 0.63, opaque(entry.colour));
       break;
     case LegendGlyph::None:
       break;
@@ -95,11 +95,11 @@ SceneLegend::SceneLegend(std::vector<LegendEntry> entries, int font_px, double s
   OverlayShapes shapes;
   shapes.rect(left - 1, top - height_px_ - 1, left + width_px_ + 1, top + 1, {150, 155, 165, 255});
   shapes.rect(left, top - height_px_, left + width_px_, top, {255, 255, 255, 255});
-  const double marker_r = 0.42 * font_px;
+  const double glyph_r = 0.42 * font_px;
   std::vector<vtkSmartPointer<vtkProp>> texts;
   for (std::size_t k = 0; k < entries_.size(); ++k) {
     const double cy = top - padding_px_ - (k + 0.5) * row_height_px_;
-    drawGlyph(shapes, entries_[k], left + padding_px_, cy, marker_r, s);
+    drawGlyph(shapes, entries_[k], left + padding_px_, cy, glyph_r, s);
     texts.push_back(makeOverlayText(entries_[k].text, fontFor(entries_[k], font_px),
                                     Corner::TopRight, left + text_x, cy));
   }

@@ -1,4 +1,4 @@
-// The legend in the top-right corner of the 3D view: what each line style and marker colour
+// The legend in the top-right corner of the 3D view: what each line style and glyph colour
 // means, with the number of fixes per flag family. Fixed pixel sizes, so it stays legible at
 // any window size.
 #pragma once

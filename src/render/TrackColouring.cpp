@@ -147,7 +147,7 @@ vtkSmartPointer<vtkScalarBarActor> makeSpeedScalarBar(vtkScalarsToColors* colour
 }
 
 float qcCategory(std::uint32_t flags) {
-  const auto family = markerFamily(flags);
+  const auto family = glyphFamily(flags);
   if (!family || *family == FlagFamily::Invalid) return 0.0f;
   const auto& styles = flagFamilyStyles();
   for (std::size_t k = 0; k < styles.size(); ++k) {

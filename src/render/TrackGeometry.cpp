@@ -65,8 +65,8 @@ struct PointSet {
   }
 };
 
-Rgb8 markerColour(std::uint32_t flags) {
-  const auto family = markerFamily(flags);
+Rgb8 glyphColour(std::uint32_t flags) {
+  const auto family = glyphFamily(flags);
   return family ? flagFamilyStyle(*family).colour : kExcludedWithoutFlag;
 }
 
@@ -113,9 +113,9 @@ void addDashes(const Fix& a, const Fix& b, double dash_length_m, PointSet& set) 
 
 }  // namespace
 
-FixMarkerSets buildFixMarkerSets(const QcTable& table, double seconds_per_unit,
-                                 const glm::dvec3& origin, std::size_t plain_stride,
-                                 const std::vector<std::size_t>* only) {
+FixGlyphSets buildFixGlyphSets(const QcTable& table, double seconds_per_unit,
+                               const glm::dvec3& origin, std::size_t plain_stride,
+                               const std::vector<std::size_t>* only) {
   plain_stride = std::max<std::size_t>(plain_stride, 1);
   std::size_t plain_seen = 0;
   PointSet plain(origin), flagged(origin), excluded(origin);
@@ -127,11 +127,11 @@ FixMarkerSets buildFixMarkerSets(const QcTable& table, double seconds_per_unit,
     if (!hasPosition(fix)) return;
     if (!table.used[i]) {
       excluded.add(fix);
-      const Rgb8 c = markerColour(fix.flags);
+      const Rgb8 c = glyphColour(fix.flags);
       excluded.colour->InsertNextTypedTuple(c.data());
     } else if (fix.flags != 0) {
       flagged.add(fix);
-      const Rgb8 c = markerColour(fix.flags);
+      const Rgb8 c = glyphColour(fix.flags);
       flagged.colour->InsertNextTypedTuple(c.data());
     } else if (plain_seen++ % plain_stride == 0) {
       plain.add(fix);
@@ -170,10 +170,10 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
     raw.cells->InsertNextCell(static_cast<vtkIdType>(raw_ids.size()), raw_ids.data());
   }
   geometry.raw = raw.finish(true);
-  FixMarkerSets markers = buildFixMarkerSets(table, seconds_per_unit, origin, plain_stride);
-  geometry.plain_fixes = markers.plain;
-  geometry.flagged_used = markers.flagged_used;
-  geometry.excluded = markers.excluded;
+  FixGlyphSets glyphs = buildFixGlyphSets(table, seconds_per_unit, origin, plain_stride);
+  geometry.plain_fixes = glyphs.plain;
+  geometry.flagged_used = glyphs.flagged_used;
+  geometry.excluded = glyphs.excluded;
   const Box3 box = positionBox(table);
   geometry.has_bounds = !box.empty();
   if (geometry.has_bounds) box.toBounds(geometry.bounds);

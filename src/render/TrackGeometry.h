@@ -17,12 +17,12 @@ namespace sharksim::render {
 
 // Name of the point array holding time since the first fix, in the scene's time unit.
 inline constexpr const char* kTimeArray = "time";
-// Name of the RGB point array of marker colours (unsigned char).
+// Name of the RGB point array of glyph colours (unsigned char).
 inline constexpr const char* kColourArray = "colour";
 
-// The fixes as markers: plain used fixes (kTimeArray), flagged used fixes and excluded ones
+// The fixes as glyphs: plain used fixes (kTimeArray), flagged used fixes and excluded ones
 // (kColourArray each).
-struct FixMarkerSets {
+struct FixGlyphSets {
   vtkSmartPointer<vtkPolyData> plain, flagged_used, excluded;
 };
 
@@ -47,10 +47,10 @@ TrackGeometry buildTrackGeometry(const QcTable& table, double seconds_per_unit,
                                  double dash_length_m, std::size_t plain_stride = 1,
                                  const glm::dvec3& origin = glm::dvec3(0.0));
 
-// The markers of the fixes `only` lists (indices into the table; all fixes when null), relative
+// The glyphs of the fixes `only` lists (indices into the table; all fixes when null), relative
 // to `origin`, every plain_stride-th plain one.
-FixMarkerSets buildFixMarkerSets(const QcTable& table, double seconds_per_unit,
-                                 const glm::dvec3& origin, std::size_t plain_stride = 1,
-                                 const std::vector<std::size_t>* only = nullptr);
+FixGlyphSets buildFixGlyphSets(const QcTable& table, double seconds_per_unit,
+                               const glm::dvec3& origin, std::size_t plain_stride = 1,
+                               const std::vector<std::size_t>* only = nullptr);
 
 }  // namespace sharksim::render

@@ -22,7 +22,7 @@
 #include "core/util/Angles.h"
 #include "core/util/TimeText.h"
 #include "render/CameraFit.h"
-#include "render/FixMarkers.h"
+#include "render/FixGlyphs.h"
 #include "render/GridPlane.h"
 #include "render/Overlay2D.h"
 #include "render/SceneLegend.h"
@@ -96,7 +96,7 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
         {LegendGlyph::None, {0, 0, 0}, "rings: fixes the path does not use", {}, true});
   }
   if (options.compact) {
-    // A small picture keeps what it cannot show otherwise: which marker is which flag.
+    // A small picture keeps what it cannot show otherwise: which glyph is which flag.
     entries.erase(std::remove_if(entries.begin(), entries.end(),
                                  [](const LegendEntry& e) { return !e.family; }),
                   entries.end());
@@ -106,14 +106,14 @@ std::vector<LegendEntry> legendEntries(const QcTable& table, const TrackGeometry
 
 }  // namespace
 
-double chooseMarkerRadius_m(double median_step_m, double diagonal_m) {
+double chooseGlyphRadius_m(double median_step_m, double diagonal_m) {
   if (!(diagonal_m > 0.0)) diagonal_m = 1.0;
   const double from_step = median_step_m > 0.0 ? 0.4 * median_step_m : diagonal_m / 200.0;
   return std::clamp(from_step, diagonal_m / 500.0, diagonal_m / 110.0);
 }
 
-double chooseFlaggedMarkerRadius_m(double marker_radius_m, double diagonal_m) {
-  return std::max(1.7 * marker_radius_m, diagonal_m / 170.0);
+double chooseFlaggedGlyphRadius_m(double glyph_radius_m, double diagonal_m) {
+  return std::max(1.7 * glyph_radius_m, diagonal_m / 170.0);
 }
 
 struct TrackScene::Parts {
@@ -124,11 +124,11 @@ struct TrackScene::Parts {
   SceneMetrics metrics;
   SceneLegend legend;
   SceneOptions options;
-  vtkSmartPointer<vtkActor> plain_markers;
-  std::vector<std::pair<vtkActor*, double>> markers;    // every marker actor, its built radius
-  std::vector<vtkSmartPointer<vtkActor>> far_markers;   // plain, flagged, excluded: all fixes
-  std::vector<vtkSmartPointer<vtkActor>> near_markers;  // the same kinds, near the view
-  double plain_factor = 1.0;                            // setPlainMarkerScale's
+  vtkSmartPointer<vtkActor> plain_glyphs;
+  std::vector<std::pair<vtkActor*, double>> glyphs;    // every glyph actor, its built radius
+  std::vector<vtkSmartPointer<vtkActor>> far_glyphs;   // plain, flagged, excluded: all fixes
+  std::vector<vtkSmartPointer<vtkActor>> near_glyphs;  // the same kinds, near the view
+  double plain_factor = 1.0;                           // setPlainGlyphScale's
   bool plain_by_time = true;
   std::array<double, 3> plain_rgb{0.35, 0.35, 0.38};
   vtkSmartPointer<vtkPoints> halo_points;
@@ -157,30 +157,30 @@ const SceneMetrics& TrackScene::metrics() const {
 }
 namespace {
 
-void stylePlainMarkers(vtkActor* actor, bool by_time, const std::array<double, 3>& rgb) {
+void stylePlainGlyphs(vtkActor* actor, bool by_time, const std::array<double, 3>& rgb) {
   actor->GetMapper()->SetScalarVisibility(by_time);
   actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
 }
 
 }  // namespace
 
-void TrackScene::setPlainMarkerStyle(bool by_time, const std::array<double, 3>& rgb) {
+void TrackScene::setPlainGlyphStyle(bool by_time, const std::array<double, 3>& rgb) {
   Parts& p = *parts_;
   p.plain_by_time = by_time;
   p.plain_rgb = rgb;
-  if (p.plain_markers) stylePlainMarkers(p.plain_markers, by_time, rgb);
-  if (!p.near_markers.empty()) stylePlainMarkers(p.near_markers[0], by_time, rgb);
+  if (p.plain_glyphs) stylePlainGlyphs(p.plain_glyphs, by_time, rgb);
+  if (!p.near_glyphs.empty()) stylePlainGlyphs(p.near_glyphs[0], by_time, rgb);
 }
 
-void TrackScene::setPlainMarkerScale(double factor) {
+void TrackScene::setPlainGlyphScale(double factor) {
   Parts& p = *parts_;
-  if (!p.plain_markers) return;
+  if (!p.plain_glyphs) return;
   p.plain_factor = factor;
-  const bool near = !p.near_markers.empty();
-  const double radius_m = p.metrics.marker_radius_m * factor;
-  for (vtkActor* actor : {p.plain_markers.Get(), near ? p.near_markers[0].Get() : nullptr}) {
+  const bool near = !p.near_glyphs.empty();
+  const double radius_m = p.metrics.glyph_radius_m * factor;
+  for (vtkActor* actor : {p.plain_glyphs.Get(), near ? p.near_glyphs[0].Get() : nullptr}) {
     if (!actor) continue;
-    actor->SetVisibility(factor > 0.0 && (actor == p.plain_markers) != near);
+    actor->SetVisibility(factor > 0.0 && (actor == p.plain_glyphs) != near);
     auto* mapper = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper());
     if (factor > 0.0 && mapper->GetScaleFactor() != radius_m) mapper->SetScaleFactor(radius_m);
   }
@@ -190,42 +190,42 @@ void TrackScene::showNearFixes(const std::vector<std::size_t>& fixes, const glm:
   Parts& p = *parts_;
   if (!p.renderer || !p.table) return;
   hideNearFixes();
-  const FixMarkerSets sets =
-      buildFixMarkerSets(*p.table, p.metrics.time_axis.seconds_per_unit, anchor, 1, &fixes);
-  const double r = p.metrics.marker_radius_m;
-  const double flagged_r = chooseFlaggedMarkerRadius_m(r, p.metrics.diagonal_m);
+  const FixGlyphSets sets =
+      buildFixGlyphSets(*p.table, p.metrics.time_axis.seconds_per_unit, anchor, 1, &fixes);
+  const double r = p.metrics.glyph_radius_m;
+  const double flagged_r = chooseFlaggedGlyphRadius_m(r, p.metrics.diagonal_m);
   const double t_end = p.table->summary.duration_s / p.metrics.time_axis.seconds_per_unit;
-  p.near_markers = {
-      makeMarkerActor(sets.plain, MarkerShape::Bead, r, makeTimeColourFunction(0.0, t_end)),
-      makeMarkerActor(sets.flagged_used, MarkerShape::Disc, flagged_r),
-      makeMarkerActor(sets.excluded, MarkerShape::Ring, flagged_r)};
-  stylePlainMarkers(p.near_markers[0], p.plain_by_time, p.plain_rgb);
-  for (std::size_t k = 0; k < p.near_markers.size(); ++k) {
-    vtkActor* actor = p.near_markers[k];
+  p.near_glyphs = {
+      makeGlyphActor(sets.plain, GlyphShape::Bead, r, makeTimeColourFunction(0.0, t_end)),
+      makeGlyphActor(sets.flagged_used, GlyphShape::Disc, flagged_r),
+      makeGlyphActor(sets.excluded, GlyphShape::Ring, flagged_r)};
+  stylePlainGlyphs(p.near_glyphs[0], p.plain_by_time, p.plain_rgb);
+  for (std::size_t k = 0; k < p.near_glyphs.size(); ++k) {
+    vtkActor* actor = p.near_glyphs[k];
     actor->SetPosition(anchor.x, anchor.y, anchor.z);
     p.renderer->AddViewProp(actor);
-    p.markers.push_back({actor, k == 0 ? r : flagged_r});
+    p.glyphs.push_back({actor, k == 0 ? r : flagged_r});
   }
-  for (auto& actor : p.far_markers) actor->SetVisibility(false);
-  setPlainMarkerScale(p.plain_factor);
+  for (auto& actor : p.far_glyphs) actor->SetVisibility(false);
+  setPlainGlyphScale(p.plain_factor);
 }
 
 void TrackScene::hideNearFixes() {
   Parts& p = *parts_;
-  if (p.near_markers.empty()) return;
-  for (auto& actor : p.near_markers) {
+  if (p.near_glyphs.empty()) return;
+  for (auto& actor : p.near_glyphs) {
     p.renderer->RemoveViewProp(actor);
-    p.markers.erase(std::remove_if(p.markers.begin(), p.markers.end(),
-                                   [&](const auto& m) { return m.first == actor.Get(); }),
-                    p.markers.end());
+    p.glyphs.erase(std::remove_if(p.glyphs.begin(), p.glyphs.end(),
+                                  [&](const auto& m) { return m.first == actor.Get(); }),
+                   p.glyphs.end());
   }
-  p.near_markers.clear();
-  for (std::size_t k = 1; k < p.far_markers.size(); ++k) p.far_markers[k]->SetVisibility(true);
-  setPlainMarkerScale(p.plain_factor);
+  p.near_glyphs.clear();
+  for (std::size_t k = 1; k < p.far_glyphs.size(); ++k) p.far_glyphs[k]->SetVisibility(true);
+  setPlainGlyphScale(p.plain_factor);
 }
 
 bool TrackScene::nearFixesShown() const {
-  return !parts_->near_markers.empty();
+  return !parts_->near_glyphs.empty();
 }
 
 double TrackScene::floatError_m() const {
@@ -283,9 +283,9 @@ int TrackScene::legendWidthPx() const {
   return parts_->legend.widthPx();
 }
 
-void TrackScene::setMarkerScale(double factor) {
+void TrackScene::setGlyphScale(double factor) {
   if (!(factor > 0.0)) return;
-  for (const auto& [actor, radius_m] : parts_->markers) {
+  for (const auto& [actor, radius_m] : parts_->glyphs) {
     auto* mapper = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper());
     if (mapper && mapper->GetScaleFactor() != radius_m * factor)
       mapper->SetScaleFactor(radius_m * factor);
@@ -305,7 +305,7 @@ namespace {
 
 void setBackground(vtkRenderer* renderer) {
   renderer->GradientBackgroundOn();
-  // Never pure white: white is the colour of gap markers and the legend box.
+  // Never pure white: white is the colour of gap glyphs and the legend box.
   renderer->SetBackground2(0.985, 0.988, 0.992);  // top
   renderer->SetBackground(0.86, 0.89, 0.93);
 }
@@ -341,14 +341,14 @@ std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
   auto prep = std::make_shared<TrackScenePrep>();
   SceneMetrics& m = prep->metrics;
   m.time_axis = chooseTimeAxis(table.summary.duration_s);
-  // The extent first: gap dashes and marker sizes are fractions of its diagonal.
+  // The extent first: gap dashes and glyph sizes are fractions of its diagonal.
   double extent[6];
   positionBox(table).toBounds(extent);  // zeros without a position
   m.diagonal_m = std::hypot(extent[1] - extent[0], extent[3] - extent[2], extent[5] - extent[4]);
   if (!(m.diagonal_m > 0.0)) m.diagonal_m = 1.0;
   const std::size_t plain_stride =
-      options.max_plain_markers > 0 && table.summary.used > options.max_plain_markers
-          ? (table.summary.used + options.max_plain_markers - 1) / options.max_plain_markers
+      options.max_plain_glyphs > 0 && table.summary.used > options.max_plain_glyphs
+          ? (table.summary.used + options.max_plain_glyphs - 1) / options.max_plain_glyphs
           : 1;
   // Everything relative to the centre of the track's box: float rounding then grows with the
   // distance from there, not from the first fix.
@@ -363,7 +363,7 @@ std::shared_ptr<const TrackScenePrep> prepareTrackScene(const QcTable& table,
   } else {
     used.toBounds(m.used_bounds);
   }
-  m.marker_radius_m = chooseMarkerRadius_m(table.summary.median_step_m, m.diagonal_m);
+  m.glyph_radius_m = chooseGlyphRadius_m(table.summary.median_step_m, m.diagonal_m);
   if (prep->geometry.has_bounds) m.grid_spacing_m = planGrid(m.bounds).spacing_m;
   prep->positions.resize(table.size());
   for (std::size_t i = 0; i < table.size(); ++i) {
@@ -407,22 +407,22 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   if (options.show_path) p.add(placed(makeLineActor(geometry.raw, 1.0, {0.6, 0.6, 0.62})));
   if (options.show_gaps) p.add(placed(makeLineActor(geometry.gaps, 2.0, {0.35, 0.35, 0.35})));
   if (options.show_path) p.add(placed(makeLineActor(geometry.path, 2.5, {0, 0, 0}, colours)));
-  const double r = m.marker_radius_m;
-  const double flagged_r = chooseFlaggedMarkerRadius_m(r, m.diagonal_m);
-  p.plain_markers = placed(makeMarkerActor(geometry.plain_fixes, MarkerShape::Bead, r, colours));
-  p.far_markers = {p.plain_markers,
-                   placed(makeMarkerActor(geometry.flagged_used, MarkerShape::Disc, flagged_r)),
-                   placed(makeMarkerActor(geometry.excluded, MarkerShape::Ring, flagged_r))};
-  for (auto& actor : p.far_markers) p.add(actor);
-  p.markers = {{p.far_markers[0], r}, {p.far_markers[1], flagged_r}, {p.far_markers[2], flagged_r}};
+  const double r = m.glyph_radius_m;
+  const double flagged_r = chooseFlaggedGlyphRadius_m(r, m.diagonal_m);
+  p.plain_glyphs = placed(makeGlyphActor(geometry.plain_fixes, GlyphShape::Bead, r, colours));
+  p.far_glyphs = {p.plain_glyphs,
+                  placed(makeGlyphActor(geometry.flagged_used, GlyphShape::Disc, flagged_r)),
+                  placed(makeGlyphActor(geometry.excluded, GlyphShape::Ring, flagged_r))};
+  for (auto& actor : p.far_glyphs) p.add(actor);
+  p.glyphs = {{p.far_glyphs[0], r}, {p.far_glyphs[1], flagged_r}, {p.far_glyphs[2], flagged_r}};
 
   p.halo_points = vtkSmartPointer<vtkPoints>::New();
   p.halo_data = vtkSmartPointer<vtkPolyData>::New();
   p.halo_data->SetPoints(p.halo_points);
-  p.halo = makeMarkerActor(p.halo_data, MarkerShape::Halo, flagged_r * 1.8);
+  p.halo = makeGlyphActor(p.halo_data, GlyphShape::Halo, flagged_r * 1.8);
   p.halo->VisibilityOff();
   p.add(p.halo);
-  p.markers.push_back({p.halo, flagged_r * 1.8});
+  p.glyphs.push_back({p.halo, flagged_r * 1.8});
 
   const std::vector<std::size_t>& family_counts = prepared->family_counts;
   if (options.show_legend) {
@@ -488,8 +488,8 @@ void TrackScene::resetCamera() {
   camera->SetViewUp(0.0, 0.0, 1.0);
   camera->OrthogonalizeViewUp();
   p.renderer->ResetCamera(b);
-  // Markers reach beyond the fixes' centres.
-  const double r = chooseFlaggedMarkerRadius_m(p.metrics.marker_radius_m, p.metrics.diagonal_m);
+  // Glyphs reach beyond the fixes' centres.
+  const double r = chooseFlaggedGlyphRadius_m(p.metrics.glyph_radius_m, p.metrics.diagonal_m);
   for (int c = 0; c < 6; ++c) b[c] += (c % 2 ? r : -r);
   // The title and the HUD's read-outs sit at the top left, the scale bar (and time bar) at the
   // bottom. The legend takes the top-right corner, the north arrow under it: the track goes

@@ -1,4 +1,4 @@
-// One animal's track in a vtkRenderer: the used path coloured by time, every fix as a marker,
+// One animal's track in a vtkRenderer: the used path coloured by time, every fix as a glyph,
 // flagged fixes in their flag family's colour, gaps dashed, a metric grid underneath, a legend,
 // a time colour bar and a title. Owns nothing but the props it added.
 #pragma once
@@ -31,15 +31,15 @@ struct SceneMetrics {
   // rejected fix 300 km out does not shrink the track to a corner.
   double used_bounds[6] = {0, 0, 0, 0, 0, 0};
   double diagonal_m = 0.0;
-  double marker_radius_m = 0.0;  // plain used fixes; flagged ones are drawn larger
+  double glyph_radius_m = 0.0;  // plain used fixes; flagged ones are drawn larger
   double grid_spacing_m = 1.0;
   TimeAxis time_axis;
 };
 
-// Marker radius: 0.4 of the median step (neighbours just apart), but kept between 1/500 and 1/110
-// of the track's diagonal so markers neither vanish on a long Argos track nor merge on a dense AUV
+// Glyph radius: 0.4 of the median step (neighbours just apart), but kept between 1/500 and 1/110
+// of the track's diagonal so glyphs neither vanish on a long Argos track nor merge on a dense AUV
 // one.
-double chooseMarkerRadius_m(double median_step_m, double diagonal_m);
+double chooseGlyphRadius_m(double median_step_m, double diagonal_m);
 
 // What to draw besides the track itself. Everything on by default; the image tests turn the
 // overlays off to look at the 3D geometry alone, and a user may want a bare figure.
@@ -56,9 +56,9 @@ struct SceneOptions {
   // Gaps as straight dashes between the fixes. The playback scene draws the swum spline
   // across gaps instead (thin and grey), which its legend explains.
   bool show_gaps = true;
-  // Plain (unflagged, used) fix markers beyond this count are thinned to about this many;
+  // Plain (unflagged, used) fix glyphs beyond this count are thinned to about this many;
   // 0 keeps all. Flagged and excluded fixes are never thinned.
-  std::size_t max_plain_markers = 0;
+  std::size_t max_plain_glyphs = 0;
   // Legend rows that explain the path, in place of the time-coloured path's row.
   std::vector<LegendEntry> path_legend;
   // Rows after the path's: the map's user layers (PlaybackScene), each in its colour.
@@ -74,7 +74,7 @@ struct SceneOptions {
 };
 
 // Flagged fixes stand out: larger than the plain ones, and at least 1/170 of the diagonal.
-double chooseFlaggedMarkerRadius_m(double marker_radius_m, double diagonal_m);
+double chooseFlaggedGlyphRadius_m(double glyph_radius_m, double diagonal_m);
 
 // The heavy half of building a scene, with no renderer, no text and no rendering: extent,
 // metrics, the geometry of every fix and gap. Safe to compute on a loading thread, so a
@@ -93,7 +93,7 @@ class TrackScene {
   // Removes what an earlier build added and fills `renderer` with `table`; fits the camera.
   void build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
              const SceneOptions& options = {});
-  // The same from a preparation of this table with the same max_plain_markers.
+  // The same from a preparation of this table with the same max_plain_glyphs.
   void build(const QcTable& table, vtkRenderer* renderer, const std::string& title,
              const SceneOptions& options, const std::shared_ptr<const TrackScenePrep>& prepared);
   void clear();
@@ -112,21 +112,21 @@ class TrackScene {
   void highlightFix(std::optional<std::size_t> fix_index);
 
   const SceneMetrics& metrics() const;
-  // The plain fixes' markers coloured by time (kTimeArray, as the static path), or flat in
+  // The plain fixes' glyphs coloured by time (kTimeArray, as the static path), or flat in
   // `rgb` (0..1), near ones included.
-  void setPlainMarkerStyle(bool by_time, const std::array<double, 3>& rgb);
-  // Close views: markers of just these fixes (table indices), placed relative to `anchor` so
+  void setPlainGlyphStyle(bool by_time, const std::array<double, 3>& rgb);
+  // Close views: glyphs of just these fixes (table indices), placed relative to `anchor` so
   // they stay exact far from the track's centre, instead of every fix's.
   void showNearFixes(const std::vector<std::size_t>& fixes, const glm::dvec3& anchor);
   void hideNearFixes();
   bool nearFixesShown() const;
-  // How far float rounding can move the farthest of all markers (the far set), metres.
+  // How far float rounding can move the farthest of all glyphs (the far set), metres.
   double floatError_m() const;
-  // Every marker's radius as built, times `factor`: a close-up view shrinks markers sized for
+  // Every glyph's radius as built, times `factor`: a close-up view shrinks glyphs sized for
   // the whole track so they do not hide the animal.
-  void setMarkerScale(double factor);
-  // The plain fixes' marker radius as built times `factor`, separately (0 hides them).
-  void setPlainMarkerScale(double factor);
+  void setGlyphScale(double factor);
+  // The plain fixes' glyph radius as built times `factor`, separately (0 hides them).
+  void setPlainGlyphScale(double factor);
   // Size of the legend box in pixels (0 without a legend), for overlays placed beside it.
   int legendHeightPx() const;
   int legendWidthPx() const;

@@ -48,7 +48,7 @@ DepthRange chooseDepthRange(const CameraPose& pose, const TrackBounds& scene,
     range.far_m = 100.0 * focal_distance;
     return range;
   }
-  // A percent of room: markers are sprites reaching a little beyond their centres.
+  // A percent of room: glyphs are sprites reaching a little beyond their centres.
   double far_m = rest_ahead ? std::min(1.01 * rest.hi, options.max_far_m) : 0.0;
   if (animal_ahead) far_m = std::max(far_m, 1.01 * animal.hi);
   // The near plane: in front of the nearest thing that can be seen. A box that reaches behind

@@ -55,13 +55,13 @@ TEST(GridPlane, CoversTheTrackWithASpareCellAndSitsBelowIt) {
 }
 
 TEST(FlagStyle, AFixIsMarkedByTheReasonItIsExcluded) {
-  EXPECT_EQ(markerFamily(kSpeed | kGapBefore), FlagFamily::Speed);
-  EXPECT_EQ(markerFamily(kGapBefore), FlagFamily::GapBefore);
-  EXPECT_EQ(markerFamily(kDuplicateTime | kTimeReversal), FlagFamily::Duplicate);
-  EXPECT_EQ(markerFamily(kNotVisible), FlagFamily::MovebankMark);
-  EXPECT_EQ(markerFamily(kMarkedOutlier), FlagFamily::MovebankMark);
-  EXPECT_EQ(markerFamily(kInvalid | kSpeed), FlagFamily::Invalid);
-  EXPECT_EQ(markerFamily(0), std::nullopt);
+  EXPECT_EQ(glyphFamily(kSpeed | kGapBefore), FlagFamily::Speed);
+  EXPECT_EQ(glyphFamily(kGapBefore), FlagFamily::GapBefore);
+  EXPECT_EQ(glyphFamily(kDuplicateTime | kTimeReversal), FlagFamily::Duplicate);
+  EXPECT_EQ(glyphFamily(kNotVisible), FlagFamily::MovebankMark);
+  EXPECT_EQ(glyphFamily(kMarkedOutlier), FlagFamily::MovebankMark);
+  EXPECT_EQ(glyphFamily(kInvalid | kSpeed), FlagFamily::Invalid);
+  EXPECT_EQ(glyphFamily(0), std::nullopt);
 }
 
 TEST(FlagStyle, EveryFlagBelongsToExactlyOneFamily) {
@@ -132,12 +132,12 @@ TEST(Overlay2D, NiceStepsForTicks) {
 
 TEST(TrackScene, MarkersScaleWithTheTrack) {
   // AUV: 1.5 m steps over a few hundred metres; Argos: 890 m steps over ~1200 km.
-  EXPECT_NEAR(chooseMarkerRadius_m(1.52, 300.0), 0.608, 1e-9);
-  EXPECT_DOUBLE_EQ(chooseMarkerRadius_m(1.52, 800.0), 800.0 / 500.0);
-  EXPECT_DOUBLE_EQ(chooseMarkerRadius_m(887.0, 1.2e6), 1.2e6 / 500.0);
-  EXPECT_DOUBLE_EQ(chooseMarkerRadius_m(50.0, 60.0), 60.0 / 110.0);
-  EXPECT_GT(chooseMarkerRadius_m(0.0, 0.0), 0.0);
-  EXPECT_GE(chooseFlaggedMarkerRadius_m(0.6, 560.0), 1.7 * 0.6);
+  EXPECT_NEAR(chooseGlyphRadius_m(1.52, 300.0), 0.608, 1e-9);
+  EXPECT_DOUBLE_EQ(chooseGlyphRadius_m(1.52, 800.0), 800.0 / 500.0);
+  EXPECT_DOUBLE_EQ(chooseGlyphRadius_m(887.0, 1.2e6), 1.2e6 / 500.0);
+  EXPECT_DOUBLE_EQ(chooseGlyphRadius_m(50.0, 60.0), 60.0 / 110.0);
+  EXPECT_GT(chooseGlyphRadius_m(0.0, 0.0), 0.0);
+  EXPECT_GE(chooseFlaggedGlyphRadius_m(0.6, 560.0), 1.7 * 0.6);
 }
 
 TEST(TrackGeometry, SampleSplitsIntoPathGapsAndMarkers) {
@@ -208,7 +208,7 @@ TEST(TrackScene, ArgosTrackGetsAKilometreGrid) {
   scene.build(loadDataTable("bearded_seal_argos_alaska.csv", "EB2011_3001"), renderer, "seal");
   EXPECT_GE(scene.metrics().grid_spacing_m, 1e4);
   EXPECT_EQ(scene.metrics().time_axis.unit, "days");
-  EXPECT_GE(scene.metrics().marker_radius_m, scene.metrics().diagonal_m / 500.0);
+  EXPECT_GE(scene.metrics().glyph_radius_m, scene.metrics().diagonal_m / 500.0);
 }
 
 TEST(SceneLegend, RowsAreFoundUnderThePointer) {

@@ -1,4 +1,4 @@
-#include "render/FixMarkers.h"
+#include "render/FixGlyphs.h"
 
 #include <vtkActor.h>
 #include <vtkPointGaussianMapper.h>
@@ -10,8 +10,8 @@ namespace sharksim::render {
 namespace {
 
 // Fragment code run for every sprite pixel. offsetVCVSOutput is the offset from the centre in
-// units of the radius. The depth nudge puts markers in front of the path's lines, which pass
-// through their centres and would otherwise cover half of each marker.
+// units of the radius. The depth nudge puts glyphs in front of the path's lines, which pass
+// through their centres and would otherwise cover half of each glyph.
 constexpr const char* kDisc =
     "//VTK::Color::Impl\n"
     "float dist2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
@@ -47,24 +47,24 @@ constexpr const char* kHalo =
 
 }  // namespace
 
-vtkSmartPointer<vtkActor> makeMarkerActor(vtkPolyData* points, MarkerShape shape, double radius_m,
-                                          vtkScalarsToColors* colours) {
+vtkSmartPointer<vtkActor> makeGlyphActor(vtkPolyData* points, GlyphShape shape, double radius_m,
+                                         vtkScalarsToColors* colours) {
   auto mapper = vtkSmartPointer<vtkPointGaussianMapper>::New();
   mapper->SetInputData(points);
   mapper->SetScaleFactor(radius_m);
   mapper->EmissiveOff();
   mapper->SetTriangleScale(1.0f);  // the sprites draw nothing beyond one radius
   switch (shape) {
-    case MarkerShape::Disc:
+    case GlyphShape::Disc:
       mapper->SetSplatShaderCode(kDisc);
       break;
-    case MarkerShape::Bead:
+    case GlyphShape::Bead:
       mapper->SetSplatShaderCode(kBead);
       break;
-    case MarkerShape::Ring:
+    case GlyphShape::Ring:
       mapper->SetSplatShaderCode(kRing);
       break;
-    case MarkerShape::Halo:
+    case GlyphShape::Halo:
       mapper->SetSplatShaderCode(kHalo);
       break;
   }
@@ -72,7 +72,7 @@ vtkSmartPointer<vtkActor> makeMarkerActor(vtkPolyData* points, MarkerShape shape
     mapper->SetLookupTable(colours);
     mapper->UseLookupTableScalarRangeOn();
     mapper->ScalarVisibilityOn();
-  } else if (shape == MarkerShape::Halo) {
+  } else if (shape == GlyphShape::Halo) {
     mapper->ScalarVisibilityOff();
   } else {
     mapper->SetColorModeToDirectScalars();
@@ -80,7 +80,7 @@ vtkSmartPointer<vtkActor> makeMarkerActor(vtkPolyData* points, MarkerShape shape
   }
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
-  // Flat colours: a marker reads the same from any side, and its colour is the legend's.
+  // Flat colours: a glyph reads the same from any side, and its colour is the legend's.
   actor->GetProperty()->SetAmbient(1.0);
   actor->GetProperty()->SetDiffuse(0.0);
   actor->GetProperty()->SetSpecular(0.0);
