@@ -8,6 +8,7 @@
 #include "core/util/AtomicFile.h"
 #include "render/OffscreenView.h"
 #include "render/VideoEncoder.h"
+#include "render/VideoFrames.h"
 
 namespace sharksim::app {
 namespace {
@@ -40,39 +41,17 @@ void exportScreenshot(TrackSession& session, const ExportView& view, const std::
   offscreen.writePng(png_path);
 }
 
-std::size_t videoFrameCount(const VideoRange& range) {
-  if (!(range.to_s > range.from_s) || !(range.fps > 0) || !(range.speed > 0)) return 0;
-  return static_cast<std::size_t>(
-      std::max(1.0, std::round((range.to_s - range.from_s) / range.speed * range.fps)));
-}
-
 bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange& range,
                  const std::string& video_path,
                  const std::function<bool(std::size_t, std::size_t)>& progress) {
   Simulation& sim = requireSimulation(session);
-  const std::size_t frames = videoFrameCount(range);
-  if (frames == 0) throw std::invalid_argument("the video's end must be after its start");
+  if (render::videoFrameCount(range) == 0)
+    throw std::invalid_argument("the video's end must be after its start");
   render::OffscreenView offscreen(view.width, view.height);
   render::PlaybackScene scene;
   scene.build(sim, session.table, offscreen.renderer(), playbackOptions(session, view));
-  render::VideoOptions options;
-  options.width = view.width;
-  options.height = view.height;
-  options.fps = range.fps;
-  render::VideoEncoder encoder(video_path, options);
-  std::vector<std::uint8_t> rgb;
-  const double wall_dt = 1.0 / range.fps;
-  scene.setPlaybackRate(range.speed);  // a fast video's tail beat is drawn slowed too
-  for (std::size_t k = 0; k < frames; ++k) {
-    const double t = std::min(range.to_s, range.from_s + double(k) * range.speed * wall_dt);
-    scene.setTime(t, k == 0 ? 0.0 : wall_dt);
-    offscreen.render();
-    offscreen.readRgb(rgb);
-    encoder.addFrame(rgb.data());
-    if (progress && !progress(k + 1, frames)) return false;  // the encoder removes its file
-  }
-  encoder.finish();
-  return true;
+  render::VideoEncoder encoder(video_path, render::videoOptionsFor(offscreen, range.fps));
+  return render::writeVideoFrames(scene, offscreen, range, encoder, progress);
 }
 
 double defaultKinematicsStep_s(const TrackSession& session) {

@@ -10,6 +10,7 @@
 #include "TrackSession.h"
 #include "core/sim/KinematicsCsv.h"
 #include "render/PlaybackScene.h"
+#include "render/VideoFrames.h"
 
 namespace sharksim::app {
 
@@ -24,17 +25,14 @@ struct ExportView {
 // Throws std::exception with a message naming the file on any failure; nothing is left behind.
 void exportScreenshot(TrackSession& session, const ExportView& view, const std::string& png_path);
 
-struct VideoRange {
-  double from_s = 0.0, to_s = 0.0;
-  double fps = 30.0;
-  double speed = 1.0;  // clock seconds per video second
-};
-// Frames of the range; `progress(done, total)` after each frame returns false to cancel, which
-// removes the partial file and returns false. Throws on failure.
+using render::videoFrameCount;
+using render::VideoRange;
+// Frames of the range (render::writeVideoFrames, as `sharksim-cli video`); `progress(done, total)`
+// after each frame returns false to cancel, which removes the partial file and returns false.
+// Throws on failure.
 bool exportVideo(TrackSession& session, const ExportView& view, const VideoRange& range,
                  const std::string& video_path,
                  const std::function<bool(std::size_t, std::size_t)>& progress);
-std::size_t videoFrameCount(const VideoRange& range);
 
 // The step offered for the kinematics table: the command line's default
 // (defaultKinematicsStep_s over the path's time range); 0 when there is no path.

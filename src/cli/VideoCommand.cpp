@@ -13,6 +13,7 @@
 #include "SceneArguments.h"
 #include "core/util/TimeText.h"
 #include "render/VideoEncoder.h"
+#include "render/VideoFrames.h"
 
 namespace sharksim::cli {
 namespace {
@@ -90,33 +91,23 @@ Runner addVideoCommand(CLI::App& app) {
     const double to = std::clamp(args->to_s.value_or(end), start, end);
     if (!(to > from)) throw UsageError("--to must be after --from (within the track's times)");
     const double speed = args->speed.value_or(std::max(1.0, (to - from) / 60.0));
-    const auto frames =
-        static_cast<std::size_t>(std::max(1.0, std::round((to - from) / speed * args->fps)));
+    const render::VideoRange range{from, to, args->fps, speed};
+    const std::size_t frames = render::videoFrameCount(range);
     if (frames > 1'000'000) throw UsageError("over a million frames: raise --speed");
 
-    render::VideoOptions options;
-    options.width = playback->view->width();
-    options.height = playback->view->height();
-    options.fps = args->fps;
-    render::VideoEncoder encoder(out, options);
+    render::VideoEncoder encoder(out, render::videoOptionsFor(*playback->view, args->fps));
     if (!args->quiet) {
       std::cerr << "video: " << formatSpan(to - from) << " of track at " << formatRate(speed)
-                << ", " << frames << " frames at " << args->fps << " fps, " << options.width << "x"
-                << options.height << " (" << encoder.backend() << ")\n";
+                << ", " << frames << " frames at " << args->fps << " fps, "
+                << playback->view->width() << "x" << playback->view->height() << " ("
+                << encoder.backend() << ")\n";
     }
     ProgressBar progress(frames);
-    std::vector<std::uint8_t> rgb;
-    const double wall_dt = 1.0 / args->fps;
-    playback->scene.setPlaybackRate(speed);  // a fast video's tail beat is drawn slowed too
-    for (std::size_t k = 0; k < frames; ++k) {
-      const double t = std::min(to, from + static_cast<double>(k) * speed * wall_dt);
-      playback->scene.setTime(t, k == 0 ? 0.0 : wall_dt);
-      playback->view->render();
-      playback->view->readRgb(rgb);
-      encoder.addFrame(rgb.data());
-      if (!args->quiet) progress.show(k + 1);
-    }
-    encoder.finish();
+    render::writeVideoFrames(playback->scene, *playback->view, range, encoder,
+                             [&](std::size_t done, std::size_t) {
+                               if (!args->quiet) progress.show(done);
+                               return true;
+                             });
     if (!args->quiet) std::cerr << "video: wrote " << out << "\n";
     return kExitOk;
   };
