@@ -1,27 +1,49 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# What every suite shares: temporary directories, the bundled data, whole-file reads.
+add_library(sharksim_test_support STATIC support/TestFiles.cpp)
+target_include_directories(sharksim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+set(SHARKSIM_TEST_DIRS SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                       SHARKSIM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(sharksim_test_support PRIVATE ${SHARKSIM_TEST_DIRS})
+
+# One way to add a suite: a GoogleTest executable linked with the support library, every test
+# registered with ctest under its label and a timeout.
+#   sharksim_add_test_suite(TARGET LABEL label SOURCES ... [LIBRARIES ...] [DEFINITIONS ...]
+#                           [TIMEOUT seconds] [SERIAL] [GL])
+# SERIAL: never beside another test (the window tests, whose timing is the display's).
+# GL: renders through VTK and Mesa (the sanitizers' leak check is off: see below).
+function(sharksim_add_test_suite target)
+  cmake_parse_arguments(ARG "SERIAL;GL" "LABEL;TIMEOUT" "SOURCES;LIBRARIES;DEFINITIONS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE sharksim_test_support ${ARG_LIBRARIES})
+  target_compile_definitions(${target} PRIVATE ${SHARKSIM_TEST_DIRS} ${ARG_DEFINITIONS})
+  set(properties LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT})
+  if(ARG_SERIAL)
+    list(APPEND properties RUN_SERIAL TRUE)
+  endif()
+  if(ARG_GL AND SHARKSIM_GL_TEST_ENV)
+    list(APPEND properties ENVIRONMENT "${SHARKSIM_GL_TEST_ENV}")
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
+endfunction()
+
 # Unit tests of the core library, beside one another in tests/core.
 file(GLOB SHARKSIM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
-add_executable(sharksim_core_tests ${SHARKSIM_CORE_TEST_SOURCES})
-target_link_libraries(sharksim_core_tests PRIVATE sharksim_core GTest::gtest_main PkgConfig::MATIO
-                                                  nlohmann_json::nlohmann_json)
+sharksim_add_test_suite(sharksim_core_tests LABEL core SOURCES ${SHARKSIM_CORE_TEST_SOURCES}
+  LIBRARIES sharksim_core GTest::gtest_main PkgConfig::MATIO nlohmann_json::nlohmann_json)
 target_include_directories(sharksim_core_tests SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_compile_definitions(sharksim_core_tests PRIVATE
-  SHARKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(sharksim_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 # Command-line tests: run the real sharksim-cli binary and check exit status, stdout and files.
 file(GLOB SHARKSIM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(sharksim_cli_tests ${SHARKSIM_CLI_TEST_SOURCES})
-target_link_libraries(sharksim_cli_tests PRIVATE sharksim_core GTest::gtest_main nlohmann_json::nlohmann_json)
+sharksim_add_test_suite(sharksim_cli_tests LABEL cli SOURCES ${SHARKSIM_CLI_TEST_SOURCES}
+  LIBRARIES sharksim_core GTest::gtest_main nlohmann_json::nlohmann_json
+  DEFINITIONS SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>")
 add_dependencies(sharksim_cli_tests sharksim-cli)
-target_compile_definitions(sharksim_cli_tests PRIVATE
-  SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>"
-  SHARKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(sharksim_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # Render and GUI tests need an X display (Xvfb); they live in their own folders. Under the
 # sanitizers, leak checking stays on for core and CLI tests but not for these: Mesa's llvmpipe
@@ -38,10 +60,6 @@ endif()
 # Map layers (sharksim_map, GDAL): fixtures are written by the tests, some through OGR itself.
 find_package(GDAL REQUIRED)  # imported targets are per directory: src/core/map's is not seen here
 file(GLOB SHARKSIM_MAP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/map/*.cpp)
-add_executable(sharksim_map_tests ${SHARKSIM_MAP_TEST_SOURCES})
-target_link_libraries(sharksim_map_tests PRIVATE sharksim_map GDAL::GDAL GTest::gtest_main)
+sharksim_add_test_suite(sharksim_map_tests LABEL core SOURCES ${SHARKSIM_MAP_TEST_SOURCES}
+  LIBRARIES sharksim_map GDAL::GDAL GTest::gtest_main)
 target_include_directories(sharksim_map_tests SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
-target_compile_definitions(sharksim_map_tests PRIVATE
-  SHARKSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SHARKSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(sharksim_map_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

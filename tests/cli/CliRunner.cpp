@@ -12,22 +12,6 @@
 
 namespace sharksim::testing {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-std::string dataFile(const std::string& name) {
-  return std::string(SHARKSIM_DATA_DIR) + "/" + name;
-}
-
 std::vector<std::vector<std::string>> csvRows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "TestFiles.h"
+
 namespace sharksim::testing {
 
 struct CliResult {
@@ -22,11 +24,6 @@ CliResult runCli(const std::vector<std::string>& args, std::size_t address_space
 // A fresh empty directory under the system temp dir, removed at exit of the test program.
 std::string makeTempDir();
 
-std::string readFile(const std::string& path);
-void writeFile(const std::string& path, const std::string& text);
-
-// A bundled file of data/.
-std::string dataFile(const std::string& name);
 // Lines split at every comma: the CLI's CSVs quote nothing but the individual's id.
 std::vector<std::vector<std::string>> csvRows(const std::string& text);
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "TestFiles.h"
 #include "core/track/QcFlags.h"

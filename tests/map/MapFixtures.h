@@ -1,4 +1,4 @@
-// Fixtures for the map-layer tests: temporary files (tests/core/TestFiles.h) and small vector
+// Fixtures for the map-layer tests: temporary files (tests/support/TestFiles.h) and small vector
 // files written through OGR itself, so a test can make any format GDAL writes.
 #pragma once
 
@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "../core/TestFiles.h"
+#include "TestFiles.h"
 
 namespace sharksim::testing {
 

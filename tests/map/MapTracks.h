@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "../core/TestFiles.h"
+#include "TestFiles.h"
 #include "core/sim/TrackLoader.h"
 #include "core/track/QcTable.h"
 

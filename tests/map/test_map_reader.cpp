@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "MapFixtures.h"
 #include "core/map/MapLayerReader.h"

@@ -10,7 +10,7 @@
 #include <functional>
 #include <map>
 
-#include "../core/TestFiles.h"
+#include "TestFiles.h"
 #include "core/shark/GltfWriter.h"
 #include "core/shark/SharkRig.h"
 #include "core/shark/SkinWeights.h"
