@@ -23,12 +23,14 @@ add_library(sharksim_app STATIC
   MainWindowActions.cpp
   MainWindowExports.cpp
   MainWindowLayers.cpp
+  MainWindowSession.cpp
   MainWindowView.cpp
   PlaybackBar.cpp
   PlotTimeAxis.cpp
   QcTableFit.cpp
   QcTableModel.cpp
   RecentFiles.cpp
+  SessionUpdate.cpp
   SettingsDialog.cpp
   TrackSession.cpp
   ${PROJECT_SOURCE_DIR}/resources/resources.qrc)

@@ -13,7 +13,6 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileInfo>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
@@ -22,11 +21,8 @@
 #include <QSortFilterProxyModel>
 #include <QTimer>
 #include <algorithm>
-#include <exception>
-#include <future>
 #include <iterator>
 
-#include "BackgroundTask.h"
 #include "KinematicsPlots.h"
 #include "PlaybackBar.h"
 #include "QcTableFit.h"
@@ -48,25 +44,6 @@ static void initResources() {
 }
 
 namespace sharksim::app {
-namespace {
-
-// What the loading thread hands back: a whole session, or the reason there is none.
-struct LoadResult {
-  std::unique_ptr<TrackSession> session;
-  std::unique_ptr<KinematicsSeries> series;
-  std::shared_ptr<render::PlaybackPrep> scene;
-  QString error;
-};
-
-// What a rebuild after a changed override hands back to the GUI thread.
-struct RebuildResult {
-  QcTable table;
-  std::unique_ptr<Simulation> sim;  // null when no fix is used
-  std::unique_ptr<KinematicsSeries> series;
-  std::shared_ptr<render::PlaybackPrep> scene;
-};
-
-}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -118,6 +95,7 @@ MainWindow::MainWindow(QWidget* parent)
 
   ui_->mainToolBar->addWidget(new QLabel(tr(" Individual: "), this));
   individual_picker_ = new QComboBox(this);
+  individual_picker_->setObjectName("individualPicker");
   individual_picker_->setMinimumContentsLength(14);
   individual_picker_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   individual_picker_->setToolTip(tr("Animal to show, for files with several individuals"));
@@ -145,163 +123,13 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   QMainWindow::closeEvent(event);
 }
 
-bool MainWindow::openFile(const QString& path, const QString& individual) {
-  if (loading_) return false;
-  loading_ = true;
-  const AnalysisOptions analysis = settings_.analysis();
-  const SimulationOptions model = settings_.simulation();
-  const std::string file = path.toStdString(), id = individual.toStdString();
-  // Only copies cross to the worker: if the user cancels, the window forgets the load and the
-  // worker finishes on its own.
-  const render::PlaybackOptions scene_options = playbackOptions();
-  std::vector<std::string> layers;
-  for (const QString& layer : AppSettings::mapLayersFor(path))
-    layers.push_back(layer.toStdString());
-  std::shared_ptr<LoadResult> result = runWithProgress<LoadResult>(
-      this, tr("Open track"), tr("Reading %1 ...").arg(QFileInfo(path).fileName()),
-      [file, id, analysis, model, scene_options, layers] {
-        auto result = std::make_shared<LoadResult>();
-        try {
-          result->session = TrackSession::open(file, id, analysis, model);
-          // The land under a lon/lat track and the layers added to it before.
-          result->session->layer_files = layers;
-          result->session->rebuildMap();
-          if (const Simulation* sim = result->session->sim.get()) {
-            result->series = std::make_unique<KinematicsSeries>(
-                computeKinematicsSeries(*sim, result->session->table));
-            // The scene's geometry too: for a million fixes it takes seconds, which the GUI
-            // thread must not spend.
-            result->scene =
-                render::preparePlaybackScene(*sim, result->session->table, scene_options);
-          }
-        } catch (const std::exception& e) {
-          result->error = QString::fromStdString(e.what());
-        }
-        return result;
-      });
-  loading_ = false;
-  if (!result) {
-    statusBar()->showMessage(tr("Opening %1 cancelled").arg(path));
-    return false;
-  }
-  if (!result->session) {
-    // ReadError's message names the file, line and column, exactly as sharksim-cli prints it.
-    reportError(tr("Open track"), result->error);
-    return false;
-  }
-  // Nothing visible changed until here: the old track stays whole if anything above failed.
-  model_->setTable(nullptr);
-  scene_->clear();
-  session_ = std::move(result->session);
-  if (result->series) plotSeries(std::move(*result->series));
-  // The window stays responsive between the steps left to the GUI thread (plots, scene actors,
-  // the first frame): each is under 100 ms even for a million fixes, but not all three together.
-  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
-  prepared_scene_ = std::move(result->scene);
-  showSession(result->series != nullptr);
-  recent_->add(path);
-  rebuildRecentMenu();
-  statusBar()->showMessage(tr("Opened %1: %2 fixes, %3 individual(s)")
-                               .arg(path)
-                               .arg(session_->file.rows_read)
-                               .arg(session_->file.individuals.size()) +
-                           mapNote() +
-                           (qcWarnings(session_->table).empty()
-                                ? QString()
-                                : tr(" - the QC preset does not fit this track (see the flag "
-                                     "counts)")) +
-                           (session_->file.times_without_zone
-                                ? tr(" - its times carry no time zone and were read as UTC")
-                                : QString()));
-  reportMapLayerErrors();
-  emit trackLoaded(path);
-  return true;
-}
-
-bool MainWindow::selectIndividual(int index) {
-  if (!session_ || loading_ || index < 0 ||
-      index >= static_cast<int>(session_->file.individuals.size())) {
-    return false;
-  }
-  if (static_cast<std::size_t>(index) == session_->individual) return true;
-  QcTable table;
-  try {
-    table = session_->analyse(static_cast<std::size_t>(index));
-  } catch (const std::exception& e) {
-    reportError(tr("Select individual"), QString::fromStdString(e.what()));
-    individual_picker_->setCurrentIndex(static_cast<int>(session_->individual));
-    return false;
-  }
-  model_->setTable(nullptr);  // the model must not look at the table while it is replaced
-  scene_->clear();
-  session_->table = std::move(table);
-  session_->individual = static_cast<std::size_t>(index);
-  session_->rebuildSimulation();
-  session_->rebuildMap();  // the map of this animal's region
-  individual_picker_->setCurrentIndex(index);
-  showTable();
-  return true;
-}
-
-bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
-  if (!session_ || fix_index >= session_->table.size() || loading_) return false;
-  loading_ = true;
-  const double t_s = playback_->clock().time_s();
-  // The path, plots and scene geometry are rebuilt on a worker from a copy of the table (a
-  // million fixes take seconds, the copy alone 150 ms); the window keeps showing and playing the
-  // old ones meanwhile. Nothing changes session_->table while loading_ is set, and the copy is
-  // waited for below even after a cancel, so the worker may read it.
-  const QcTable* source = &session_->table;
-  auto copied = std::make_shared<std::promise<void>>();
-  const std::shared_future<void> copy_done = copied->get_future().share();
-  const UseOverride override_to = used ? UseOverride::ForceUse : UseOverride::ForceExclude;
-  const SimulationOptions model = session_->model;
-  const render::PlaybackOptions scene_options = playbackOptions();
-  std::shared_ptr<RebuildResult> result = runWithProgress<RebuildResult>(
-      this, tr("Rebuild path"), tr("Rebuilding the path ..."),
-      [source, copied, fix_index, override_to, model, scene_options] {
-        auto result = std::make_shared<RebuildResult>();
-        try {
-          result->table = *source;
-        } catch (...) {
-          copied->set_value();
-          throw;
-        }
-        copied->set_value();
-        result->table.setOverride(fix_index, override_to);
-        result->sim = TrackSession::simulate(result->table, model);
-        if (result->sim) {
-          result->series = std::make_unique<KinematicsSeries>(
-              computeKinematicsSeries(*result->sim, result->table));
-          result->scene = render::preparePlaybackScene(*result->sim, result->table, scene_options);
-        }
-        return result;
-      });
-  copy_done.wait();
-  loading_ = false;
-  if (!result) return false;  // cancelled: the track stays as it was
-  model_->setTable(nullptr);  // the model and the scene point into the table being replaced
-  scene_->clear();
-  session_->table = std::move(result->table);
-  session_->sim = std::move(result->sim);
-  if (result->series) plotSeries(std::move(*result->series));
-  prepared_scene_ = std::move(result->scene);
-  showTable(result->series != nullptr);
-  playback_->seek(t_s);
-  statusBar()->showMessage(tr("Line %1 %2 the path; %3 fixes used")
-                               .arg(session_->table.fixes[fix_index].row)
-                               .arg(used ? tr("put on") : tr("taken off"))
-                               .arg(session_->table.summary.used));
-  return true;
-}
-
 void MainWindow::showSession(bool series_ready) {
   individual_picker_->clear();
   for (const std::string& id : session_->individualIds()) {
     individual_picker_->addItem(id.empty() ? tr("(no id)") : QString::fromStdString(id));
   }
   individual_picker_->setCurrentIndex(static_cast<int>(session_->individual));
-  individual_picker_->setEnabled(session_->file.individuals.size() > 1);
+  individual_picker_->setEnabled(session_->file->individuals.size() > 1);
   // A track opens in the view its scale calls for (docs/app.md): the chase camera when fixes
   // are a body length or two apart, the map when they are far apart. The user's choice holds
   // until the next file or animal.

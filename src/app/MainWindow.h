@@ -41,6 +41,7 @@ class KinematicsPlots;
 class PlaybackBar;
 class QcTableModel;
 class RecentFiles;
+struct SessionUpdate;
 struct TrackSession;
 
 class MainWindow : public QMainWindow {
@@ -132,6 +133,9 @@ class MainWindow : public QMainWindow {
   void showTime(double t_s, double wall_dt_s);
   // The plots of session_'s table: its vmax, its dates, its title for exports.
   void plotSeries(KinematicsSeries series);
+  // Swaps a worker's result into the session (MainWindowSession.cpp); true when it brought the
+  // plots' series, which it has then plotted.
+  bool applyUpdate(SessionUpdate update);
   void focusSelectedFix();
   void rebuildRecentMenu();
   void render();

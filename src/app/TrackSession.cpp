@@ -18,8 +18,8 @@ std::unique_ptr<TrackSession> TrackSession::open(const std::string& path,
   session->model = model;
   report("Reading");
   protectInputFile(path);  // no export of this window may replace a track it opened
-  session->file = loadTrackFile(path, session->options);
-  session->individual = selectIndividual(session->file, individual_id);
+  session->file = std::make_shared<const TrackFile>(loadTrackFile(path, session->options));
+  session->individual = selectIndividual(*session->file, individual_id);
   report("Quality control");
   session->table = session->analyse(session->individual);
   report("Path and shark");
@@ -28,20 +28,21 @@ std::unique_ptr<TrackSession> TrackSession::open(const std::string& path,
 }
 
 QcTable TrackSession::analyse(std::size_t individual_index) const {
-  return analyseIndividual(file, individual_index, options);
+  return analyseIndividual(*file, individual_index, options);
 }
 
-void TrackSession::rebuildMap() {
+std::shared_ptr<const MapContext> TrackSession::buildMap(
+    const QcTable& table, const std::vector<std::string>& layer_files) {
   MapContextOptions options;
   options.layer_files = layer_files;
   options.skip_bad_layers = true;
   try {
-    map = buildMapContext(table, options);
+    return buildMapContext(table, options);
   } catch (const std::exception& e) {
     // Not a layer's fault (they are skipped): say it and draw no map rather than fail the track.
     auto none = std::make_shared<MapContext>();
     none->land_note = std::string("no map: ") + e.what();
-    map = std::move(none);
+    return none;
   }
 }
 
@@ -62,7 +63,7 @@ std::unique_ptr<Simulation> TrackSession::simulate(const QcTable& table,
 
 std::vector<std::string> TrackSession::individualIds() const {
   std::vector<std::string> ids;
-  for (const Track& track : file.individuals) ids.push_back(track.individual);
+  for (const Track& track : file->individuals) ids.push_back(track.individual);
   return ids;
 }
 

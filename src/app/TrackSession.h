@@ -18,7 +18,9 @@ struct TrackSession {
   std::string path;
   AnalysisOptions options;  // the CLI's defaults unless the settings say otherwise
   SimulationOptions model;
-  TrackFile file;
+  // Read once and never changed: a worker analysing another individual holds it while the
+  // window may already have moved on to another file.
+  std::shared_ptr<const TrackFile> file;
   std::size_t individual = 0;
   QcTable table;
   // Of `table`; null when no fix is used (the user excluded them all).
@@ -48,7 +50,9 @@ struct TrackSession {
 
   // The map of `table` with `layer_files`: bad files are left out and named in
   // map->layer_errors. Never throws.
-  void rebuildMap();
+  static std::shared_ptr<const MapContext> buildMap(const QcTable& table,
+                                                    const std::vector<std::string>& layer_files);
+  void rebuildMap() { map = buildMap(table, layer_files); }
 
   std::vector<std::string> individualIds() const;
   // "file.csv" or "file.csv - ID": the scene's and the screenshot's title.
