@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package SharkSim needs to build, test and run.
 # Idempotent: skips apt entirely when everything is already installed.
-# Usage: scripts/setup.sh [--fuzz]   (--fuzz: also clang and libFuzzer, for scripts/fuzz.sh)
+# Usage: scripts/setup.sh [--fuzz] [--tidy]
+#   --fuzz: also clang and libFuzzer, for scripts/fuzz.sh; --tidy: clang-tidy, for scripts/tidy.sh
 set -euo pipefail
 
 packages=(
@@ -13,7 +14,13 @@ packages=(
   qgis-common  # Natural Earth 1:10m countries (world_map.gpkg): the land under lon/lat tracks
   xvfb xauth libgl1-mesa-dri mesa-utils ffmpeg imagemagick
 )
-if [ "${1:-}" = "--fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
+for option in "$@"; do
+  case "$option" in
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    --tidy) packages+=(clang-tidy) ;;
+    *) echo "setup: unknown option $option (expected --fuzz or --tidy)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -101,8 +101,8 @@ void MainWindow::buildMenus() {
     return a;
   };
   add(tr("&Play / pause"), QKeySequence(Qt::Key_Space), &PlaybackBar::togglePlay);
-  add(tr("Step &forward"), QKeySequence(Qt::CTRL | Qt::Key_Right), &PlaybackBar::stepForward);
-  add(tr("Step &back"), QKeySequence(Qt::CTRL | Qt::Key_Left), &PlaybackBar::stepBack);
+  add(tr("Step &forward"), QKeySequence(QStringLiteral("Ctrl+Right")), &PlaybackBar::stepForward);
+  add(tr("Step &back"), QKeySequence(QStringLiteral("Ctrl+Left")), &PlaybackBar::stepBack);
   add(tr("F&aster"), QKeySequence(Qt::Key_BracketRight), &PlaybackBar::faster);
   add(tr("S&lower"), QKeySequence(Qt::Key_BracketLeft), &PlaybackBar::slower);
 

@@ -177,6 +177,12 @@ QVariant QcTableModel::headerData(int section, Qt::Orientation orientation, int 
   if (orientation != Qt::Horizontal) return {};
   static const char* const names[kColumnCount] = {"row", "time",  "station",  "t_s",   "x_m",
                                                   "y_m", "speed", "severity", "flags", "used"};
+  static const char* const severity_tip =
+      "excluded: a flag keeps the fix off the path; check: used against such a flag (by "
+      "hand); note: a flag that only informs (gap, time reversal)";
+  static const char* const flags_tip =
+      "Quality-control flags, by family as in the view's legend; hover a cell for each flag and "
+      "what it means";
   static const char* const tips[kColumnCount] = {
       "Line in the file (the header is line 1)",
       "Time stamp as in the file: ISO 8601 UTC, or seconds",
@@ -185,10 +191,8 @@ QVariant QcTableModel::headerData(int section, Qt::Orientation orientation, int 
       "East of the origin (the first fix), metres",
       "North of the origin, metres",
       "Speed from the previous used fix, m/s (the QC CSV's speed_m_s)",
-      "excluded: a flag keeps the fix off the path; check: used against such a flag (by "
-      "hand); note: a flag that only informs (gap, time reversal)",
-      "Quality-control flags, by family as in the view's legend; hover a cell for each flag and "
-      "what it means",
+      severity_tip,
+      flags_tip,
       "Whether the path goes through this fix; tick or untick to override the flags"};
   if (section < 0 || section >= kColumnCount) return {};
   if (role == Qt::DisplayRole) return QString::fromLatin1(names[section]);

@@ -41,6 +41,7 @@ Runner addQcCommand(CLI::App& app) {
     }
     // Compute everything before opening the output, so bad input leaves no file at all.
     std::vector<QcTable> tables;
+    tables.reserve(indices.size());
     for (std::size_t i : indices)
       tables.push_back(takeAndAnalyseIndividual(file, i, args->track.analysis));
     // Said on stderr, so the CSV on stdout stays clean for pipes.

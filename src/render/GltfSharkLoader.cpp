@@ -322,6 +322,7 @@ LoadedShark loadGltfShark(const std::string& path, double body_length_m) {
     fail(path, e.what());
   }
   std::vector<int> bone_of_joint;
+  bone_of_joint.reserve(names.size());
   for (const std::string& name : names) bone_of_joint.push_back(out.skeleton.findBone(name));
   bindWeights(path, joints_file, bone_of_joint, mesh.skin);
   mesh.skin.inverse_bind_matrices = out.skeleton.inverseBindMatrices();

@@ -167,7 +167,7 @@ void MapLayerActors::build(vtkRenderer* renderer, const PlaneLayer& land,
   clear();
   renderer_ = renderer;
   z_m_ = z_m;
-  auto add = [&](vtkSmartPointer<vtkProp> prop, int level = 0) {
+  auto add = [&](const vtkSmartPointer<vtkProp>& prop, int level = 0) {
     renderer->AddViewProp(prop);
     props_.push_back(prop);
     levels_.push_back(level);

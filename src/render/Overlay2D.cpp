@@ -54,6 +54,7 @@ OverlayShapes::OverlayShapes()
 void OverlayShapes::polygon(const std::vector<std::array<double, 2>>& corners,
                             const Rgba8& colour) {
   std::vector<vtkIdType> ids;
+  ids.reserve(corners.size());
   for (const auto& p : corners) ids.push_back(points_->InsertNextPoint(p[0], p[1], 0.0));
   polys_->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
   colours_->InsertNextTypedTuple(colour.data());

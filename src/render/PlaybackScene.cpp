@@ -212,9 +212,9 @@ void PlaybackScene::buildOverlays() {
       for (const PlaneFeature& f : layers[n].features)
         points_only = points_only && f.kind == MapFeatureKind::Point;
       scene.map_legend.push_back({points_only ? LegendGlyph::Disc : LegendGlyph::ThinLine,
-                                  {static_cast<unsigned char>(c[0] * 255 + 0.5),
-                                   static_cast<unsigned char>(c[1] * 255 + 0.5),
-                                   static_cast<unsigned char>(c[2] * 255 + 0.5)},
+                                  {static_cast<unsigned char>(std::lround(c[0] * 255)),
+                                   static_cast<unsigned char>(std::lround(c[1] * 255)),
+                                   static_cast<unsigned char>(std::lround(c[2] * 255))},
                                   layers[n].name,
                                   {},
                                   false});

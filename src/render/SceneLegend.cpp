@@ -100,10 +100,10 @@ SceneLegend::SceneLegend(std::vector<LegendEntry> entries, int font_px, double s
   for (std::size_t k = 0; k < entries_.size(); ++k) {
     const double cy = top - padding_px_ - (k + 0.5) * row_height_px_;
     drawGlyph(shapes, entries_[k], left + padding_px_, cy, glyph_r, s);
-    texts.push_back(makeOverlayText(entries_[k].text, fontFor(entries_[k], font_px),
-                                    Corner::TopRight, left + text_x, cy));
+    texts.emplace_back(makeOverlayText(entries_[k].text, fontFor(entries_[k], font_px),
+                                       Corner::TopRight, left + text_x, cy));
   }
-  props_.push_back(shapes.makeActor(Corner::TopRight));
+  props_.emplace_back(shapes.makeActor(Corner::TopRight));
   props_.insert(props_.end(), texts.begin(), texts.end());
 }
 

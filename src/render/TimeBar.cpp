@@ -45,14 +45,14 @@ std::vector<vtkSmartPointer<vtkProp>> makeTimeBar(const TimeAxis& axis, double e
   for (int k = 0; k * step <= end * (1.0 + 1e-9); ++k) {
     const double x = left + width * (k * step) / end;
     shapes.rect(x - 0.5 * scale, bottom - 5 * scale, x + 0.5 * scale, bottom - scale, frame);
-    props.push_back(makeOverlayText(tickLabel(k * step, step), label_font, Corner::BottomLeft, x,
-                                    bottom - 6 * scale, TextAnchor::CentreTop));
+    props.emplace_back(makeOverlayText(tickLabel(k * step, step), label_font, Corner::BottomLeft, x,
+                                       bottom - 6 * scale, TextAnchor::CentreTop));
   }
   OverlayFont title_font;
   title_font.size_px = scaledFontPx(13, scale);
   props.insert(props.begin(), shapes.makeActor(Corner::BottomLeft));
-  props.push_back(makeOverlayText("time since first fix (" + axis.unit + ")", title_font,
-                                  Corner::BottomLeft, left, bottom + height + 11 * scale));
+  props.emplace_back(makeOverlayText("time since first fix (" + axis.unit + ")", title_font,
+                                     Corner::BottomLeft, left, bottom + height + 11 * scale));
   return props;
 }
 

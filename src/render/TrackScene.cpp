@@ -204,7 +204,7 @@ void TrackScene::showNearFixes(const std::vector<std::size_t>& fixes, const glm:
     vtkActor* actor = p.near_glyphs[k];
     actor->SetPosition(anchor.x, anchor.y, anchor.z);
     p.renderer->AddViewProp(actor);
-    p.glyphs.push_back({actor, k == 0 ? r : flagged_r});
+    p.glyphs.emplace_back(actor, k == 0 ? r : flagged_r);
   }
   for (auto& actor : p.far_glyphs) actor->SetVisibility(false);
   setPlainGlyphScale(p.plain_factor);
@@ -245,7 +245,7 @@ std::string middleElided(const std::string& text, const OverlayFont& font, int r
   const std::size_t chars = starts.size() - 1;
   for (std::size_t keep = chars; keep-- > 2;) {
     const std::size_t tail = keep / 2, head = keep - tail;
-    const std::string cut =
+    std::string cut =
         text.substr(0, starts[head]) + "\xE2\x80\xA6" + text.substr(starts[chars - tail]);
     if (textWidthPx(cut, font) <= room_px) return cut;
   }
@@ -422,7 +422,7 @@ void TrackScene::build(const QcTable& table, vtkRenderer* renderer, const std::s
   p.halo = makeGlyphActor(p.halo_data, GlyphShape::Halo, flagged_r * 1.8);
   p.halo->VisibilityOff();
   p.add(p.halo);
-  p.glyphs.push_back({p.halo, flagged_r * 1.8});
+  p.glyphs.emplace_back(p.halo, flagged_r * 1.8);
 
   const std::vector<std::size_t>& family_counts = prepared->family_counts;
   if (options.show_legend) {

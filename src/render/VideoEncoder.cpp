@@ -276,7 +276,7 @@ std::string VideoEncoder::findFfmpeg(const std::string& program) {
   const char* path = std::getenv("PATH");
   std::istringstream dirs(path != nullptr ? path : "/usr/local/bin:/usr/bin:/bin");
   for (std::string dir; std::getline(dirs, dir, ':');) {
-    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;  // "" is the cwd
+    std::string candidate = (dir.empty() ? "." : dir) + "/" + name;  // "" is the cwd
     if (isExecutableFile(candidate)) return candidate;
   }
   return "";

@@ -34,8 +34,7 @@ bool trackBox(const FixVector& fixes, TrackBox& box) {
   box.lat_min_deg = 1e9;
   box.lat_max_deg = -1e9;
   bool any = false;
-  for (std::size_t i = 0; i < fixes.size(); ++i) {
-    const Fix& f = fixes[i];
+  for (const auto& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     any = true;
     const double lon = wrap(f.lon_deg);

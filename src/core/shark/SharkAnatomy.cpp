@@ -135,7 +135,7 @@ FinOutline medianFin(double s_origin, double s_insertion, double s_apex, double 
   const glm::dvec2 rear_tip{s_rear_tip, surface(s_rear_tip) + sign * 0.006};
   for (int i = 0; i <= 4; ++i) {
     const double s = s_origin + (s_insertion - s_origin) * i / 4.0;
-    f.base.push_back({s, buried(s)});
+    f.base.emplace_back(s, buried(s));
   }
   // Convex leading edge, raked back about 55 degrees; posterior margin sloping back and down,
   // slightly concave, ending in a free rear tip just clear of the back.
@@ -164,8 +164,8 @@ FinOutline caudalFin() {
   FinOutline f;
   for (int i = 0; i <= 16; ++i) {
     const double s = kCaudalFromS + (kCaudalToS - kCaudalFromS) * i / 16.0;
-    f.base.push_back({s, axisHeight(s)});
-    f.outer.push_back({s, caudalVentralMargin(s)});
+    f.base.emplace_back(s, axisHeight(s));
+    f.outer.emplace_back(s, caudalVentralMargin(s));
   }
   f.leading = {f.base.front(), f.outer.front()};
   f.inner = {f.base.back(), f.outer.back()};

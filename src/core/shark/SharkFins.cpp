@@ -136,8 +136,8 @@ void addFin(MeshDraft& draft, Fin fin, double scale) {
     const double sign = face == 0 ? 1.0 : -1.0;
     const bool upper = sign * normal.y > 0.0 || (normal.y == 0.0 && face == 0);
     for (std::size_t k = 0; k < per_face; ++k) {
-      const double u = static_cast<double>(k % (nu + 1)) / nu,
-                   t = static_cast<double>(k / (nu + 1)) / nt;
+      const std::size_t column = k % (nu + 1), row = k / (nu + 1);
+      const double u = static_cast<double>(column) / nu, t = static_cast<double>(row) / nt;
       const glm::dvec3 p = mid[k] + sign * half[k] * normal;
       draft.add(p, which, u, t, finColour(fin, p, upper));
     }
@@ -148,10 +148,12 @@ void addFin(MeshDraft& draft, Fin fin, double scale) {
   };
   // Orientation: the face offset along +normal must face +normal. The grid's own handedness
   // (u along the chord, t outward) depends on the fin, so measure it at the middle cell.
-  const glm::dvec3 du = mid[static_cast<std::size_t>((nt / 2) * (nu + 1) + nu / 2 + 1)] -
-                        mid[static_cast<std::size_t>((nt / 2) * (nu + 1) + nu / 2)];
-  const glm::dvec3 dt = mid[static_cast<std::size_t>((nt / 2 + 1) * (nu + 1) + nu / 2)] -
-                        mid[static_cast<std::size_t>((nt / 2) * (nu + 1) + nu / 2)];
+  auto midAt = [&](int i, int j) -> const glm::dvec3& {
+    return mid[static_cast<std::size_t>(j) * static_cast<std::size_t>(nu + 1) +
+               static_cast<std::size_t>(i)];
+  };
+  const glm::dvec3 du = midAt(nu / 2 + 1, nt / 2) - midAt(nu / 2, nt / 2);
+  const glm::dvec3 dt = midAt(nu / 2, nt / 2 + 1) - midAt(nu / 2, nt / 2);
   const bool grid_along_normal = glm::dot(glm::cross(du, dt), normal) > 0.0;
   std::vector<std::uint32_t> front;  // the + face's triangles, to find its outline
   for (int face = 0; face < 2; ++face) {

@@ -3,6 +3,7 @@
 // same influences (a whole ring of the body: its weights depend on x only) form a run that
 // shares one blend and is transformed four vertices at a time from the structure-of-arrays
 // input, so the body costs a few instructions per vertex and only fin vertices blend each.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -199,8 +200,7 @@ Kernels chooseKernels() {
 }
 
 bool sameInfluences(const std::uint16_t* j, const float* w) {
-  return std::memcmp(j, j - 4, 4 * sizeof(std::uint16_t)) == 0 &&
-         std::memcmp(w, w - 4, 4 * sizeof(float)) == 0;
+  return std::equal(j, j + 4, j - 4) && std::equal(w, w + 4, w - 4);
 }
 
 }  // namespace

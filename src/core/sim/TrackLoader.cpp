@@ -51,8 +51,8 @@ QcTable analyse(Track track, const TrackFile& file, const AnalysisOptions& optio
                 PipelineTimings* timings) {
   StageTimings stage;
   QcOptions qc = resolveQcOptions(options, file.coordinates, trackHintsOf(track));
-  QcTable table = runQualityControl(std::move(track), file.coordinates, file.time_kind,
-                                    std::move(qc), options.geo, &stage);
+  QcTable table = runQualityControl(std::move(track), file.coordinates, file.time_kind, qc,
+                                    options.geo, &stage);
   table.time_decimals = file.time_decimals;
   if (timings) {
     timings->georef_ms += stage.georef_ms;

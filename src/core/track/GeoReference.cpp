@@ -16,8 +16,7 @@ namespace {
 GeoOrigin trackCentre(const FixVector& fixes) {
   const auto& earth = GeographicLib::Geocentric::WGS84();
   double sx = 0, sy = 0, sz = 0;
-  for (std::size_t i = 0; i < fixes.size(); ++i) {
-    const Fix& f = fixes[i];
+  for (const auto& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     double x, y, z;
     earth.Forward(f.lat_deg, f.lon_deg, 0.0, x, y, z);
@@ -46,9 +45,9 @@ double geodesicDistance_m(const Fix& a, const Fix& b) {
 GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   GeoFrame frame;
   const Fix* first = nullptr;
-  for (std::size_t i = 0; i < fixes.size(); ++i) {
-    if (isValidLonLat(fixes[i].lon_deg, fixes[i].lat_deg)) {
-      first = &fixes[i];
+  for (const Fix& fix : fixes) {
+    if (isValidLonLat(fix.lon_deg, fix.lat_deg)) {
+      first = &fix;
       break;
     }
   }
@@ -64,8 +63,7 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   // discarded so a wide track stays flat at the surface and z keeps meaning -depth.
   GeographicLib::LocalCartesian tangent(frame.origin.lat_deg, frame.origin.lon_deg, 0.0);
   double max_distance_m = 0.0;
-  for (std::size_t i = 0; i < fixes.size(); ++i) {
-    Fix& f = fixes[i];
+  for (auto& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     double z_unused;
     tangent.Forward(f.lat_deg, f.lon_deg, 0.0, f.x_m, f.y_m, z_unused);
@@ -82,8 +80,7 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   double azi, rk;
   projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, frame.origin.lat_deg,
                      frame.origin.lon_deg, frame.shift_x_m, frame.shift_y_m, azi, rk);
-  for (std::size_t i = 0; i < fixes.size(); ++i) {
-    Fix& f = fixes[i];
+  for (auto& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, f.lat_deg, f.lon_deg, f.x_m,
                        f.y_m, azi, rk);

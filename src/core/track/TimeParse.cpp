@@ -95,11 +95,9 @@ std::optional<double> parseUtcDateTime(std::string_view s, bool* had_zone) {
       ++pos;
       int oh = 0, om = 0;
       if (!readDigits(s, pos, 2, oh)) return std::nullopt;
-      if (expect(s, pos, ':')) {
-        if (!readDigits(s, pos, 2, om)) return std::nullopt;
-      } else if (pos < s.size()) {
-        if (!readDigits(s, pos, 2, om)) return std::nullopt;
-      }
+      // "+02:00", "+0200" or "+02".
+      if ((expect(s, pos, ':') || pos < s.size()) && !readDigits(s, pos, 2, om))
+        return std::nullopt;
       if (oh > 18 || om > 59) return std::nullopt;
       offset_s = (oh * 3600 + om * 60) * (c == '-' ? -1 : 1);
     } else {

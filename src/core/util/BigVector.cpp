@@ -28,13 +28,16 @@ void* allocateBig(std::size_t bytes) {
   void* raw =
       ::mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (raw == MAP_FAILED) throw std::bad_alloc();
-  const auto start = reinterpret_cast<std::uintptr_t>(raw);
-  const std::uintptr_t aligned = (start + kHugePage - 1) / kHugePage * kHugePage;
-  if (aligned > start) ::munmap(raw, aligned - start);
-  const std::uintptr_t end = start + size + kHugePage;
+  // Pointer arithmetic on the mapping itself, not integers cast back to pointers.
+  char* const start = static_cast<char*>(raw);
+  const std::size_t misalign = reinterpret_cast<std::uintptr_t>(start) % kHugePage;
+  const std::size_t lead = misalign == 0 ? 0 : kHugePage - misalign;
+  char* const aligned = start + lead;
+  if (lead > 0) ::munmap(start, lead);
+  char* const end = start + size + kHugePage;
   if (end > aligned + size)
-    ::munmap(reinterpret_cast<void*>(aligned + size), end - (aligned + size));
-  void* p = reinterpret_cast<void*>(aligned);
+    ::munmap(aligned + size, static_cast<std::size_t>(end - (aligned + size)));
+  void* p = aligned;
   ::madvise(p, size, MADV_HUGEPAGE);  // advice only: without THP this is ordinary memory
   return p;
 }
