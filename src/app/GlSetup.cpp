@@ -1,13 +1,14 @@
 #include "GlSetup.h"
 
 #include <QVTKOpenGLStereoWidget.h>
-#include <vtkOpenGLRenderWindow.h>
 #include <QSurfaceFormat>
+
+#include "render/RenderWindowSetup.h"
 
 namespace sharksim::app {
 
 void setUpOpenGl() {
-  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
+  render::setUpRenderingDefaults();
   QSurfaceFormat format = QVTKOpenGLStereoWidget::defaultFormat();
   format.setOption(QSurfaceFormat::DeprecatedFunctions);  // no forward-compatible context
   QSurfaceFormat::setDefaultFormat(format);

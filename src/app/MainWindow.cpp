@@ -33,6 +33,7 @@
 #include "core/track/QcFlags.h"
 #include "core/track/QcWarnings.h"
 #include "render/PlaybackScene.h"
+#include "render/RenderWindowSetup.h"
 #include "render/TrackScene.h"
 #include "render/ViewDefaults.h"
 #include "ui_MainWindow.h"
@@ -61,12 +62,7 @@ MainWindow::MainWindow(QWidget* parent)
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   ui_->trackView->setRenderWindow(window);
   render_window_ = window;
-  // No multisampling and no FXAA: under Mesa llvmpipe (headless machines, VMs) either costs more
-  // than the whole scene (FXAA alone took the sample's window from 17 to 12 frames/s).
-  window->SetMultiSamples(0);
-  vtkNew<vtkRenderer> renderer;
-  window->AddRenderer(renderer);
-  renderer_ = renderer;
+  renderer_ = render::setUpRenderWindow(window);  // as every offscreen view is
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   ui_->trackView->interactor()->SetInteractorStyle(style);
   setUpTrackViewInput();
@@ -247,10 +243,7 @@ void MainWindow::reportError(const QString& action, const QString& message) {
 }
 
 void MainWindow::render() {
-  // VTK's Qt adapter caps lines at 1 px when it creates its context, for the forward-compatible
-  // contexts Qt asks for by default; ours allows wide lines (GlSetup.h), so use them: otherwise
-  // VTK draws each path line 2w - 1 times. A setter: it changes nothing once it is 0.
-  render_window_->SetForceMaximumHardwareLineWidth(0);
+  render::allowWideLines(render_window_);
   render_window_->Render();
 }
 

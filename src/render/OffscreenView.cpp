@@ -15,6 +15,7 @@
 #include "core/util/AtomicFile.h"
 #include "core/util/PixelSize.h"
 #include "render/RenderDisplay.h"
+#include "render/RenderWindowSetup.h"
 
 namespace sharksim::render {
 
@@ -31,10 +32,8 @@ OffscreenView::OffscreenView(int width, int height) : width_(width), height_(hei
   requireRenderDisplay();
   window_ = vtkSmartPointer<vtkRenderWindow>::New();
   window_->SetOffScreenRendering(1);
-  window_->SetMultiSamples(0);
   window_->SetSize(width, height);
-  renderer_ = vtkSmartPointer<vtkRenderer>::New();
-  window_->AddRenderer(renderer_);
+  renderer_ = setUpRenderWindow(window_);
 }
 
 OffscreenView::~OffscreenView() = default;
