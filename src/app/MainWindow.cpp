@@ -206,12 +206,12 @@ void MainWindow::showTime(double t_s, double wall_dt_s) {
 void MainWindow::focusSelectedFix() {
   const QModelIndexList rows = ui_->qcTableView->selectionModel()->selectedRows();
   if (rows.isEmpty() || !model_->table() || scene_->empty()) {
-    if (!scene_->empty()) scene_->track().highlightFix(std::nullopt);
+    scene_->highlightFix(std::nullopt);
     render();
     return;
   }
   const std::size_t fix = model_->fixIndex(sorted_->mapToSource(rows.first()).row());
-  scene_->track().highlightFix(fix);
+  scene_->highlightFix(fix);
   // The animation jumps to the fix's time: the camera, following the shark, goes with it.
   playback_->seek(session_->table.t_s(fix));
 }

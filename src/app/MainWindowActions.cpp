@@ -31,7 +31,6 @@
 #include "core/track/QcCsv.h"
 #include "core/util/AtomicFile.h"
 #include "render/PlaybackScene.h"
-#include "render/TrackScene.h"
 #include "ui_MainWindow.h"
 
 namespace sharksim::app {
@@ -192,7 +191,7 @@ void MainWindow::connectActions() {
           [this] { QMessageBox::about(this, tr("About SharkSim"), aboutHtml()); });
   connect(ui_->flaggedOnlyCheck, &QCheckBox::toggled, this, [this](bool only) {
     model_->setFlaggedOnly(only);
-    if (!scene_->empty()) scene_->track().highlightFix(std::nullopt);
+    scene_->highlightFix(std::nullopt);
     render();
   });
   connect(ui_->qcTableView->selectionModel(), &QItemSelectionModel::selectionChanged, this,

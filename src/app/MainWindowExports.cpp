@@ -35,7 +35,6 @@
 #include "core/track/QcCsv.h"
 #include "core/util/AtomicFile.h"
 #include "render/PlaybackScene.h"
-#include "render/TrackScene.h"
 #include "ui_MainWindow.h"
 
 namespace sharksim::app {

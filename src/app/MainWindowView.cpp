@@ -53,7 +53,7 @@ void MainWindow::showTrackViewToolTip() {
     const double ratio = ui_->trackView->devicePixelRatioF();
     const int x = static_cast<int>(hover_pos_.x() * ratio);
     const int y = static_cast<int>((ui_->trackView->height() - hover_pos_.y()) * ratio);
-    if (const auto family = scene_->track().legendFamilyAt(x, y)) {
+    if (const auto family = scene_->legendFamilyAt(x, y)) {
       text = flagDescriptions(render::flagFamilyStyle(*family).bits);
     }
   }
@@ -196,7 +196,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
       if (dragging_ && mode == render::CameraMode::Orbit) {
         const QPoint d = static_cast<QMouseEvent*>(event)->pos() - drag_from_;
         drag_from_ = static_cast<QMouseEvent*>(event)->pos();
-        scene_->cameraRig().orbitBy(0.4 * d.x(), 0.4 * d.y());
+        scene_->orbitBy(0.4 * d.x(), 0.4 * d.y());
         redraw();
         return true;
       }
@@ -217,7 +217,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
         scene_->zoomAt(at.x() * ratio, (ui_->trackView->height() - at.y()) * ratio, factor);
       } else {
         // Follow, orbit and map views stay centred on the animal.
-        scene_->cameraRig().zoomBy(factor);
+        scene_->zoomBy(factor);
       }
       redraw();
       return true;

@@ -615,6 +615,22 @@ const SimFrame& PlaybackScene::frame() const {
   return parts_->frame;
 }
 
+void PlaybackScene::highlightFix(std::optional<std::size_t> fix_index) {
+  if (!empty()) parts_->track.highlightFix(fix_index);
+}
+
+std::optional<FlagFamily> PlaybackScene::legendFamilyAt(int x_px, int y_px) const {
+  return parts_->track.legendFamilyAt(x_px, y_px);
+}
+
+void PlaybackScene::orbitBy(double dazimuth_deg, double delevation_deg) {
+  parts_->rig.orbitBy(dazimuth_deg, delevation_deg);
+}
+
+void PlaybackScene::zoomBy(double factor) {
+  parts_->rig.zoomBy(factor);
+}
+
 TrackScene& PlaybackScene::track() {
   return parts_->track;
 }

@@ -80,6 +80,17 @@ class PlaybackScene {
   void setPlaybackRate(double rate);
   const SimFrame& frame() const;
 
+  // What the window's table and input reach, so front ends never need the parts below:
+  // a halo around one fix (the QC table's selection), or none;
+  void highlightFix(std::optional<std::size_t> fix_index);
+  // the legend row under viewport pixel (x, y), origin bottom-left, for tool tips;
+  std::optional<FlagFamily> legendFamilyAt(int x_px, int y_px) const;
+  // orbit only: turn round the shark (positive azimuth clockwise from above) and tilt;
+  void orbitBy(double dazimuth_deg, double delevation_deg);
+  // follow, orbit and top: come `factor` times closer (> 1) or go away.
+  void zoomBy(double factor);
+
+  // The parts, for render's own tests.
   TrackScene& track();
   const SharkActor* shark() const;
   // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
