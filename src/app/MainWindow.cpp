@@ -10,7 +10,6 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QCoreApplication>
-#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QHeaderView>
@@ -82,12 +81,8 @@ MainWindow::MainWindow(QWidget* parent)
   new QcTableFit(ui_->qcTableView);  // owned by the view
   ui_->qcDock->setMinimumWidth(300);
 
-  plots_ = new KinematicsPlots(this);
-  auto* plots_dock = new QDockWidget(tr("Kinematics: speed (top) and tail-beat frequency"), this);
-  plots_dock->setObjectName("plotsDock");
-  plots_dock->setWidget(plots_);
-  addDockWidget(Qt::BottomDockWidgetArea, plots_dock);
-  resizeDocks({plots_dock}, {300}, Qt::Vertical);
+  plots_ = ui_->plots;
+  resizeDocks({ui_->plotsDock}, {300}, Qt::Vertical);
 
   ui_->mainToolBar->addWidget(new QLabel(tr(" Individual: "), this));
   individual_picker_ = new QComboBox(this);

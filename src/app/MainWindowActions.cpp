@@ -43,95 +43,48 @@ const char* const kFileFilter =
 }  // namespace
 
 void MainWindow::buildMenus() {
-  QMenu* view = ui_->menuView;
-  view->addSeparator();
-  colouring_group_ = new QActionGroup(this);
-  const std::pair<render::PathColouring, QString> colourings[] = {
-      {render::PathColouring::Knots, tr("Colour path by &progress (thesis)")},
-      {render::PathColouring::Time, tr("Colour path by &time")},
-      {render::PathColouring::Speed, tr("Colour path by &speed")},
-      {render::PathColouring::Qc, tr("Colour path by &QC flag")}};
-  for (const auto& [colouring, label] : colourings) {
-    QAction* a = view->addAction(label);
-    a->setCheckable(true);
+  // The menus, their actions and shortcuts are ui/MainWindow.ui's; here only what they mean.
+  colouring_group_ = ui_->colouringGroup;
+  const std::pair<QAction*, render::PathColouring> colourings[] = {
+      {ui_->actionColourKnots, render::PathColouring::Knots},
+      {ui_->actionColourTime, render::PathColouring::Time},
+      {ui_->actionColourSpeed, render::PathColouring::Speed},
+      {ui_->actionColourQc, render::PathColouring::Qc}};
+  for (const auto& [a, colouring] : colourings) {
     a->setChecked(colouring == settings_.pathColouring());
     a->setData(QString::fromLatin1(render::pathColouringName(colouring)));
-    colouring_group_->addAction(a);
   }
-  view->addSeparator();
-  camera_group_ = new QActionGroup(this);
-  const std::tuple<render::CameraMode, QString, QString> cameras[] = {
-      {render::CameraMode::Follow, tr("&Follow the shark"), "F"},
-      {render::CameraMode::Orbit, tr("&Orbit the shark"), "O"},
-      {render::CameraMode::Top, tr("&Map (top down)"), "M"},
-      {render::CameraMode::Overview, tr("Whole &track"), "T"},
-      {render::CameraMode::Free, tr("Free &camera"), "C"}};
-  for (const auto& [mode, label, key] : cameras) {
-    QAction* a = view->addAction(label);
-    a->setCheckable(true);
-    a->setShortcut(QKeySequence(key));
+  camera_group_ = ui_->cameraGroup;
+  const std::pair<QAction*, render::CameraMode> cameras[] = {
+      {ui_->actionCameraFollow, render::CameraMode::Follow},
+      {ui_->actionCameraOrbit, render::CameraMode::Orbit},
+      {ui_->actionCameraTop, render::CameraMode::Top},
+      {ui_->actionCameraOverview, render::CameraMode::Overview},
+      {ui_->actionCameraFree, render::CameraMode::Free}};
+  for (const auto& [a, mode] : cameras) {
     a->setChecked(mode == settings_.cameraMode());
     a->setData(QString::fromLatin1(render::cameraModeName(mode)));
-    camera_group_->addAction(a);
   }
-  view->addSeparator();
   // Off by default: an animal shorter than 32 px is drawn enlarged, as a map symbol, and the
   // HUD says by how much.
-  QAction* true_size = view->addAction(tr("True &size of the animal"));
-  true_size->setObjectName("actionTrueSize");
-  true_size->setCheckable(true);
-  true_size->setShortcut(QKeySequence("S"));
-  true_size->setStatusTip(tr("Draw the animal at its true size in every view"));
-  connect(true_size, &QAction::toggled, this, [this](bool on) {
+  connect(ui_->actionTrueSize, &QAction::toggled, this, [this](bool on) {
     true_size_ = on;
     if (scene_->empty()) return;
     scene_->setTrueSize(on);
     render();
   });
-  QMenu* playback =
-      menuBar()
-          ->insertMenu(ui_->menuHelp->menuAction(), new QMenu(tr("&Playback", "menu"), this))
-          ->menu();
-  auto add = [&](const QString& label, const QKeySequence& key, auto slot) {
-    QAction* a = playback->addAction(label);
-    a->setShortcut(key);
-    a->setShortcutContext(Qt::WindowShortcut);
-    connect(a, &QAction::triggered, playback_, slot);
-    return a;
-  };
-  add(tr("&Play / pause"), QKeySequence(Qt::Key_Space), &PlaybackBar::togglePlay);
-  add(tr("Step &forward"), QKeySequence(QStringLiteral("Ctrl+Right")), &PlaybackBar::stepForward);
-  add(tr("Step &back"), QKeySequence(QStringLiteral("Ctrl+Left")), &PlaybackBar::stepBack);
-  add(tr("F&aster"), QKeySequence(Qt::Key_BracketRight), &PlaybackBar::faster);
-  add(tr("S&lower"), QKeySequence(Qt::Key_BracketLeft), &PlaybackBar::slower);
+  connect(ui_->actionPlayPause, &QAction::triggered, playback_, &PlaybackBar::togglePlay);
+  connect(ui_->actionStepForward, &QAction::triggered, playback_, &PlaybackBar::stepForward);
+  connect(ui_->actionStepBack, &QAction::triggered, playback_, &PlaybackBar::stepBack);
+  connect(ui_->actionFaster, &QAction::triggered, playback_, &PlaybackBar::faster);
+  connect(ui_->actionSlower, &QAction::triggered, playback_, &PlaybackBar::slower);
 
-  QMenu* file = ui_->menuFile;
-  QAction* before = ui_->actionQuit;
-  auto exportAction = [&](const QString& label, const QString& tip, const char* name) {
-    QAction* a = new QAction(label, this);
-    a->setStatusTip(tip);
-    a->setToolTip(tip);
-    a->setObjectName(name);
-    file->insertAction(before, a);
-    return a;
-  };
-  QAction* kinematics =
-      exportAction(tr("Export &kinematics as CSV..."),
-                   tr("Path state and locomotion at a time step you choose (offered: a tenth of "
-                      "the median fix interval), the same file as sharksim-cli kinematics"),
-                   "actionExportKinematics");
-  QAction* video =
-      exportAction(tr("Export &video..."), tr("MP4 (ffmpeg) or OGV of the playback, at any size"),
-                   "actionExportVideo");
-  QAction* plots = exportAction(tr("Export &plots..."), tr("The kinematics plots as PNG or SVG"),
-                                "actionExportPlots");
+  QAction* kinematics = ui_->actionExportKinematics;
+  QAction* video = ui_->actionExportVideo;
+  QAction* plots = ui_->actionExportPlots;
+  QAction* preferences = ui_->actionPreferences;
   path_actions_ = {kinematics, video, plots, ui_->actionSaveScreenshot, ui_->actionResetView};
-  file->insertSeparator(before);
   buildMapLayerMenu();
-  QAction* preferences =
-      exportAction(tr("P&references..."), tr("Body length, QC preset and vmax, harmonics, spline"),
-                   "actionPreferences");
-  file->insertSeparator(before);
   connect(kinematics, &QAction::triggered, this, [this] {
     if (!session_ || !session_->sim) return;
     KinematicsStepDialog dialog(session_->sim->startTime_s(), session_->sim->endTime_s(),

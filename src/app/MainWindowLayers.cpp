@@ -29,18 +29,8 @@ QStringList toQStrings(const std::vector<std::string>& strings) {
 }  // namespace
 
 void MainWindow::buildMapLayerMenu() {
-  QMenu* file = ui_->menuFile;
-  QAction* before = ui_->actionQuit;
-  auto* add = new QAction(tr("Add map &layer..."), this);
-  add->setObjectName("actionAddMapLayer");
-  add->setStatusTip(
-      tr("Draw a shapefile, GeoPackage, GeoJSON or KML file, or a CSV of "
-         "receiver stations (name, lon, lat), under this lon/lat track"));
-  auto* remove = new QAction(tr("Remove map layers"), this);
-  remove->setObjectName("actionRemoveMapLayers");
-  remove->setStatusTip(tr("Forget the layers added to this track (the land stays)"));
-  file->insertAction(before, add);
-  file->insertAction(before, remove);
+  QAction* add = ui_->actionAddMapLayer;
+  QAction* remove = ui_->actionRemoveMapLayers;
   map_actions_ = {add, remove};
   connect(add, &QAction::triggered, this, [this] {
     if (!session_) return;

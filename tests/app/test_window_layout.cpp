@@ -2,10 +2,12 @@
 // resize, the QC table without horizontal scrolling.
 #include <gtest/gtest.h>
 
+#include <QActionGroup>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenuBar>
 #include <QScrollBar>
 #include <QTableView>
 #include <QTest>
@@ -117,6 +119,37 @@ TEST_F(MainWindowTest, At1024x700TheLegendLeavesTheTitleClear) {
     window_->grabWindow().save(
         outputPath(QString("window_1024_title_%1.png").arg(QFileInfo(file).baseName())));
   }
+}
+
+// The menus come from ui/MainWindow.ui; the code gives them meaning. What a user finds there:
+TEST_F(MainWindowTest, TheMenusHoldEveryActionWithItsShortcut) {
+  QStringList menus;
+  for (QAction* menu : window_->menuBar()->actions()) menus << menu->text();
+  EXPECT_EQ(menus, (QStringList{"&File", "&View", "&Playback", "&Help"}));
+  auto shortcutOf = [&](const char* name) {
+    auto* action = window_->findChild<QAction*>(name);
+    return action ? action->shortcut().toString() : QString("(missing)");
+  };
+  EXPECT_EQ(shortcutOf("actionPlayPause"), "Space");
+  EXPECT_EQ(shortcutOf("actionStepForward"), "Ctrl+Right");
+  EXPECT_EQ(shortcutOf("actionStepBack"), "Ctrl+Left");
+  EXPECT_EQ(shortcutOf("actionCameraFollow"), "F");
+  EXPECT_EQ(shortcutOf("actionCameraOverview"), "T");
+  EXPECT_EQ(shortcutOf("actionTrueSize"), "S");
+  // One colouring and one camera at a time, each naming what it sets.
+  auto* colourings = window_->findChild<QActionGroup*>("colouringGroup");
+  auto* cameras = window_->findChild<QActionGroup*>("cameraGroup");
+  ASSERT_NE(colourings, nullptr);
+  ASSERT_NE(cameras, nullptr);
+  EXPECT_TRUE(colourings->isExclusive());
+  EXPECT_EQ(colourings->actions().size(), 4);
+  EXPECT_EQ(cameras->actions().size(), 5);
+  QStringList modes;
+  for (QAction* a : cameras->actions()) modes << a->data().toString();
+  EXPECT_EQ(modes, (QStringList{"follow", "orbit", "top", "overview", "free"}));
+  int checked = 0;
+  for (QAction* a : colourings->actions()) checked += a->isChecked();
+  EXPECT_EQ(checked, 1);
 }
 
 }  // namespace
