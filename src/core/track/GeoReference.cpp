@@ -29,6 +29,28 @@ GeoOrigin trackCentre(const FixVector& fixes) {
   return {lat, lon};
 }
 
+// The azimuthal equidistant plane of a wide track: about the frame's centre, shifted so the
+// origin sits at (0, 0). Built once per track, not once per fix (it copies the ellipsoid's
+// series coefficients).
+class AzimuthalPlane {
+ public:
+  explicit AzimuthalPlane(const GeoFrame& frame)
+      : frame_(frame), projection_(GeographicLib::Geodesic::WGS84()) {}
+  PlanePoint forward(double lon_deg, double lat_deg) const {
+    PlanePoint p;
+    double azi, rk;
+    projection_.Forward(frame_.centre.lat_deg, frame_.centre.lon_deg, lat_deg, lon_deg, p.x_m,
+                        p.y_m, azi, rk);
+    p.x_m -= frame_.shift_x_m;
+    p.y_m -= frame_.shift_y_m;
+    return p;
+  }
+
+ private:
+  const GeoFrame& frame_;
+  GeographicLib::AzimuthalEquidistant projection_;
+};
+
 }  // namespace
 
 bool isValidLonLat(double lon_deg, double lat_deg) {
@@ -76,16 +98,17 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   // projection, and shape distortion stays small within a few thousand km of it.
   frame.projection = GeoProjection::AzimuthalEquidistant;
   frame.centre = trackCentre(fixes);
-  const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
-  double azi, rk;
-  projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, frame.origin.lat_deg,
-                     frame.origin.lon_deg, frame.shift_x_m, frame.shift_y_m, azi, rk);
+  // The origin keeps plane coordinates (0, 0): the shift is the origin's place about the centre.
+  const PlanePoint origin =
+      AzimuthalPlane(frame).forward(frame.origin.lon_deg, frame.origin.lat_deg);
+  frame.shift_x_m = origin.x_m;
+  frame.shift_y_m = origin.y_m;
+  const AzimuthalPlane plane(frame);
   for (auto& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
-    projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, f.lat_deg, f.lon_deg, f.x_m,
-                       f.y_m, azi, rk);
-    f.x_m -= frame.shift_x_m;
-    f.y_m -= frame.shift_y_m;
+    const PlanePoint p = plane.forward(f.lon_deg, f.lat_deg);
+    f.x_m = p.x_m;
+    f.y_m = p.y_m;
   }
   return frame;
 }
@@ -98,13 +121,7 @@ PlanePoint planeOf(const GeoFrame& frame, double lon_deg, double lat_deg) {
     tangent.Forward(lat_deg, lon_deg, 0.0, p.x_m, p.y_m, z_unused);
     return p;
   }
-  const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
-  double azi, rk;
-  projection.Forward(frame.centre.lat_deg, frame.centre.lon_deg, lat_deg, lon_deg, p.x_m, p.y_m,
-                     azi, rk);
-  p.x_m -= frame.shift_x_m;
-  p.y_m -= frame.shift_y_m;
-  return p;
+  return AzimuthalPlane(frame).forward(lon_deg, lat_deg);
 }
 
 LonLat lonLatOf(const GeoFrame& frame, double x_m, double y_m) {
