@@ -36,11 +36,11 @@ TEST(QcPresets, EveryPresetHasItsValuesAndASource) {
   EXPECT_DOUBLE_EQ(acoustic.vmax_m_s, 14.0);  // 10 body lengths/s
   EXPECT_DOUBLE_EQ(acoustic.detection_range_m, 500.0);
   EXPECT_EQ(acoustic.false_detection_window_s, 3600.0);
-  EXPECT_FALSE(acoustic.spike_filter);
+  EXPECT_FALSE(acoustic.spike.enabled);
   const QcOptions land = qcOptionsForPreset("terrestrial-gps", kGeo);
   EXPECT_DOUBLE_EQ(land.vmax_m_s, 25.9);
-  EXPECT_NEAR(land.spike_angle1_deg, 14.07, 0.01);  // cos(180 - 14.07 deg) = -0.97
-  EXPECT_NEAR(land.spike_min_speed_m_s * 3600.0, 1500.0, 1e-9);
+  EXPECT_NEAR(land.spike.angle1_deg, 14.07, 0.01);  // cos(180 - 14.07 deg) = -0.97
+  EXPECT_NEAR(land.spike.min_speed_m_s * 3600.0, 1500.0, 1e-9);
   EXPECT_FALSE(qcOptionsForPreset("argos-marine-mammal", kGeo).false_detection_window_s);
 }
 

@@ -201,7 +201,7 @@ TEST(QualityControl, PresetsScaleWithBodyLength) {
   EXPECT_EQ(qcOptionsForPreset("auto", CoordinateKind::Geographic).preset, "argos-marine-mammal");
   EXPECT_EQ(qcOptionsForPreset("auto", CoordinateKind::LocalMetres).preset, "leopard-shark-auv");
   EXPECT_DOUBLE_EQ(
-      *qcOptionsForPreset("argos-marine-mammal", CoordinateKind::Geographic).spike_distance1_m,
+      *qcOptionsForPreset("argos-marine-mammal", CoordinateKind::Geographic).spike.distance1_m,
       2500.0);
   EXPECT_THROW(qcOptionsForPreset("seagull", CoordinateKind::Geographic), std::invalid_argument);
 }
@@ -286,7 +286,7 @@ std::string fastFlyer() {
 
 TEST(QcWarnings, APresetFlaggingMostFixesAsTooFastSaysSoWithTheSpeedsTheDataShow) {
   QcOptions seal = qcOptionsForPreset("argos-marine-mammal", CoordinateKind::Geographic);
-  seal.spike_filter = false;
+  seal.spike.enabled = false;
   const QcTable t = qc(fastFlyer(), seal);
   ASSERT_GT(t.summary.flag_counts.at("speed"), 15u);  // over a quarter of 60
   EXPECT_NEAR(sustainedSpeedP95_m_s(t), 12.0, 1e-9);

@@ -82,18 +82,18 @@ QcOptions qcOptionsForPreset(const std::string& name, CoordinateKind coordinates
   QcOptions o;
   o.preset = name;
   auto inMedianSteps = [&o](double first, double second) {
-    o.spike_distance1_m.reset();
-    o.spike_distance2_m.reset();
-    o.spike_distance1_steps = first;
-    o.spike_distance2_steps = second;
+    o.spike.distance1_m.reset();
+    o.spike.distance2_m.reset();
+    o.spike.distance1_steps = first;
+    o.spike.distance2_steps = second;
   };
   if (name == "leopard-shark-auv") {
     o.vmax_m_s = 2.0 * body_length_m;
     inMedianSteps(3.0, 6.0);
   } else if (name == "argos-marine-mammal") {
     o.vmax_m_s = 2.0;
-    o.spike_distance1_m = 2500.0;
-    o.spike_distance2_m = 5000.0;
+    o.spike.distance1_m = 2500.0;
+    o.spike.distance2_m = 5000.0;
   } else if (name == "seabird-argos") {
     o.vmax_m_s = 100.0 / 3.6;
     inMedianSteps(5.0, 10.0);
@@ -104,19 +104,19 @@ QcOptions qcOptionsForPreset(const std::string& name, CoordinateKind coordinates
     o.vmax_m_s = 10.0 * body_length_m;
     o.detection_range_m = 500.0;
     o.false_detection_window_s = 30.0 * 120.0;
-    o.spike_filter = false;
+    o.spike.enabled = false;
   } else if (name == "terrestrial-gps") {
     o.vmax_m_s = 25.9;
     // cos(angle) < -0.97 between the steps in and out is an angle at the fix below acos(0.97).
-    o.spike_angle1_deg = o.spike_angle2_deg = std::acos(0.97) * 180.0 / M_PI;
-    o.spike_distance1_m = o.spike_distance2_m = 0.0;
-    o.spike_min_speed_m_s = 1500.0 / 3600.0;
+    o.spike.angle1_deg = o.spike.angle2_deg = std::acos(0.97) * 180.0 / M_PI;
+    o.spike.distance1_m = o.spike.distance2_m = 0.0;
+    o.spike.min_speed_m_s = 1500.0 / 3600.0;
   } else if (name == "gps") {
     o.vmax_m_s = 30.0;
     inMedianSteps(10.0, 20.0);
   } else if (name == "none") {
     o.vmax_m_s = std::numeric_limits<double>::infinity();
-    o.spike_filter = false;
+    o.spike.enabled = false;
   } else {
     std::string known;
     for (const auto& p : qcPresets()) known += (known.empty() ? "" : ", ") + p.name;

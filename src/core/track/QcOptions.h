@@ -21,6 +21,23 @@ const char* speedFilterName(SpeedFilterKind kind);
 // Throws std::invalid_argument naming the accepted values.
 SpeedFilterKind speedFilterFromName(const std::string& name);
 
+// Spike test (Freitas et al. 2008): a fix is a spike when both angles to its neighbours are below
+// angle and both step lengths above distance, for either (angle, distance) pair.
+struct SpikeTestOptions {
+  bool enabled = true;
+  double angle1_deg = 15.0;
+  double angle2_deg = 25.0;
+  // Distance limits: absolute metres, or (when unset) multiples of the median step length, so
+  // the test scales from Argos kilometres to AUV metres.
+  std::optional<double> distance1_m = 2500.0;
+  std::optional<double> distance2_m = 5000.0;
+  double distance1_steps = 5.0;
+  double distance2_steps = 10.0;
+  // A spike's two steps must also be faster than this (Bjørneraas et al. 2010 test speeds, not
+  // distances); 0: no speed condition.
+  double min_speed_m_s = 0.0;
+};
+
 struct QcOptions {
   std::string preset = "auto";  // name of the preset these values came from
   std::string preset_reason;    // why auto chose it ("sensor-type gps, taxon Larus: a bird")
@@ -37,20 +54,7 @@ struct QcOptions {
   // Gap threshold: explicit seconds, or gap_factor x median interval when unset.
   std::optional<double> gap_threshold_s;
   double gap_factor = 10.0;
-  bool spike_filter = true;
-  // Spike test (Freitas et al. 2008): a fix is a spike when both angles to its neighbours are below
-  // angle and both step lengths above distance, for either (angle, distance) pair.
-  double spike_angle1_deg = 15.0;
-  double spike_angle2_deg = 25.0;
-  // Distance limits: absolute metres, or (when set) multiples of the median step length, so the
-  // test scales from Argos kilometres to AUV metres.
-  std::optional<double> spike_distance1_m = 2500.0;
-  std::optional<double> spike_distance2_m = 5000.0;
-  double spike_distance1_steps = 5.0;
-  double spike_distance2_steps = 10.0;
-  // A spike's two steps must also be faster than this (Bjørneraas et al. 2010 test speeds, not
-  // distances); 0: no speed condition.
-  double spike_min_speed_m_s = 0.0;
+  SpikeTestOptions spike;
 };
 
 struct QcPreset {

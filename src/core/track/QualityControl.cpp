@@ -223,15 +223,15 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
   }
   scratch.assign(steps.begin(), steps.end());
   const double median_step_m = median(scratch);
-  if (options.spike_filter) {
+  if (options.spike.enabled) {
     detail::SpikeLimits limits;
-    limits.angle1_deg = options.spike_angle1_deg;
-    limits.angle2_deg = options.spike_angle2_deg;
+    limits.angle1_deg = options.spike.angle1_deg;
+    limits.angle2_deg = options.spike.angle2_deg;
     limits.distance1_m =
-        options.spike_distance1_m.value_or(options.spike_distance1_steps * median_step_m);
+        options.spike.distance1_m.value_or(options.spike.distance1_steps * median_step_m);
     limits.distance2_m =
-        options.spike_distance2_m.value_or(options.spike_distance2_steps * median_step_m);
-    limits.min_speed_m_s = options.spike_min_speed_m_s;
+        options.spike.distance2_m.value_or(options.spike.distance2_steps * median_step_m);
+    limits.min_speed_m_s = options.spike.min_speed_m_s;
     const std::vector<bool> spikes = detail::spikeFilter(fixes, kept, steps, limits, metric);
     for (std::size_t k = 0; k < kept.size(); ++k) {
       if (spikes[k]) fixes[kept[k]].flags |= kSpike;
