@@ -13,6 +13,10 @@
 namespace sharksim::cli {
 namespace {
 
+constexpr const char* kRenderHelp =
+    "Render the playback scene to a PNG at one clock time (title, time stamp, scale bar, "
+    "north arrow and legend), at any size; or time N frames of playback with --benchmark";
+
 struct RenderArguments {
   SceneArguments scene;
   std::optional<double> time_s;
@@ -61,11 +65,7 @@ int runBenchmark(OffscreenPlayback& playback, const RenderArguments& args) {
 
 Runner addRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArguments>();
-  CLI::App* command = app.add_subcommand(
-      "render",
-      "Render the playback scene to a PNG at one clock time (title, time stamp, scale bar, "
-      "north arrow and legend), at any size; or time N frames of playback with --benchmark");
-  addSceneArguments(*command, args->scene);
+  CLI::App* command = addSceneCommand(app, "render", kRenderHelp, args->scene);
   command->add_option("--time", args->time_s,
                       "Clock time, s since the individual's first fix (default: the middle)");
   command->add_option("--out", args->out, "Output PNG; written atomically");

@@ -12,7 +12,9 @@
 
 namespace sharksim::cli {
 
-void addSceneArguments(CLI::App& command, SceneArguments& args) {
+CLI::App* addSceneCommand(CLI::App& app, const std::string& name, const std::string& description,
+                          SceneArguments& args) {
+  CLI::App& command = *app.add_subcommand(name, description);
   addTrackArguments(command, args.track);
   addQcArguments(command, args.track);
   addModelArguments(command, args.model);
@@ -44,6 +46,7 @@ void addSceneArguments(CLI::App& command, SceneArguments& args) {
                    "Leave out the land (Natural Earth) under lon/lat tracks");
   command.add_flag("--no-graticule", args.no_graticule,
                    "Leave out the lines of latitude and longitude of lon/lat tracks");
+  return &command;
 }
 
 void parseSize(const std::string& text, const std::string& option, int& width, int& height) {

@@ -30,7 +30,10 @@ struct SceneArguments {
   int width = 0, height = 0;  // parsed from size
 };
 
-void addSceneArguments(CLI::App& command, SceneArguments& args);
+// A subcommand of app that draws the playback scene, with the track, QC, model and scene options
+// into args; the caller adds its own.
+CLI::App* addSceneCommand(CLI::App& app, const std::string& name, const std::string& description,
+                          SceneArguments& args);
 // Parses --size; throws UsageError.
 void finishSceneArguments(SceneArguments& args);
 

@@ -18,6 +18,10 @@
 namespace sharksim::cli {
 namespace {
 
+constexpr const char* kVideoHelp =
+    "Write the playback scene as a video: MP4 (H.264) through ffmpeg, or OGV (Theora) "
+    "through VTK when ffmpeg is missing or the name ends in .ogv";
+
 struct VideoArguments {
   SceneArguments scene;
   std::string out;
@@ -57,11 +61,7 @@ class ProgressBar {
 
 Runner addVideoCommand(CLI::App& app) {
   auto args = std::make_shared<VideoArguments>();
-  CLI::App* command = app.add_subcommand(
-      "video",
-      "Write the playback scene as a video: MP4 (H.264) through ffmpeg, or OGV (Theora) "
-      "through VTK when ffmpeg is missing or the name ends in .ogv");
-  addSceneArguments(*command, args->scene);
+  CLI::App* command = addSceneCommand(app, "video", kVideoHelp, args->scene);
   command->add_option("--out", args->out, "Output .mp4 or .ogv; written atomically")->required();
   command->add_option("--from", args->from_s,
                       "First clock time, s since the first fix (default: the first used fix)");
