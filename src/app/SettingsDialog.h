@@ -1,14 +1,16 @@
 // Preferences: the animal (body length and the size class it gives), QC preset and vmax, the
-// tail-beat harmonics and the spline. Edits a copy of AppSettings; the window applies it.
+// tail-beat harmonics and the spline. Edits a copy of AppSettings; the window applies it. The
+// form itself is ui/SettingsDialog.ui.
 #pragma once
 
 #include <QDialog>
+#include <memory>
 
 #include "AppSettings.h"
 
-class QComboBox;
-class QDoubleSpinBox;
-class QLabel;
+namespace Ui {
+class SettingsDialog;
+}
 
 namespace sharksim::app {
 
@@ -17,19 +19,14 @@ class SettingsDialog : public QDialog {
 
  public:
   SettingsDialog(const AppSettings& settings, QWidget* parent = nullptr);
+  ~SettingsDialog() override;
   AppSettings settings() const;
 
  private:
   void showSizeClass();
 
   AppSettings settings_;
-  QDoubleSpinBox* body_length_ = nullptr;
-  QLabel* size_class_ = nullptr;
-  QComboBox* preset_ = nullptr;
-  QComboBox* speed_filter_ = nullptr;
-  QDoubleSpinBox* vmax_ = nullptr;
-  QComboBox* harmonics_ = nullptr;
-  QComboBox* spline_ = nullptr;
+  std::unique_ptr<Ui::SettingsDialog> ui_;
 };
 
 }  // namespace sharksim::app

@@ -19,6 +19,7 @@ vtk_module_autoinit(TARGETS sharksim_app_tests MODULES ${VTK_LIBRARIES})
 # platform.
 sharksim_add_test_suite(sharksim_plots_tests LABEL app GL
   SOURCES test_kinematics_plots.cpp test_playback_bar.cpp test_qc_table_fit.cpp
+          test_settings_dialog.cpp
   LIBRARIES sharksim_app Qt5::Test GTest::gtest_main
   DEFINITIONS ${SHARKSIM_APP_TEST_OUTPUT})
 vtk_module_autoinit(TARGETS sharksim_plots_tests MODULES ${VTK_LIBRARIES})
