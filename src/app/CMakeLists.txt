@@ -26,6 +26,7 @@ add_library(sharksim_app STATIC
   MainWindowSession.cpp
   MainWindowView.cpp
   PlaybackBar.cpp
+  PlaybackView.cpp
   PlotTimeAxis.cpp
   QcTableFit.cpp
   QcTableModel.cpp

@@ -1,22 +1,13 @@
 #include "MainWindow.h"
 
-#include <QVTKOpenGLStereoWidget.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkNew.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkRenderer.h>
 #include <QActionGroup>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QCoreApplication>
-#include <QDragEnterEvent>
-#include <QDropEvent>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QMessageBox>
-#include <QMimeData>
 #include <QSortFilterProxyModel>
 #include <QTimer>
 #include <algorithm>
@@ -24,6 +15,7 @@
 
 #include "KinematicsPlots.h"
 #include "PlaybackBar.h"
+#include "PlaybackView.h"
 #include "QcTableFit.h"
 #include "QcTableModel.h"
 #include "RecentFiles.h"
@@ -32,8 +24,6 @@
 #include "core/track/QcFlags.h"
 #include "core/track/QcWarnings.h"
 #include "render/PlaybackScene.h"
-#include "render/RenderWindowSetup.h"
-#include "render/TrackScene.h"
 #include "render/ViewDefaults.h"
 #include "ui_MainWindow.h"
 
@@ -48,8 +38,6 @@ namespace sharksim::app {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       ui_(std::make_unique<Ui::MainWindow>()),
-      scene_(std::make_unique<render::PlaybackScene>()),
-      placeholder_(std::make_unique<render::TrackScene>()),
       recent_(std::make_unique<RecentFiles>()),
       settings_(AppSettings::load()) {
   initResources();
@@ -58,13 +46,7 @@ MainWindow::MainWindow(QWidget* parent)
   icon.addFile(":/icons/sharksim-64.png");
   setWindowIcon(icon);
 
-  vtkNew<vtkGenericOpenGLRenderWindow> window;
-  ui_->trackView->setRenderWindow(window);
-  render_window_ = window;
-  renderer_ = render::setUpRenderWindow(window);  // as every offscreen view is
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  ui_->trackView->interactor()->SetInteractorStyle(style);
-  setUpTrackViewInput();
+  scene_ = &ui_->trackView->scene();
 
   playback_ = new PlaybackBar(this);
   ui_->centralLayout->addWidget(playback_);
@@ -93,12 +75,12 @@ MainWindow::MainWindow(QWidget* parent)
   individual_picker_->setEnabled(false);
   ui_->mainToolBar->addWidget(individual_picker_);
 
-  placeholder_->showMessage(renderer_,
-                            tr("Open a track file: File > Open, or drop it here.").toStdString());
+  ui_->trackView->showMessage(tr("Open a track file: File > Open, or drop it here."));
   buildMenus();
   updateActions();
   connectActions();
   connectExports();
+  connectTrackView();
   rebuildRecentMenu();
   statusBar()->showMessage(tr("Open a track file (File > Open, or drop it on the window)."));
 }
@@ -139,16 +121,15 @@ void MainWindow::showTable(bool series_ready) {
   ui_->flagCountsLabel->setText(counts);
   ui_->flagCountsLabel->setToolTip(flagCountsToolTip(session_->table));
   setWindowTitle(QString::fromStdString(session_->title()) + " - SharkSim");
-  placeholder_->clear();
+  ui_->trackView->clearMessage();
   updateActions();
   if (!session_->sim) {
     playback_->clearTrack();
-    placeholder_->showMessage(renderer_,
-                              tr("No fix is used: tick some in the QC table.").toStdString());
+    ui_->trackView->showMessage(tr("No fix is used: tick some in the QC table."));
     render();
     return;
   }
-  scene_->build(*session_->sim, session_->table, renderer_, playbackOptions(),
+  scene_->build(*session_->sim, session_->table, renderer(), playbackOptions(),
                 std::move(prepared_scene_));
   playback_->setTrack(session_->sim->startTime_s(), session_->sim->endTime_s(),
                       session_->table.time_kind, session_->table.summary.start_time_s);
@@ -223,13 +204,6 @@ QStringList MainWindow::individuals() const {
   return ids;
 }
 
-QVTKOpenGLStereoWidget* MainWindow::trackView() const {
-  return ui_->trackView;
-}
-vtkRenderer* MainWindow::renderer() const {
-  return renderer_;
-}
-
 void MainWindow::reportError(const QString& action, const QString& message) {
   last_error_ = message;
   emit errorOccurred(message);
@@ -238,20 +212,7 @@ void MainWindow::reportError(const QString& action, const QString& message) {
 }
 
 void MainWindow::render() {
-  render::allowWideLines(render_window_);
-  render_window_->Render();
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  const QList<QUrl> urls = event->mimeData()->urls();
-  if (!urls.isEmpty() && urls.first().isLocalFile()) event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event) {
-  const QList<QUrl> urls = event->mimeData()->urls();
-  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
-  event->acceptProposedAction();
-  openFile(urls.first().toLocalFile());
+  ui_->trackView->render();
 }
 
 }  // namespace sharksim::app

@@ -19,9 +19,6 @@
 class QActionGroup;
 class QComboBox;
 class QSortFilterProxyModel;
-class QTimer;
-class QVTKOpenGLStereoWidget;
-class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
 namespace Ui {
@@ -32,13 +29,13 @@ namespace sharksim::render {
 class PlaybackScene;
 struct PlaybackPrep;
 struct PlaybackOptions;
-class TrackScene;
 }  // namespace sharksim::render
 
 namespace sharksim::app {
 
 class KinematicsPlots;
 class PlaybackBar;
+class PlaybackView;
 class QcTableModel;
 class RecentFiles;
 struct SessionUpdate;
@@ -86,18 +83,18 @@ class MainWindow : public QMainWindow {
   QSortFilterProxyModel* qcSortModel() const { return sorted_; }
   const QcTable* table() const;  // nullptr before the first successful open
   QStringList individuals() const;
-  QVTKOpenGLStereoWidget* trackView() const;
+  PlaybackView* trackView() const;
   vtkRenderer* renderer() const;
   KinematicsPlots* plots() const { return plots_; }
   PlaybackBar* playbackBar() const { return playback_; }
-  render::PlaybackScene* scene() const { return scene_.get(); }
+  render::PlaybackScene* scene() const { return scene_; }
   const AppSettings& settings() const { return settings_; }
   void applySettings(const AppSettings& settings);  // rebuilds the model if it changed
-  bool rendererIsReady() const { return warmed_up_; }
+  bool rendererIsReady() const;
 
  signals:
   void trackLoaded(const QString& path);
-  // The view has its OpenGL context and the scene's shaders are compiled (see warmUpRenderer):
+  // The view has its OpenGL context and the scene's shaders are compiled (PlaybackView::warmUp):
   // a file opened from now on loads without that cost.
   void rendererReady();
   void errorOccurred(const QString& message);
@@ -105,19 +102,12 @@ class MainWindow : public QMainWindow {
  protected:
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
-  bool eventFilter(QObject* watched, QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
   void showEvent(QShowEvent* event) override;
 
  private:
-  // Draws a tiny track once, out of sight of the user, after the view's first frame (when its
-  // OpenGL context exists): llvmpipe compiles every shader of the scene on its first use (70 ms
-  // for the sample), which would otherwise fall into the first file's load.
-  void warmUpRenderer();
-  // The 3D view's current frame from VTK's framebuffer; null before the view has a context.
-  QImage renderedView();
-  void setUpTrackViewInput();
-  void showTrackViewToolTip();
+  void connectTrackView();
+  void redrawPaused();  // the current time again, unless playing (whose next frame will)
   void buildMenus();
   void buildMapLayerMenu();
   QString mapNote() const;      // " - no land: ..." for the status bar, or ""
@@ -144,8 +134,7 @@ class MainWindow : public QMainWindow {
 
   std::unique_ptr<Ui::MainWindow> ui_;
   std::unique_ptr<TrackSession> session_;
-  std::unique_ptr<render::PlaybackScene> scene_;
-  std::unique_ptr<render::TrackScene> placeholder_;       // the "open a file" message
+  render::PlaybackScene* scene_ = nullptr;                // the view's
   std::shared_ptr<render::PlaybackPrep> prepared_scene_;  // from the loading thread, once
   std::unique_ptr<RecentFiles> recent_;
   AppSettings settings_;
@@ -158,17 +147,10 @@ class MainWindow : public QMainWindow {
   std::vector<QAction*> map_actions_;   // need a lon/lat track: add and remove map layers
   QActionGroup* colouring_group_ = nullptr;
   QActionGroup* camera_group_ = nullptr;
-  vtkGenericOpenGLRenderWindow* render_window_ = nullptr;  // owned by the view
-  vtkRenderer* renderer_ = nullptr;                        // owned by the render window
   bool dialogs_enabled_ = true;
   bool loading_ = false;
-  bool warmed_up_ = false;
   bool true_size_ = false;  // View > True size: the animal never drawn enlarged
   bool docks_sized_ = false;
-  QTimer* hover_timer_ = nullptr;  // tool tips over the 3D view
-  QPoint hover_pos_;
-  QPoint drag_from_;
-  bool dragging_ = false;
   QString last_error_;
 };
 

@@ -1,9 +1,5 @@
 // The main window's menus, shortcuts and exports: each action forwards to the session, the
 // playback bar, the scene or Exports.h, and reports errors the way the CLI prints them.
-#include <QVTKOpenGLStereoWidget.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkRenderer.h>
 #include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>

@@ -1,9 +1,5 @@
 // The main window's exports: each writes the same file as the matching sharksim-cli command,
 // through Exports.h, and reports failures with the core's messages.
-#include <QVTKOpenGLStereoWidget.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkRenderer.h>
 #include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>
@@ -13,12 +9,9 @@
 #include <QItemSelectionModel>
 #include <QLocale>
 #include <QMessageBox>
-#include <QMouseEvent>
 #include <QProgressDialog>
 #include <QSortFilterProxyModel>
 #include <QTimer>
-#include <QToolTip>
-#include <QWheelEvent>
 
 #include "AboutText.h"
 #include "BackgroundTask.h"
@@ -27,6 +20,7 @@
 #include "KinematicsPlots.h"
 #include "MainWindow.h"
 #include "PlaybackBar.h"
+#include "PlaybackView.h"
 #include "QcTableModel.h"
 #include "RecentFiles.h"
 #include "SettingsDialog.h"
@@ -107,7 +101,7 @@ bool MainWindow::exportKinematicsCsv(const QString& path, std::optional<double> 
 
 bool MainWindow::saveScreenshot(const QString& path, QSize size) {
   if (!session_) return false;
-  if (size.isEmpty()) size = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
+  if (size.isEmpty()) size = ui_->trackView->pixelSize();
   ExportView view{playback_->clock().time_s(),
                   settings_.pathColouring(),
                   settings_.cameraMode(),
@@ -175,7 +169,7 @@ void MainWindow::connectExports() {
     if (!path.isEmpty() && exportQcCsv(path)) statusBar()->showMessage(tr("Wrote %1").arg(path));
   });
   connect(ui_->actionSaveScreenshot, &QAction::triggered, this, [this] {
-    const QSize view = ui_->trackView->size() * ui_->trackView->devicePixelRatioF();
+    const QSize view = ui_->trackView->pixelSize();
     bool ok = false;
     const QString text = QInputDialog::getText(
         this, tr("Save screenshot"), tr("Size in pixels (width x height):"), QLineEdit::Normal,

@@ -607,6 +607,10 @@ void PlaybackScene::setCameraMode(CameraMode mode) {
     p.rig.setMode(mode, CameraPose{});
 }
 
+CameraMode PlaybackScene::cameraMode() const {
+  return parts_->rig.mode();
+}
+
 void PlaybackScene::setPlaybackRate(double rate) {
   parts_->playback_rate = rate;
 }

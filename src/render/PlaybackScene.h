@@ -96,6 +96,7 @@ class PlaybackScene {
   // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
   CameraRig& cameraRig();
   void setCameraMode(CameraMode mode);
+  CameraMode cameraMode() const;  // the one set last (zoomAt sets Free)
   // The free camera moved `factor` times closer to what is under viewport pixel (x, y) (origin
   // bottom-left) on the track's plane, which stays under the pointer. Switches to Free.
   void zoomAt(double x_px, double y_px, double factor);

@@ -9,6 +9,7 @@ sharksim_add_test_suite(sharksim_app_tests LABEL app GL SERIAL
   SOURCES app_test_main.cpp test_main_window.cpp test_window_grab.cpp test_window_playback.cpp
           test_window_layout.cpp test_kinematics_export.cpp test_window_map_layers.cpp
           test_window_hostile_input.cpp test_window_session.cpp
+          test_window_camera_input.cpp
   LIBRARIES sharksim_app Qt5::Test GTest::gtest
   DEFINITIONS SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>" SHARKSIM_APP="$<TARGET_FILE:sharksim>"
               ${SHARKSIM_APP_TEST_OUTPUT})

@@ -2,7 +2,6 @@
 // throw-away folder; and the helpers of WindowTestSupport.h.
 #include <gtest/gtest.h>
 
-#include <QVTKOpenGLStereoWidget.h>
 #include <QApplication>
 #include <QDir>
 #include <QSettings>
@@ -10,6 +9,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include "PlaybackView.h"
 
 #include "GlSetup.h"
 #include "WindowTestSupport.h"

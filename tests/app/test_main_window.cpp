@@ -1,6 +1,5 @@
 // Smoke tests of the main window: open, errors, individuals, export, selection, recent files.
 
-#include <QVTKOpenGLStereoWidget.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -28,6 +27,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include "PlaybackView.h"
 
 #include <QTest>
 #include <QtCharts/QChartView>

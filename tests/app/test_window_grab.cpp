@@ -1,7 +1,6 @@
 // Pictures of the window and of its view: the grab shows the loaded track (also straight after a
 // load, and from the command line), screenshots have their asked size.
 
-#include <QVTKOpenGLStereoWidget.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -28,6 +27,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include "PlaybackView.h"
 
 #include <QTest>
 #include <QtCharts/QChartView>
