@@ -9,13 +9,10 @@
 
 #include "Commands.h"
 #include "SceneArguments.h"
+#include "SceneCommands.h"
 
 namespace sharksim::cli {
 namespace {
-
-constexpr const char* kRenderHelp =
-    "Render the playback scene to a PNG at one clock time (title, time stamp, scale bar, "
-    "north arrow and legend), at any size; or time N frames of playback with --benchmark";
 
 struct RenderArguments {
   SceneArguments scene;

@@ -11,16 +11,13 @@
 
 #include "Commands.h"
 #include "SceneArguments.h"
+#include "SceneCommands.h"
 #include "core/util/TimeText.h"
 #include "render/VideoEncoder.h"
 #include "render/VideoFrames.h"
 
 namespace sharksim::cli {
 namespace {
-
-constexpr const char* kVideoHelp =
-    "Write the playback scene as a video: MP4 (H.264) through ffmpeg, or OGV (Theora) "
-    "through VTK when ffmpeg is missing or the name ends in .ogv";
 
 struct VideoArguments {
   SceneArguments scene;

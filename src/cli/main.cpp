@@ -7,6 +7,7 @@
 
 #include "Commands.h"
 #include "CommonOptions.h"
+#include "SceneCommands.h"
 #include "core/Version.h"
 #include "core/track/ReadError.h"
 #include "core/util/AtomicFile.h"
@@ -34,12 +35,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sharksim-cli ") + SHARKSIM_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
-  const Runner info = addInfoCommand(app);
-  const Runner qc = addQcCommand(app);
-  const Runner kinematics = addKinematicsCommand(app);
-  const Runner model = addModelCommand(app);
-  const Runner render = addRenderCommand(app);
-  const Runner video = addVideoCommand(app);
+  NamedRunners commands{{"info", addInfoCommand(app)},
+                        {"qc", addQcCommand(app)},
+                        {"kinematics", addKinematicsCommand(app)},
+                        {"model", addModelCommand(app)}};
+  for (auto& scene_command : addSceneCommands(app, argc > 0 ? argv[0] : "sharksim-cli"))
+    commands.push_back(std::move(scene_command));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -47,12 +48,8 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
-    if (app.got_subcommand("info")) return info();
-    if (app.got_subcommand("qc")) return qc();
-    if (app.got_subcommand("kinematics")) return kinematics();
-    if (app.got_subcommand("model")) return model();
-    if (app.got_subcommand("render")) return render();
-    if (app.got_subcommand("video")) return video();
+    for (const auto& [name, run] : commands)
+      if (app.got_subcommand(name)) return run();
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "sharksim-cli: error: not enough memory for this input and command\n";
