@@ -32,6 +32,7 @@ int forward(const std::string& argv0, const std::string& command,
   std::vector<std::string> words{argv0, command};
   words.insert(words.end(), rest.begin(), rest.end());
   std::vector<char*> argv;
+  argv.reserve(words.size() + 1);
   for (std::string& word : words) argv.push_back(word.data());
   argv.push_back(nullptr);
   std::string looked;
