@@ -192,9 +192,10 @@ TEST(CliHostileInput, ANulByteAnywhereIsNamedByLine) {
 }
 
 // Finding 7: out of memory was a bare std::bad_alloc, or std::terminate when one half of the
-// two-thread parse failed. A machine too small for the file (here an address space of 350 MB,
-// where the sample needs about 250 MB and this 3,000,000-fix file about 600 MB) gets the file
-// named, exit 2, and no output.
+// two-thread parse failed. A machine too small for the file (here an address space of 200 MB,
+// where the sample needs under 100 MB and this 3,000,000-fix file about 300 MB; sharksim-cli
+// maps no VTK or GDAL, which took 250 MB of address space before the file) gets the file named,
+// exit 2, and no output.
 TEST(CliHostileInput, AFileLargerThanMemoryIsNamedNotACrash) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: RLIMIT_AS cannot apply";
@@ -205,7 +206,7 @@ TEST(CliHostileInput, AFileLargerThanMemoryIsNamedNotACrash) {
     out << "t,x,y\n";
     for (int k = 0; k < 3000000; ++k) out << k << ',' << 0.5 * k << ',' << (k % 100) * 0.3 << '\n';
   }
-  const std::size_t limit = 350u << 20;
+  const std::size_t limit = 200u << 20;
   const CliResult sample = runCli({"info", dataFile("sample_leopard_shark_auv.csv")}, limit);
   ASSERT_EQ(sample.exit_status, 0) << "the limit leaves room to start: " << sample.err;
   const CliResult qc = runCli({"qc", dir + "/big.csv", "--out", dir + "/qc.csv"}, limit);
