@@ -29,6 +29,8 @@ class ArcLengthTable {
 
   double totalLength_m() const { return cumulative_m_.empty() ? 0.0 : cumulative_m_.back(); }
   double segmentStart_m(std::size_t segment) const { return cumulative_m_[segment]; }
+  // Every segment's start, and the total last: one entry a knot.
+  const BigVector<double>& cumulative_m() const { return cumulative_m_; }
   double segmentLength_m(std::size_t segment) const {
     return cumulative_m_[segment + 1] - cumulative_m_[segment];
   }

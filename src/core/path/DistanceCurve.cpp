@@ -7,38 +7,9 @@
 #include <stdexcept>
 
 namespace sharksim {
-namespace {}  // namespace
+namespace {
 
-DistanceCurve::DistanceCurve(BigVector<double> times_s, BigVector<double> distances_m)
-    : times_s_(std::move(times_s)), distances_m_(std::move(distances_m)) {
-  const BigVector<double>& t = times_s_;
-  const BigVector<double>& s = distances_m_;
-  const std::size_t n = t.size();
-  if (n == 0 || s.size() != n)
-    throw std::invalid_argument("DistanceCurve: times and distances differ in length");
-  slopes_m_s_.assign(n, 0.0);
-  if (n == 1) return;
-  auto secant = [&](std::size_t k) { return (s[k + 1] - s[k]) / (t[k + 1] - t[k]); };
-  if (n == 2) {
-    slopes_m_s_[0] = slopes_m_s_[1] = secant(0);
-    return;
-  }
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    const double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k];
-    const double m0 = secant(k - 1), m1 = secant(k);
-    // Fritsch-Carlson: zero where the shark rests on either side, else the weighted harmonic
-    // mean (SPEC 5), so s(t) never runs backwards.
-    if (m0 <= 0.0 || m1 <= 0.0) continue;
-    const double w1 = 2 * h1 + h0, w2 = h1 + 2 * h0;
-    slopes_m_s_[k] = (w1 + w2) / (w1 / m0 + w2 / m1);
-  }
-  slopes_m_s_[0] = detail::pchipEdgeSlope(t[1] - t[0], t[2] - t[1], secant(0), secant(1));
-  slopes_m_s_[n - 1] = detail::pchipEdgeSlope(t[n - 1] - t[n - 2], t[n - 2] - t[n - 3],
-                                              secant(n - 2), secant(n - 3));
-}
-
-std::size_t DistanceCurve::findSegment(double t_s, std::size_t* hint) const {
-  const BigVector<double>& t = times_s_;
+std::size_t findSegment(const BigVector<double>& t, double t_s, std::size_t* hint) {
   const std::size_t last = t.size() - 2;
   if (hint) {
     std::size_t s = std::min(*hint, last);
@@ -63,15 +34,46 @@ std::size_t DistanceCurve::findSegment(double t_s, std::size_t* hint) const {
   return s;
 }
 
-double DistanceCurve::distance_m(double t_s, std::size_t* segment) const {
-  if (distances_m_.empty()) return 0.0;
-  const BigVector<double>& t = times_s_;
-  if (t.size() == 1 || t_s <= t.front()) return distances_m_.front();
-  if (t_s >= t.back()) return distances_m_.back();
-  const std::size_t k = findSegment(t_s, segment);
+}  // namespace
+
+DistanceCurve::DistanceCurve(const DistanceKnots& knots) {
+  const BigVector<double>& t = knots.times_s;
+  const BigVector<double>& s = knots.distances_m;
+  const std::size_t n = t.size();
+  if (n == 0 || s.size() != n)
+    throw std::invalid_argument("DistanceCurve: times and distances differ in length");
+  slopes_m_s_.assign(n, 0.0);
+  if (n == 1) return;
+  auto secant = [&](std::size_t k) { return (s[k + 1] - s[k]) / (t[k + 1] - t[k]); };
+  if (n == 2) {
+    slopes_m_s_[0] = slopes_m_s_[1] = secant(0);
+    return;
+  }
+  for (std::size_t k = 1; k + 1 < n; ++k) {
+    const double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k];
+    const double m0 = secant(k - 1), m1 = secant(k);
+    // Fritsch-Carlson: zero where the shark rests on either side, else the weighted harmonic
+    // mean (SPEC 5), so s(t) never runs backwards.
+    if (m0 <= 0.0 || m1 <= 0.0) continue;
+    const double w1 = 2 * h1 + h0, w2 = h1 + 2 * h0;
+    slopes_m_s_[k] = (w1 + w2) / (w1 / m0 + w2 / m1);
+  }
+  slopes_m_s_[0] = detail::pchipEdgeSlope(t[1] - t[0], t[2] - t[1], secant(0), secant(1));
+  slopes_m_s_[n - 1] = detail::pchipEdgeSlope(t[n - 1] - t[n - 2], t[n - 2] - t[n - 3],
+                                              secant(n - 2), secant(n - 3));
+}
+
+double DistanceCurve::distance_m(const DistanceKnots& knots, double t_s,
+                                 std::size_t* segment) const {
+  const BigVector<double>& t = knots.times_s;
+  const BigVector<double>& distances_m = knots.distances_m;
+  if (distances_m.empty() || slopes_m_s_.size() != distances_m.size()) return 0.0;
+  if (t.size() == 1 || t_s <= t.front()) return distances_m.front();
+  if (t_s >= t.back()) return distances_m.back();
+  const std::size_t k = findSegment(t, t_s, segment);
   const double h = t[k + 1] - t[k];
   const double u = (t_s - t[k]) / h;
-  const double s0 = distances_m_[k], s1 = distances_m_[k + 1];
+  const double s0 = distances_m[k], s1 = distances_m[k + 1];
   const double a = h * slopes_m_s_[k], b = h * slopes_m_s_[k + 1];
   const double u2 = u * u, u3 = u2 * u;
   const double value =
@@ -79,23 +81,24 @@ double DistanceCurve::distance_m(double t_s, std::size_t* segment) const {
   return std::clamp(value, s0, s1);
 }
 
-double DistanceCurve::speed_m_s(double t_s, std::size_t* segment) const {
-  if (distances_m_.size() < 2) return 0.0;
-  const BigVector<double>& t = times_s_;
+double DistanceCurve::speed_m_s(const DistanceKnots& knots, double t_s,
+                                std::size_t* segment) const {
+  const BigVector<double>& t = knots.times_s;
+  const BigVector<double>& distances_m = knots.distances_m;
+  if (distances_m.size() < 2 || slopes_m_s_.size() != distances_m.size()) return 0.0;
   if (t_s < t.front() || t_s > t.back()) return 0.0;
-  const std::size_t k = findSegment(t_s, segment);
+  const std::size_t k = findSegment(t, t_s, segment);
   const double h = t[k + 1] - t[k];
   const double u = (t_s - t[k]) / h;
   const double a = h * slopes_m_s_[k], b = h * slopes_m_s_[k + 1];
-  const double ds = distances_m_[k + 1] - distances_m_[k];
+  const double ds = distances_m[k + 1] - distances_m[k];
   const double derivative =
       (6 * u * u - 6 * u) * -ds + (3 * u * u - 4 * u + 1) * a + (3 * u * u - 2 * u) * b;
   return std::max(derivative / h, 0.0);
 }
 
 std::size_t DistanceCurve::memoryBytes() const {
-  return sizeof(*this) +
-         (times_s_.capacity() + distances_m_.capacity() + slopes_m_s_.capacity()) * sizeof(double);
+  return sizeof(*this) + slopes_m_s_.capacity() * sizeof(double);
 }
 
 }  // namespace sharksim

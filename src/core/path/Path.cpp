@@ -43,7 +43,6 @@ Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* t
     times.push_back(table.t_s(row));
     knot_rows_.push_back(static_cast<std::uint32_t>(row));
   }
-  BigVector<double> knot_times = times;  // the distance curve keeps its own copy
   time_ = TimeCurve(std::move(times));
   if (timings) timings->time_curve_ms = msSince(start);
 
@@ -60,12 +59,7 @@ Path::Path(const QcTable& table, const SpaceCurveOptions& spline, PathTimings* t
   start = std::chrono::steady_clock::now();
   if (table.coordinates == CoordinateKind::Geographic) geo_ = table.geo_frame;
   arc_ = geo_ ? ArcLengthTable(space_, groundMetrics(space_, *geo_)) : ArcLengthTable(space_);
-  if (timing_ == PathTiming::Distance) {
-    BigVector<double> knot_distances(knot_rows_.size());
-    for (std::size_t k = 0; k < knot_distances.size(); ++k)
-      knot_distances[k] = arc_.segmentStart_m(k);
-    distance_ = DistanceCurve(std::move(knot_times), std::move(knot_distances));
-  }
+  if (timing_ == PathTiming::Distance) distance_ = DistanceCurve(distanceKnots());
   if (timings) timings->arc_length_ms = msSince(start);
 }
 
@@ -84,14 +78,14 @@ double Path::distanceAtMarker_m(double marker) const {
 
 double Path::distanceAt_m(double t_s, TimeCurve::Cursor* cursor) const {
   if (timing_ == PathTiming::Distance)
-    return distance_.distance_m(t_s, cursor ? &cursor->segment : nullptr);
+    return distance_.distance_m(distanceKnots(), t_s, cursor ? &cursor->segment : nullptr);
   return distanceAtMarker_m(marker(t_s, cursor));
 }
 
 double Path::speedAt_m_s(double t_s, TimeCurve::Cursor* cursor) const {
   if (space_.segmentCount() == 0 || t_s < startTime_s() || t_s > endTime_s()) return 0.0;
   if (timing_ == PathTiming::Distance)
-    return distance_.speed_m_s(t_s, cursor ? &cursor->segment : nullptr);
+    return distance_.speed_m_s(distanceKnots(), t_s, cursor ? &cursor->segment : nullptr);
   const double m = marker(t_s, cursor);
   std::size_t segment = static_cast<std::size_t>(m);
   if (segment >= space_.segmentCount()) segment = space_.segmentCount() - 1;

@@ -85,6 +85,9 @@ class Path {
   std::size_t memoryBytes() const;
 
  private:
+  // The distance curve's knots: the time curve's times and the arc lengths at the knots.
+  DistanceKnots distanceKnots() const { return {time_.knotTimes_s(), arc_.cumulative_m()}; }
+
   PathTiming timing_ = PathTiming::Distance;
   TimeCurve time_;
   DistanceCurve distance_;
