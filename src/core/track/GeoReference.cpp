@@ -98,12 +98,12 @@ GeoFrame geoReference(FixVector& fixes, const GeoOptions& options) {
   // projection, and shape distortion stays small within a few thousand km of it.
   frame.projection = GeoProjection::AzimuthalEquidistant;
   frame.centre = trackCentre(fixes);
-  // The origin keeps plane coordinates (0, 0): the shift is the origin's place about the centre.
-  const PlanePoint origin =
-      AzimuthalPlane(frame).forward(frame.origin.lon_deg, frame.origin.lat_deg);
+  // The origin keeps plane coordinates (0, 0): the shift is the origin's place about the centre
+  // (the plane reads the shift at each call, so it is 0 for this one).
+  const AzimuthalPlane plane(frame);
+  const PlanePoint origin = plane.forward(frame.origin.lon_deg, frame.origin.lat_deg);
   frame.shift_x_m = origin.x_m;
   frame.shift_y_m = origin.y_m;
-  const AzimuthalPlane plane(frame);
   for (auto& f : fixes) {
     if (!isValidLonLat(f.lon_deg, f.lat_deg)) continue;
     const PlanePoint p = plane.forward(f.lon_deg, f.lat_deg);

@@ -12,10 +12,7 @@ namespace sharksim {
 
 namespace detail {
 void* allocateBig(std::size_t bytes);  // huge-page backed when large; throws std::bad_alloc
-// Large blocks are kept after their free, up to 128 MiB, for the next allocation (fresh pages
-// cost a kernel page clear each); this many bytes are kept now.
 void deallocateBig(void* p, std::size_t bytes) noexcept;
-std::size_t cachedBigBytes();
 }  // namespace detail
 
 template <class T>
