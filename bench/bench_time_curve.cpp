@@ -36,7 +36,7 @@ void BM_TimeCurveBuild(benchmark::State& state) {
     sharksim::BigVector<double> copy = knots;  // moved in, as the pipeline does
     state.ResumeTiming();
     sharksim::TimeCurve curve(std::move(copy));
-    benchmark::DoNotOptimize(curve.tangents().data());
+    benchmark::DoNotOptimize(curve.knotTimes_s().data());
     state.PauseTiming();
     { const sharksim::TimeCurve gone = std::move(curve); }  // free outside the timing
     state.ResumeTiming();

@@ -96,15 +96,15 @@ TEST(TimeCurveScipy, TangentsAtKnots) {
   for (const PchipFixture& f : allFixtures()) {
     SCOPED_TRACE(f.name);
     const TimeCurve curve(f.knot_t_s);
-    const auto& m = curve.tangents();
-    ASSERT_EQ(m.size(), f.knot_t_s.size());
-    for (std::size_t i = 0; i < m.size(); ++i) {
+    ASSERT_EQ(curve.size(), f.knot_t_s.size());
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+      const double m = curve.tangent_per_s(i);
       // SciPy's derivative at a knot is its stored tangent (its polynomial's linear term),
       // except at the last knot, which it evaluates at the far end of the last interval.
-      if (i + 1 < m.size()) {
-        EXPECT_DOUBLE_EQ(m[i], f.knot_rate_per_s[i]) << "knot " << i;
+      if (i + 1 < curve.size()) {
+        EXPECT_DOUBLE_EQ(m, f.knot_rate_per_s[i]) << "knot " << i;
       } else {
-        EXPECT_NEAR(m[i], f.knot_rate_per_s[i], 1e-12 * std::max(1.0, std::abs(m[i])));
+        EXPECT_NEAR(m, f.knot_rate_per_s[i], 1e-12 * std::max(1.0, std::abs(m)));
       }
       EXPECT_EQ(curve.marker(f.knot_t_s[i]), static_cast<double>(i));
     }
@@ -115,12 +115,12 @@ TEST(TimeCurveScipy, ZeroEndTangentWhereTheEstimateChangesSign) {
   // uneven_ratios starts with h = 100 then 0.01 and ends with 0.01 then 100: the three-point
   // estimate 2 + h1/h0 - h0/h1 (times 1/h0) is negative at both ends, so PCHIP sets it to 0.
   const TimeCurve curve({0.0, 100.0, 100.01, 100.02, 200.02});
-  EXPECT_EQ(curve.tangents().front(), 0.0);
-  EXPECT_EQ(curve.tangents().back(), 0.0);
+  EXPECT_EQ(curve.tangent_per_s(0), 0.0);
+  EXPECT_EQ(curve.tangent_per_s(curve.size() - 1), 0.0);
   // A regular grid: the estimate is the secant itself.
   const TimeCurve regular({0.0, 2.0, 4.0, 6.0});
-  EXPECT_DOUBLE_EQ(regular.tangents().front(), 0.5);
-  EXPECT_DOUBLE_EQ(regular.tangents().back(), 0.5);
+  EXPECT_DOUBLE_EQ(regular.tangent_per_s(0), 0.5);
+  EXPECT_DOUBLE_EQ(regular.tangent_per_s(regular.size() - 1), 0.5);
 }
 
 // Random irregular time stamps: 2..500 knots, steps log-uniform from 1e-3 s to 1e4 s, so that
@@ -165,7 +165,8 @@ TEST(TimeCurveProperty, MarkerNeverDecreasesAndIsExactAtKnots) {
     check(t.back());
     check(t.back() + 1.0);
     EXPECT_EQ(previous, static_cast<double>(n - 1));
-    for (double m : curve.tangents()) EXPECT_GE(m, 0.0) << "seed " << seed;
+    for (std::size_t k = 0; k < curve.size(); ++k)
+      EXPECT_GE(curve.tangent_per_s(k), 0.0) << "seed " << seed;
   }
 }
 
@@ -263,7 +264,7 @@ TEST(TimeCurve, ConstructorsAgree) {
   ASSERT_EQ(from_vector.size(), t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     EXPECT_EQ(from_vector.knotTimes_s()[i], t[i]);
-    EXPECT_EQ(from_vector.tangents()[i], from_big.tangents()[i]);
+    EXPECT_EQ(from_vector.tangent_per_s(i), from_big.tangent_per_s(i));
   }
   EXPECT_EQ(from_list.size(), 3u);
   EXPECT_EQ(from_list.endTime_s(), t[2]);
@@ -281,15 +282,13 @@ TEST(TimeCurve, OneKnotIsAlwaysMarkerZero) {
     EXPECT_EQ(curve.markerRate_per_s(t), 0.0);
   }
   EXPECT_EQ(curve.timeAt_s(0.0), 42.0);
-  ASSERT_EQ(curve.tangents().size(), 1u);
-  EXPECT_EQ(curve.tangents()[0], 0.0);
+  EXPECT_EQ(curve.tangent_per_s(0), 0.0);
 }
 
 TEST(TimeCurve, TwoKnotsAreLinear) {
   const TimeCurve curve({10.0, 14.0});
-  ASSERT_EQ(curve.tangents().size(), 2u);
-  EXPECT_EQ(curve.tangents()[0], 0.25);
-  EXPECT_EQ(curve.tangents()[1], 0.25);
+  EXPECT_EQ(curve.tangent_per_s(0), 0.25);
+  EXPECT_EQ(curve.tangent_per_s(1), 0.25);
   TimeCurve::Cursor cursor;
   for (int k = 0; k <= 40; ++k) {
     const double t = 10.0 + k * 0.1;
@@ -319,9 +318,9 @@ TEST(TimeCurve, EmptyNaNAndMemory) {
   EXPECT_TRUE(std::isnan(curve.marker(kNaN, cursor)));
   EXPECT_TRUE(std::isnan(curve.markerRate_per_s(kNaN)));
   EXPECT_TRUE(std::isnan(curve.timeAt_s(kNaN)));
-  // Two doubles a knot: no per-segment tables.
-  EXPECT_GE(curve.memoryBytes(), 1000 * 2 * sizeof(double));
-  EXPECT_LE(curve.memoryBytes(), 1000 * 2 * sizeof(double) + 256);
+  // One double a knot, its time: the tangents are computed when asked, not stored.
+  EXPECT_GE(curve.memoryBytes(), 1000 * sizeof(double));
+  EXPECT_LE(curve.memoryBytes(), 1000 * sizeof(double) + 256);
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // knot i. Monotone like the time curve, but its slope is the swimming speed itself, so a shark
 // that swims steadily between irregular fixes swims steadily on screen (docs/algorithms.md).
 // The knots are the time curve's times and the arc-length table's cumulative lengths, read
-// where they are: the curve keeps only its slopes, 8 bytes a knot instead of 24 (a million-fix
-// path held two more copies of both arrays).
+// where they are, and the PCHIP slopes are computed from a knot's neighbours when asked: the
+// curve keeps nothing per knot (a million-fix path held three 8 MB arrays for it once).
 #pragma once
 
 #include <cstddef>
@@ -29,10 +29,13 @@ class DistanceCurve {
   double distance_m(const DistanceKnots& knots, double t_s, std::size_t* segment = nullptr) const;
   double speed_m_s(const DistanceKnots& knots, double t_s, std::size_t* segment = nullptr) const;
 
+  // ds/dt at knot k in m/s: SciPy's PCHIP derivative of distance against time.
+  double slope_m_s(const DistanceKnots& knots, std::size_t k) const;
+
   std::size_t memoryBytes() const;
 
  private:
-  BigVector<double> slopes_m_s_;
+  std::size_t knot_count_ = 0;  // 0: not built, and every call answers 0
 };
 
 }  // namespace sharksim

@@ -13,6 +13,16 @@ namespace {
 // Below this, two directions count as parallel (|A x B| relative to |A||B|).
 constexpr double kParallelSine = 1e-9;
 
+// A Bezier handle (tangent / 3) longer than half its segment's chord lets the two handles of a
+// segment cross, which is how cubic segments loop; uniform Catmull-Rom does that at uneven
+// spacing. Limiting every kind the same way keeps their comparison fair.
+glm::dvec3 limitedBy(glm::dvec3 tangent, const glm::dvec3& chord) {
+  const double limit = 1.5 * glm::length(chord);
+  const double length = glm::length(tangent);
+  if (length > limit) tangent *= limit / length;
+  return tangent;
+}
+
 }  // namespace
 
 SplineKind splineKindFromName(const std::string& name) {
@@ -53,30 +63,16 @@ glm::dvec3 HermiteSegment::secondDerivative(double u) const {
 
 SpaceCurve::SpaceCurve(BigVector<glm::dvec3> knots, const SpaceCurveOptions& options)
     : options_(options), knots_(std::move(knots)) {
-  const std::size_t n = knots_.size();
-  in_.assign(n, glm::dvec3(0.0));
-  out_.assign(n, glm::dvec3(0.0));
-  if (n < 2) return;
-  switch (options_.kind) {
-    case SplineKind::Thesis:
-      thesisTangents();
-      break;
-    case SplineKind::CatmullRom:
-      catmullRomTangents();
-      break;
-    case SplineKind::Centripetal:
-      centripetalTangents();
-      break;
-  }
-  limitHandles();
+  if (knots_.size() >= 2 && options_.kind == SplineKind::Thesis) thesisTangents();
 }
 
 void SpaceCurve::thesisTangents() {
   const std::size_t n = knots_.size();
+  thesis_tangents_.assign(n, glm::dvec3(0.0));
   const double scale = options_.handle_scale;
   // End knots: along the one chord they have, at the straight-line (s_min) length.
-  out_[0] = scale * options_.min_fraction * (knots_[1] - knots_[0]);
-  in_[n - 1] = scale * options_.min_fraction * (knots_[n - 1] - knots_[n - 2]);
+  thesis_tangents_[0] = scale * options_.min_fraction * (knots_[1] - knots_[0]);
+  thesis_tangents_[n - 1] = scale * options_.min_fraction * (knots_[n - 1] - knots_[n - 2]);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const glm::dvec3& p = knots_[i];
     const glm::dvec3 a = p - knots_[i - 1];
@@ -110,51 +106,41 @@ void SpaceCurve::thesisTangents() {
       if (glm::dot(d, b) < 0.0) d = -d;
       direction = glm::normalize(d);
     }
-    out_[i] = in_[i] = scale * s * direction;
+    thesis_tangents_[i] = scale * s * direction;
   }
 }
 
-void SpaceCurve::catmullRomTangents() {
+// Knot i's tangent on one side, before the handle limit. Called only where that side has a
+// segment: out for i < n - 1, in for i > 0, with n >= 2.
+glm::dvec3 SpaceCurve::rawTangent(std::size_t i, Side side) const {
   const std::size_t n = knots_.size();
-  out_[0] = knots_[1] - knots_[0];
-  in_[n - 1] = knots_[n - 1] - knots_[n - 2];
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    out_[i] = in_[i] = 0.5 * (knots_[i + 1] - knots_[i - 1]);
-  }
+  if (options_.kind == SplineKind::Thesis) return thesis_tangents_[i];
+  // Both Catmull-Rom kinds: an end knot's tangent is its one chord.
+  if (i == 0) return knots_[1] - knots_[0];
+  if (i + 1 == n) return knots_[n - 1] - knots_[n - 2];
+  if (options_.kind == SplineKind::CatmullRom) return 0.5 * (knots_[i + 1] - knots_[i - 1]);
+  // Centripetal: Barry-Goldman with knot spacing |chord|^0.5, written as Hermite tangents per
+  // side: the derivative in the centripetal parameter times that side's parameter span.
+  const glm::dvec3 a = knots_[i] - knots_[i - 1];
+  const glm::dvec3 b = knots_[i + 1] - knots_[i];
+  const double d0 = std::sqrt(glm::length(a)), d1 = std::sqrt(glm::length(b));
+  if (d0 == 0.0 || d1 == 0.0) return glm::dvec3(0.0);
+  const glm::dvec3 m = a / d0 - (knots_[i + 1] - knots_[i - 1]) / (d0 + d1) + b / d1;
+  return side == Side::Out ? m * d1 : m * d0;
 }
 
-void SpaceCurve::centripetalTangents() {
-  // Barry-Goldman with knot spacing |chord|^0.5, written as Hermite tangents per side: the
-  // derivative in the centripetal parameter times that side's parameter span.
-  const std::size_t n = knots_.size();
-  out_[0] = knots_[1] - knots_[0];
-  in_[n - 1] = knots_[n - 1] - knots_[n - 2];
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const glm::dvec3 a = knots_[i] - knots_[i - 1];
-    const glm::dvec3 b = knots_[i + 1] - knots_[i];
-    const double d0 = std::sqrt(glm::length(a)), d1 = std::sqrt(glm::length(b));
-    if (d0 == 0.0 || d1 == 0.0) continue;
-    const glm::dvec3 m = a / d0 - (knots_[i + 1] - knots_[i - 1]) / (d0 + d1) + b / d1;
-    out_[i] = m * d1;
-    in_[i] = m * d0;
-  }
+glm::dvec3 SpaceCurve::tangentOut(std::size_t i) const {
+  if (i + 1 >= knots_.size()) return glm::dvec3(0.0);
+  return limitedBy(rawTangent(i, Side::Out), knots_[i + 1] - knots_[i]);
 }
 
-void SpaceCurve::limitHandles() {
-  // A Bezier handle (tangent / 3) longer than half its segment's chord lets the two handles of
-  // a segment cross, which is how cubic segments loop; uniform Catmull-Rom does that at uneven
-  // spacing. Limiting every kind the same way keeps their comparison fair.
-  for (std::size_t i = 0; i + 1 < knots_.size(); ++i) {
-    const double limit = 1.5 * glm::length(knots_[i + 1] - knots_[i]);
-    for (glm::dvec3* t : {&out_[i], &in_[i + 1]}) {
-      const double length = glm::length(*t);
-      if (length > limit) *t *= limit / length;
-    }
-  }
+glm::dvec3 SpaceCurve::tangentIn(std::size_t i) const {
+  if (i == 0 || i >= knots_.size()) return glm::dvec3(0.0);
+  return limitedBy(rawTangent(i, Side::In), knots_[i] - knots_[i - 1]);
 }
 
 std::size_t SpaceCurve::memoryBytes() const {
-  return (knots_.capacity() + in_.capacity() + out_.capacity()) * sizeof(glm::dvec3);
+  return (knots_.capacity() + thesis_tangents_.capacity()) * sizeof(glm::dvec3);
 }
 
 }  // namespace sharksim

@@ -53,24 +53,26 @@ class SpaceCurve {
   const glm::dvec3& knot(std::size_t i) const { return knots_[i]; }
 
   HermiteSegment segment(std::size_t i) const {
-    return {knots_[i], knots_[i + 1], out_[i], in_[i + 1]};
+    return {knots_[i], knots_[i + 1], tangentOut(i), tangentIn(i + 1)};
   }
   // Tangent leaving knot i (into segment i) and arriving at knot i (from segment i - 1), in
-  // units of the segment parameter u. Equal for the thesis rule and uniform Catmull-Rom.
-  const glm::dvec3& tangentOut(std::size_t i) const { return out_[i]; }
-  const glm::dvec3& tangentIn(std::size_t i) const { return in_[i]; }
+  // units of the segment parameter u; zero where there is no such segment. Equal for the thesis
+  // rule and uniform Catmull-Rom. Both Catmull-Rom kinds compute them from the knot's neighbours
+  // when asked, and the thesis rule stores one per knot: a tangent depends on at most four
+  // knots, and two stored tangents a knot were 48 of a million-fix path's 109 bytes per fix.
+  glm::dvec3 tangentOut(std::size_t i) const;
+  glm::dvec3 tangentIn(std::size_t i) const;
 
   std::size_t memoryBytes() const;
 
  private:
+  enum class Side { In, Out };
+  glm::dvec3 rawTangent(std::size_t i, Side side) const;  // before limiting (limitedBy)
   void thesisTangents();
-  void catmullRomTangents();
-  void centripetalTangents();
-  void limitHandles();
 
   SpaceCurveOptions options_;
   BigVector<glm::dvec3> knots_;
-  BigVector<glm::dvec3> in_, out_;
+  BigVector<glm::dvec3> thesis_tangents_;  // the thesis rule only: one per knot, unlimited
 };
 
 }  // namespace sharksim

@@ -47,35 +47,35 @@ TimeCurve::TimeCurve(BigVector<double> knot_times_s) : times_s_(std::move(knot_t
     if (h <= kSmallestStep_s) reject("times too close together", i, t);
     if (!std::isfinite(h)) reject("step overflows", i, t);
   }
+}
 
-  // The secant of index against time over [t_k, t_{k+1}] is (k + 1 - k) / h_k = 1 / h_k; the
-  // expressions below are SciPy's (scipy/interpolate/_cubic.py), in its order of operations, so
-  // that the tangents agree with it to the last bit rather than to a tolerance.
-  tangents_per_s_.assign(n, 0.0);
-  if (n == 1) return;
-  if (n == 2) {
-    // SciPy: two points are joined by a straight line.
-    tangents_per_s_[0] = tangents_per_s_[1] = 1.0 / (t[1] - t[0]);
-    return;
+// The secant of index against time over [t_k, t_{k+1}] is (k + 1 - k) / h_k = 1 / h_k; the
+// expressions below are SciPy's (scipy/interpolate/_cubic.py), in its order of operations, so
+// that the tangents agree with it to the last bit rather than to a tolerance.
+double TimeCurve::tangent_per_s(std::size_t k) const {
+  const BigVector<double>& t = times_s_;
+  const std::size_t n = t.size();
+  if (n < 2) return 0.0;
+  // SciPy: two points are joined by a straight line.
+  if (n == 2) return 1.0 / (t[1] - t[0]);
+  if (k == 0) {
+    const double h0 = t[1] - t[0], h1 = t[2] - t[1];
+    return detail::pchipEdgeSlope(h0, h1, 1.0 / h0, 1.0 / h1);
   }
-  double h_prev = t[1] - t[0];
-  double m_prev = 1.0 / h_prev;
-  for (std::size_t k = 1; k + 1 < n; ++k) {
-    const double h = t[k + 1] - t[k];
-    const double m = 1.0 / h;
-    // Weighted harmonic mean of the two secants (SPEC 5); both are positive, so SciPy's zero
-    // case (secants of different sign or zero) cannot occur.
-    const double w1 = 2 * h + h_prev;
-    const double w2 = h + 2 * h_prev;
-    const double whmean = (w1 / m_prev + w2 / m) / (w1 + w2);
-    tangents_per_s_[k] = 1.0 / whmean;
-    h_prev = h;
-    m_prev = m;
+  if (k + 1 >= n) {
+    const double hl = t[n - 1] - t[n - 2], hl1 = t[n - 2] - t[n - 3];
+    return detail::pchipEdgeSlope(hl, hl1, 1.0 / hl, 1.0 / hl1);
   }
-  const double h0 = t[1] - t[0], h1 = t[2] - t[1];
-  tangents_per_s_[0] = detail::pchipEdgeSlope(h0, h1, 1.0 / h0, 1.0 / h1);
-  const double hl = t[n - 1] - t[n - 2], hl1 = t[n - 2] - t[n - 3];
-  tangents_per_s_[n - 1] = detail::pchipEdgeSlope(hl, hl1, 1.0 / hl, 1.0 / hl1);
+  const double h_prev = t[k] - t[k - 1];
+  const double m_prev = 1.0 / h_prev;
+  const double h = t[k + 1] - t[k];
+  const double m = 1.0 / h;
+  // Weighted harmonic mean of the two secants (SPEC 5); both are positive, so SciPy's zero
+  // case (secants of different sign or zero) cannot occur.
+  const double w1 = 2 * h + h_prev;
+  const double w2 = h + 2 * h_prev;
+  const double whmean = (w1 / m_prev + w2 / m) / (w1 + w2);
+  return 1.0 / whmean;
 }
 
 std::size_t TimeCurve::segmentAt(double t_s) const {
@@ -91,8 +91,8 @@ double TimeCurve::markerOn(std::size_t segment, double t_s) const {
   const double t0 = times_s_[segment];
   const double h = times_s_[segment + 1] - t0;
   const double u = (t_s - t0) / h;
-  const double a = h * tangents_per_s_[segment];
-  const double b = h * tangents_per_s_[segment + 1];
+  const double a = h * tangent_per_s(segment);
+  const double b = h * tangent_per_s(segment + 1);
   const double p = u * (a + u * ((3 - 2 * a - b) + u * (a + b - 2)));
   // p is monotone on [0, 1], but rounding can take it a hair past 1 just before the next knot,
   // where the next segment restarts at exactly i + 1; clamping keeps the marker non-decreasing.
@@ -136,16 +136,17 @@ double TimeCurve::markerRate_per_s(double t_s) const {
   if (times_s_.size() < 2) return 0.0;
   if (std::isnan(t_s)) return t_s;
   if (t_s < times_s_.front() || t_s > times_s_.back()) return 0.0;  // the marker is clamped
-  if (t_s == times_s_.back()) return tangents_per_s_.back();
+  if (t_s == times_s_.back()) return tangent_per_s(times_s_.size() - 1);
   const std::size_t s = segmentAt(t_s);
   const double t0 = times_s_[s];
   const double h = times_s_[s + 1] - t0;
   const double u = (t_s - t0) / h;
-  const double a = h * tangents_per_s_[s];
-  const double b = h * tangents_per_s_[s + 1];
+  const double m0 = tangent_per_s(s);
+  const double a = h * m0;
+  const double b = h * tangent_per_s(s + 1);
   // p'(u) / h written as m_i + u (...) / h, so that at a knot (u = 0) it is m_i exactly.
   const double rest = u * (2 * (3 - 2 * a - b) + 3 * u * (a + b - 2)) / h;
-  return std::max(tangents_per_s_[s] + rest, 0.0);
+  return std::max(m0 + rest, 0.0);
 }
 
 double TimeCurve::timeAt_s(double marker) const {
@@ -161,8 +162,8 @@ double TimeCurve::timeAt_s(double marker) const {
 
   const double t0 = times_s_[s];
   const double h = times_s_[s + 1] - t0;
-  const double a = h * tangents_per_s_[s];
-  const double b = h * tangents_per_s_[s + 1];
+  const double a = h * tangent_per_s(s);
+  const double b = h * tangent_per_s(s + 1);
   const double c2 = 3 - 2 * a - b, c3 = a + b - 2;
   // Solve p(u) = f on [0, 1]. Newton converges in a few steps; p' can come close to 0 inside
   // the segment (a long gap between short steps makes a, b -> 3 and p'(1/2) -> 0), where a
@@ -184,7 +185,7 @@ double TimeCurve::timeAt_s(double marker) const {
 }
 
 std::size_t TimeCurve::memoryBytes() const {
-  return sizeof(*this) + (times_s_.capacity() + tangents_per_s_.capacity()) * sizeof(double);
+  return sizeof(*this) + times_s_.capacity() * sizeof(double);
 }
 
 }  // namespace sharksim

@@ -17,9 +17,8 @@ class TimeCurve {
   TimeCurve() = default;
   // `knot_times_s` must be finite and strictly increasing (QC removes duplicates and reversals
   // first); at least one knot. Throws std::invalid_argument otherwise. The storage is huge-page
-  // backed like the other per-fix arrays (first-touch page faults of two fresh 8 MB arrays
-  // would cost more than computing the tangents), so a BigVector is moved in and a
-  // std::vector copied; the list form is for literals, which the other two make ambiguous.
+  // backed like the other per-fix arrays, so a BigVector is moved in and a std::vector copied;
+  // the list form is for literals, which the other two make ambiguous.
   explicit TimeCurve(BigVector<double> knot_times_s);
   explicit TimeCurve(const std::vector<double>& knot_times_s);
   TimeCurve(std::initializer_list<double> knot_times_s);
@@ -45,8 +44,10 @@ class TimeCurve {
   double timeAt_s(double marker) const;
 
   const BigVector<double>& knotTimes_s() const { return times_s_; }
-  // d(index)/dt at each knot, in 1/s: SciPy's PCHIP derivatives.
-  const BigVector<double>& tangents() const { return tangents_per_s_; }
+  // d(index)/dt at knot k, in 1/s: SciPy's PCHIP derivative, bit for bit. Computed from the
+  // knot's neighbours when asked (a few divisions) rather than stored: 8 bytes a knot less, and
+  // a million-fix path touches 8 MB fewer fresh pages while it is built.
+  double tangent_per_s(std::size_t k) const;
   std::size_t memoryBytes() const;
 
  private:
@@ -54,7 +55,6 @@ class TimeCurve {
   double markerOn(std::size_t segment, double t_s) const;
 
   BigVector<double> times_s_;
-  BigVector<double> tangents_per_s_;
 };
 
 }  // namespace sharksim
