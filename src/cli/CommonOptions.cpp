@@ -1,6 +1,9 @@
 #include "CommonOptions.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
+
+#include <fstream>
 
 #include <iostream>
 
@@ -137,6 +140,13 @@ double peakRssMb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is KiB on Linux
+}
+
+double residentMb() {
+  std::ifstream statm("/proc/self/statm");
+  double size_pages = 0.0, resident_pages = 0.0;
+  if (!(statm >> size_pages >> resident_pages)) return 0.0;
+  return resident_pages * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
 }  // namespace sharksim::cli

@@ -55,5 +55,7 @@ void reportSkippedRows(const TrackFile& file);
 
 // Peak resident set size of this process, MiB.
 double peakRssMb();
+// Resident set size now, MiB (/proc/self/statm); 0 where that cannot be read.
+double residentMb();
 
 }  // namespace sharksim::cli

@@ -1,6 +1,7 @@
 // sharksim-cli info: what a file holds, per individual, as text or one JSON object.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -191,15 +192,25 @@ Runner addInfoCommand(CLI::App& app) {
     // Each individual is analysed, reported and dropped before the next, so memory follows
     // the largest individual, not the number of them.
     PathTimings path_timings;  // the path stages too, so their cost shows beside parsing and QC
+    // What the largest loaded individual holds (its QC table and path), and the process's
+    // resident set while it is loaded: issue 16's bytes-per-fix measure.
+    double loaded_bytes_per_fix = 0.0, loaded_resident_mb = 0.0;
     for (const std::size_t index : chosen) {
       const QcTable table = takeAndAnalyseIndividual(file, index, args->track.analysis, &timings);
+      std::size_t loaded_bytes = table.memoryBytes();
       if (table.summary.used > 0) {
         PathTimings one;
         const Path path(table, SpaceCurveOptions{}, &one);
         path_timings.time_curve_ms += one.time_curve_ms;
         path_timings.space_curve_ms += one.space_curve_ms;
         path_timings.arc_length_ms += one.arc_length_ms;
+        loaded_bytes += path.memoryBytes();
+        loaded_resident_mb = std::max(loaded_resident_mb, residentMb());
       }
+      if (table.size() > 0)
+        loaded_bytes_per_fix =
+            std::max(loaded_bytes_per_fix,
+                     static_cast<double>(loaded_bytes) / static_cast<double>(table.size()));
       if (json) {
         json->add(table);
       } else {
@@ -214,7 +225,9 @@ Runner addInfoCommand(CLI::App& app) {
                       {"time_curve", path_timings.time_curve_ms},
                       {"space_curve", path_timings.space_curve_ms},
                       {"arc_length", path_timings.arc_length_ms}}},
-                    {"peak_rss_mb", peakRssMb()}});
+                    {"peak_rss_mb", peakRssMb()},
+                    {"loaded_resident_mb", loaded_resident_mb},
+                    {"loaded_bytes_per_fix", loaded_bytes_per_fix}});
     }
     return kExitOk;
   };

@@ -41,6 +41,12 @@ TEST(CliInfo, JsonOnTheSealFile) {
     EXPECT_GE(j["timings_ms"][stage].get<double>(), 0.0);
   }
   EXPECT_GT(j["peak_rss_mb"].get<double>(), 1.0);
+  // The largest individual's QC table and path: the fix and its QC columns (66 bytes), the path
+  // (45) and the ground metric of a lon/lat track (24), less the knots QC excluded.
+  EXPECT_GT(j["loaded_bytes_per_fix"].get<double>(), 66.0);
+  EXPECT_LT(j["loaded_bytes_per_fix"].get<double>(), 135.5);
+  EXPECT_GT(j["loaded_resident_mb"].get<double>(), 1.0);
+  EXPECT_LE(j["loaded_resident_mb"].get<double>(), j["peak_rss_mb"].get<double>() + 1.0);
 }
 
 TEST(CliInfo, OneIndividualAndLocalTimes) {

@@ -65,4 +65,10 @@ std::vector<std::size_t> QcTable::usedRows() const {
   return out;
 }
 
+std::size_t QcTable::memoryBytes() const {
+  return fixes.size() * sizeof(Fix) + speed_m_s.size() * sizeof(double) +
+         overrides.size() * sizeof(UseOverride) + used.size() * sizeof(char) +
+         station_of_fix.size() * sizeof(std::uint32_t);
+}
+
 }  // namespace sharksim

@@ -67,6 +67,11 @@ class QcTable {
 
   // Indices of the used fixes, in time order: what the path is built from.
   std::vector<std::size_t> usedRows() const;
+
+  // Bytes the per-fix columns fill: what a loaded track costs. Sizes, not capacities: the
+  // reader reserves the first individual's fixes for the whole file, but pages it never
+  // writes are never resident.
+  std::size_t memoryBytes() const;
 };
 
 }  // namespace sharksim
