@@ -148,7 +148,7 @@ void PathLod::Impl::sampleChunk(const KnotData& knots, std::size_t n, std::size_
     const HermiteSegment segment = space.segment(k);
     for (std::size_t j = 1; j < n; ++j) {
       const double f = static_cast<double>(j) / static_cast<double>(n);
-      us.push_back(length_m > 0.0 ? arc.parameterAt(space, k, f * length_m) : f);
+      us.push_back(length_m > 0.0 ? arc.parameterAt(segment, k, f * length_m) : f);
       ps.push_back(segment.position(us.back()));
     }
     us.push_back(1.0);

@@ -42,9 +42,9 @@ TEST(CliInfo, JsonOnTheSealFile) {
   }
   EXPECT_GT(j["peak_rss_mb"].get<double>(), 1.0);
   // The largest individual's QC table and path: the fix and its QC columns (66 bytes), the path
-  // (45) and the ground metric of a lon/lat track (24), less the knots QC excluded.
+  // (53) and the ground metric of a lon/lat track (24), less the knots QC excluded.
   EXPECT_GT(j["loaded_bytes_per_fix"].get<double>(), 66.0);
-  EXPECT_LT(j["loaded_bytes_per_fix"].get<double>(), 135.5);
+  EXPECT_LT(j["loaded_bytes_per_fix"].get<double>(), 143.5);
   EXPECT_GT(j["loaded_resident_mb"].get<double>(), 1.0);
   EXPECT_LE(j["loaded_resident_mb"].get<double>(), j["peak_rss_mb"].get<double>() + 1.0);
 }

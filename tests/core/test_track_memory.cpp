@@ -62,16 +62,17 @@ TEST(TrackMemory, LocalTrackUnderOneHundredAndTwentyBytesAFix) {
     const Loaded loaded = load(csv, kind);
     ASSERT_EQ(loaded.path.knotCount(), kFixes);
     const double n = static_cast<double>(kFixes);
-    // Path per knot: knot 24 + time 8 + cumulative length 8 + quadrature level 1 + row 4, and the
-    // thesis rule's stored tangent 24. Every other slope and tangent is computed when asked.
-    const double path_per_knot = kind == SplineKind::Thesis ? 69.0 : 45.0;
+    // Path per knot: knot 24 + time 8 + cumulative length 8 + distance slope 8 + quadrature
+    // level 1 + row 4, and the thesis rule's stored tangent 24. The space curve's other
+    // tangents and the time curve's slopes are computed when asked.
+    const double path_per_knot = kind == SplineKind::Thesis ? 77.0 : 53.0;
     EXPECT_LE(static_cast<double>(loaded.path.memoryBytes()), path_per_knot * n + kFixedPart);
     EXPECT_GE(static_cast<double>(loaded.path.memoryBytes()), path_per_knot * n);
     // The QC table: the fix (56) and its speed, override and used columns (10).
     EXPECT_EQ(loaded.table.memoryBytes(), kFixes * 66);
     const double per_fix =
         static_cast<double>(loaded.table.memoryBytes() + loaded.path.memoryBytes()) / n;
-    if (kind != SplineKind::Thesis) EXPECT_LE(per_fix, 112.0);
+    if (kind != SplineKind::Thesis) EXPECT_LE(per_fix, 120.0);
   }
 }
 
@@ -82,7 +83,7 @@ TEST(TrackMemory, LonLatTrackAddsOnlyItsGroundMetric) {
   ASSERT_EQ(loaded.path.knotCount(), kFixes);
   EXPECT_TRUE(loaded.path.geographic());
   const double n = static_cast<double>(kFixes);
-  EXPECT_LE(static_cast<double>(loaded.path.memoryBytes()), 69.0 * n + kFixedPart);
+  EXPECT_LE(static_cast<double>(loaded.path.memoryBytes()), 77.0 * n + kFixedPart);
 }
 
 }  // namespace

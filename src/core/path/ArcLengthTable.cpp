@@ -208,10 +208,16 @@ double ArcLengthTable::lengthTo_m(const SpaceCurve& curve, std::size_t segment, 
 
 double ArcLengthTable::parameterAt(const SpaceCurve& curve, std::size_t segment,
                                    double s_in_segment_m) const {
+  if (!(segmentLength_m(segment) > 0.0)) return std::clamp(s_in_segment_m, 0.0, 1.0);
+  return parameterAt(curve.segment(segment), segment, s_in_segment_m);
+}
+
+double ArcLengthTable::parameterAt(const HermiteSegment& hermite, std::size_t segment,
+                                   double s_in_segment_m) const {
   const double length = segmentLength_m(segment);
   if (!(length > 0.0)) return std::clamp(s_in_segment_m, 0.0, 1.0);  // zero-length: any u
   const double target = std::clamp(s_in_segment_m, 0.0, length);
-  const SegmentSpeed s(curve.segment(segment), metricOf(segment));
+  const SegmentSpeed s(hermite, metricOf(segment));
   const double tolerance = 1e-7 * std::max(1.0, length);  // 0.1 um on metre segments
   // Newton on L(u) - target. L is integrated once, at the first guess; every later step adds
   // the 4-point integral over the short step just taken (exact to far below the tolerance for

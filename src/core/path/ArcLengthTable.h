@@ -43,6 +43,10 @@ class ArcLengthTable {
   double lengthTo_m(const SpaceCurve& curve, std::size_t segment, double u) const;
   // The parameter u at distance `s_in_segment_m` from the segment's start.
   double parameterAt(const SpaceCurve& curve, std::size_t segment, double s_in_segment_m) const;
+  // The same, for a caller that has the segment's Hermite data already (curve.segment(segment)):
+  // the curve computes its tangents when asked, so asking twice costs twice.
+  double parameterAt(const HermiteSegment& hermite, std::size_t segment,
+                     double s_in_segment_m) const;
 
   std::size_t memoryBytes() const;
 

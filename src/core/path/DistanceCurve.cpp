@@ -34,20 +34,12 @@ std::size_t findSegment(const BigVector<double>& t, double t_s, std::size_t* hin
   return s;
 }
 
-}  // namespace
-
-DistanceCurve::DistanceCurve(const DistanceKnots& knots) {
-  const std::size_t n = knots.times_s.size();
-  if (n == 0 || knots.distances_m.size() != n)
-    throw std::invalid_argument("DistanceCurve: times and distances differ in length");
-  knot_count_ = n;
-}
-
-double DistanceCurve::slope_m_s(const DistanceKnots& knots, std::size_t k) const {
+// ds/dt at knot k: SciPy's PCHIP derivative, in its order of operations.
+double pchipSlope(const DistanceKnots& knots, std::size_t k) {
   const BigVector<double>& t = knots.times_s;
   const BigVector<double>& s = knots.distances_m;
   const std::size_t n = t.size();
-  if (n < 2 || knot_count_ != n) return 0.0;
+  if (n < 2) return 0.0;
   auto secant = [&](std::size_t j) { return (s[j + 1] - s[j]) / (t[j + 1] - t[j]); };
   if (n == 2) return secant(0);
   if (k == 0) return detail::pchipEdgeSlope(t[1] - t[0], t[2] - t[1], secant(0), secant(1));
@@ -63,18 +55,28 @@ double DistanceCurve::slope_m_s(const DistanceKnots& knots, std::size_t k) const
   return (w1 + w2) / (w1 / m0 + w2 / m1);
 }
 
+}  // namespace
+
+DistanceCurve::DistanceCurve(const DistanceKnots& knots) {
+  const std::size_t n = knots.times_s.size();
+  if (n == 0 || knots.distances_m.size() != n)
+    throw std::invalid_argument("DistanceCurve: times and distances differ in length");
+  slopes_m_s_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) slopes_m_s_[k] = pchipSlope(knots, k);
+}
+
 double DistanceCurve::distance_m(const DistanceKnots& knots, double t_s,
                                  std::size_t* segment) const {
   const BigVector<double>& t = knots.times_s;
   const BigVector<double>& distances_m = knots.distances_m;
-  if (distances_m.empty() || knot_count_ != distances_m.size()) return 0.0;
+  if (distances_m.empty() || slopes_m_s_.size() != distances_m.size()) return 0.0;
   if (t.size() == 1 || t_s <= t.front()) return distances_m.front();
   if (t_s >= t.back()) return distances_m.back();
   const std::size_t k = findSegment(t, t_s, segment);
   const double h = t[k + 1] - t[k];
   const double u = (t_s - t[k]) / h;
   const double s0 = distances_m[k], s1 = distances_m[k + 1];
-  const double a = h * slope_m_s(knots, k), b = h * slope_m_s(knots, k + 1);
+  const double a = h * slopes_m_s_[k], b = h * slopes_m_s_[k + 1];
   const double u2 = u * u, u3 = u2 * u;
   const double value =
       (2 * u3 - 3 * u2 + 1) * s0 + (-2 * u3 + 3 * u2) * s1 + (u3 - 2 * u2 + u) * a + (u3 - u2) * b;
@@ -85,12 +87,12 @@ double DistanceCurve::speed_m_s(const DistanceKnots& knots, double t_s,
                                 std::size_t* segment) const {
   const BigVector<double>& t = knots.times_s;
   const BigVector<double>& distances_m = knots.distances_m;
-  if (distances_m.size() < 2 || knot_count_ != distances_m.size()) return 0.0;
+  if (distances_m.size() < 2 || slopes_m_s_.size() != distances_m.size()) return 0.0;
   if (t_s < t.front() || t_s > t.back()) return 0.0;
   const std::size_t k = findSegment(t, t_s, segment);
   const double h = t[k + 1] - t[k];
   const double u = (t_s - t[k]) / h;
-  const double a = h * slope_m_s(knots, k), b = h * slope_m_s(knots, k + 1);
+  const double a = h * slopes_m_s_[k], b = h * slopes_m_s_[k + 1];
   const double ds = distances_m[k + 1] - distances_m[k];
   const double derivative =
       (6 * u * u - 6 * u) * -ds + (3 * u * u - 4 * u + 1) * a + (3 * u * u - 2 * u) * b;
@@ -98,7 +100,7 @@ double DistanceCurve::speed_m_s(const DistanceKnots& knots, double t_s,
 }
 
 std::size_t DistanceCurve::memoryBytes() const {
-  return sizeof(*this);
+  return sizeof(*this) + slopes_m_s_.capacity() * sizeof(double);
 }
 
 }  // namespace sharksim

@@ -2,8 +2,10 @@
 // knot i. Monotone like the time curve, but its slope is the swimming speed itself, so a shark
 // that swims steadily between irregular fixes swims steadily on screen (docs/algorithms.md).
 // The knots are the time curve's times and the arc-length table's cumulative lengths, read
-// where they are, and the PCHIP slopes are computed from a knot's neighbours when asked: the
-// curve keeps nothing per knot (a million-fix path held three 8 MB arrays for it once).
+// where they are: the curve keeps only its slopes, 8 bytes a knot instead of 24. Unlike the
+// space curve's tangents, the slopes are stored: the tail-beat phase integrates s(t) at about
+// eight points a knot, and computing two slopes (ten divisions) at each made loading a
+// million-fix track 50 % slower (BM_PhaseTableBuild 448 -> 688 ms).
 #pragma once
 
 #include <cstddef>
@@ -29,13 +31,10 @@ class DistanceCurve {
   double distance_m(const DistanceKnots& knots, double t_s, std::size_t* segment = nullptr) const;
   double speed_m_s(const DistanceKnots& knots, double t_s, std::size_t* segment = nullptr) const;
 
-  // ds/dt at knot k in m/s: SciPy's PCHIP derivative of distance against time.
-  double slope_m_s(const DistanceKnots& knots, std::size_t k) const;
-
   std::size_t memoryBytes() const;
 
  private:
-  std::size_t knot_count_ = 0;  // 0: not built, and every call answers 0
+  BigVector<double> slopes_m_s_;  // SciPy's PCHIP derivative of distance against time
 };
 
 }  // namespace sharksim

@@ -108,8 +108,8 @@ Path::Point Path::locate(double s_m, std::size_t* segment_hint) const {
   const std::size_t segment =
       segment_hint ? arc_.segmentAt(s_m, *segment_hint) : arc_.segmentAt(s_m);
   if (segment_hint) *segment_hint = segment;
-  const double u = arc_.parameterAt(space_, segment, s_m - arc_.segmentStart_m(segment));
   const HermiteSegment h = space_.segment(segment);
+  const double u = arc_.parameterAt(h, segment, s_m - arc_.segmentStart_m(segment));
   const glm::dvec3 d = h.derivative(u);
   const double speed = glm::length(d);
   return {h.position(u), speed > 0.0 ? d / speed : glm::dvec3(0.0)};

@@ -16,8 +16,12 @@ constexpr double kParallelSine = 1e-9;
 // A Bezier handle (tangent / 3) longer than half its segment's chord lets the two handles of a
 // segment cross, which is how cubic segments loop; uniform Catmull-Rom does that at uneven
 // spacing. Limiting every kind the same way keeps their comparison fair.
-glm::dvec3 limitedBy(glm::dvec3 tangent, const glm::dvec3& chord) {
-  const double limit = 1.5 * glm::length(chord);
+glm::dvec3 limitedBy(glm::dvec3 tangent, double chord_m) {
+  // Most tangents are well inside the limit: squared lengths say so without two square roots.
+  // The margin covers every rounding of both sides, so the answer is the exact test's.
+  const double squared = glm::dot(tangent, tangent);
+  if (squared < 2.25 * chord_m * chord_m * (1.0 - 1e-12)) return tangent;
+  const double limit = 1.5 * chord_m;
   const double length = glm::length(tangent);
   if (length > limit) tangent *= limit / length;
   return tangent;
@@ -131,12 +135,42 @@ glm::dvec3 SpaceCurve::rawTangent(std::size_t i, Side side) const {
 
 glm::dvec3 SpaceCurve::tangentOut(std::size_t i) const {
   if (i + 1 >= knots_.size()) return glm::dvec3(0.0);
-  return limitedBy(rawTangent(i, Side::Out), knots_[i + 1] - knots_[i]);
+  return limitedBy(rawTangent(i, Side::Out), glm::length(knots_[i + 1] - knots_[i]));
 }
 
 glm::dvec3 SpaceCurve::tangentIn(std::size_t i) const {
   if (i == 0 || i >= knots_.size()) return glm::dvec3(0.0);
-  return limitedBy(rawTangent(i, Side::In), knots_[i] - knots_[i - 1]);
+  return limitedBy(rawTangent(i, Side::In), glm::length(knots_[i] - knots_[i - 1]));
+}
+
+HermiteSegment SpaceCurve::segment(std::size_t i) const {
+  const glm::dvec3& p0 = knots_[i];
+  const glm::dvec3& p1 = knots_[i + 1];
+  const glm::dvec3 chord = p1 - p0;
+  const double chord_m = glm::length(chord);
+  if (options_.kind != SplineKind::Centripetal) {
+    return {p0, p1, limitedBy(rawTangent(i, Side::Out), chord_m),
+            limitedBy(rawTangent(i + 1, Side::In), chord_m)};
+  }
+  // rawTangent's centripetal expressions for both ends, the chord's length and its square root
+  // computed once: the playback of every frame asks for several segments.
+  const double d_mid = std::sqrt(chord_m);
+  glm::dvec3 t0 = chord, t1 = chord;  // an end knot's tangent is its one chord
+  if (i > 0) {
+    const glm::dvec3 a = p0 - knots_[i - 1];
+    const double d0 = std::sqrt(glm::length(a));
+    t0 = d0 == 0.0 || d_mid == 0.0
+             ? glm::dvec3(0.0)
+             : (a / d0 - (p1 - knots_[i - 1]) / (d0 + d_mid) + chord / d_mid) * d_mid;
+  }
+  if (i + 2 < knots_.size()) {
+    const glm::dvec3 b = knots_[i + 2] - p1;
+    const double d1 = std::sqrt(glm::length(b));
+    t1 = d_mid == 0.0 || d1 == 0.0
+             ? glm::dvec3(0.0)
+             : (chord / d_mid - (knots_[i + 2] - p0) / (d_mid + d1) + b / d1) * d_mid;
+  }
+  return {p0, p1, limitedBy(t0, chord_m), limitedBy(t1, chord_m)};
 }
 
 std::size_t SpaceCurve::memoryBytes() const {

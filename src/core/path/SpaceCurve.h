@@ -52,9 +52,9 @@ class SpaceCurve {
   const SpaceCurveOptions& options() const { return options_; }
   const glm::dvec3& knot(std::size_t i) const { return knots_[i]; }
 
-  HermiteSegment segment(std::size_t i) const {
-    return {knots_[i], knots_[i + 1], tangentOut(i), tangentIn(i + 1)};
-  }
+  // Segment i's knots and tangents: tangentOut(i) and tangentIn(i + 1), computed together so
+  // that they share their chord (bit for bit the values the two calls give).
+  HermiteSegment segment(std::size_t i) const;
   // Tangent leaving knot i (into segment i) and arriving at knot i (from segment i - 1), in
   // units of the segment parameter u; zero where there is no such segment. Equal for the thesis
   // rule and uniform Catmull-Rom. Both Catmull-Rom kinds compute them from the knot's neighbours
