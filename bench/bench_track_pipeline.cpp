@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 
+#include "core/path/Path.h"
 #include "core/sim/TrackLoader.h"
 
 namespace {
@@ -64,6 +65,42 @@ void BM_ParseGeorefQc(benchmark::State& state) {
   state.counters["peak_rss_mb"] = benchmark::Counter(usage.ru_maxrss / 1024.0);
 }
 BENCHMARK(BM_ParseGeorefQc)->Arg(1000000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+// Issue 16's whole load as `sharksim-cli info` does it: parse, geo-reference, QC, time curve,
+// space curve and arc length, at a million and ten million fixes (a 330 MB CSV, a year of 3 s
+// fixes), to show that time and memory grow linearly. bytes_per_fix is what the loaded track
+// holds (QC table + path); peak_rss_mb is the process's, every earlier benchmark included.
+void BM_LoadWithPath(benchmark::State& state) {
+  const auto fixes = static_cast<std::size_t>(state.range(0));
+  const std::string path = generateTrack(fixes);
+  sharksim::AnalysisOptions options;
+  double parse_ms = 0, qc_ms = 0, path_ms = 0, bytes_per_fix = 0;
+  for (auto _ : state) {
+    sharksim::PipelineTimings timings;
+    sharksim::TrackFile file = sharksim::loadTrackFile(path, options, &timings);
+    const sharksim::QcTable table = sharksim::takeAndAnalyseIndividual(file, 0, options, &timings);
+    sharksim::PathTimings stages;
+    const sharksim::Path reconstructed(table, sharksim::SpaceCurveOptions{}, &stages);
+    benchmark::DoNotOptimize(reconstructed.totalLength_m());
+    parse_ms += timings.parse_ms;
+    qc_ms += timings.qc_ms + timings.georef_ms;
+    path_ms += stages.time_curve_ms + stages.space_curve_ms + stages.arc_length_ms;
+    bytes_per_fix = static_cast<double>(table.memoryBytes() + reconstructed.memoryBytes()) /
+                    static_cast<double>(fixes);
+  }
+  const auto per_iteration = [&](double total) {
+    return benchmark::Counter(total / static_cast<double>(state.iterations()));
+  };
+  state.counters["parse_ms"] = per_iteration(parse_ms);
+  state.counters["qc_ms"] = per_iteration(qc_ms);
+  state.counters["path_ms"] = per_iteration(path_ms);
+  state.counters["bytes_per_fix"] = benchmark::Counter(bytes_per_fix);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_rss_mb"] = benchmark::Counter(usage.ru_maxrss / 1024.0);
+}
+BENCHMARK(BM_LoadWithPath)->Arg(1000000)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadWithPath)->Arg(10000000)->Iterations(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
