@@ -66,6 +66,7 @@ void QcTableModel::setFlaggedOnly(bool flagged_only) {
 void QcTableModel::rebuildRows() {
   rows_.clear();
   if (!table_) return;
+  rows_.reserve(flagged_only_ ? table_->summary.flagged : table_->size());
   for (std::size_t i = 0; i < table_->size(); ++i) {
     if (!flagged_only_ || table_->fixes[i].flags != 0) rows_.push_back(i);
   }
@@ -252,8 +253,7 @@ QString flagDescriptions(std::uint32_t flags) {
 }
 
 QString flagCountsText(const QcTable& table) {
-  std::size_t flagged = 0;
-  for (const Fix& fix : table.fixes) flagged += fix.flags != 0;
+  const std::size_t flagged = table.summary.flagged;
   QStringList counts;
   for (QcFlag flag : allQcFlags()) {
     const std::string name(qcFlagName(flag));

@@ -312,5 +312,29 @@ TEST(QcWarnings, TheBundledSampleAndSealsFitTheirPresets) {
   }
 }
 
+TEST(QcSummary, CountsOfFlaggedValidAndTooFastMatchTheFixes) {
+  // The window's counts and warnings read these instead of passing over every fix; the storm
+  // file's auto preset flags most of its fixes for speed, the seals' a few, the sample's none.
+  for (const char* file : {"sample_leopard_shark_auv.csv", "bearded_seal_argos_alaska.csv",
+                           "atlantic_storm_tracks_hurdat2.csv"}) {
+    const AnalysisOptions options;
+    const TrackFile f = loadTrackFile(testing::dataFile(file), options);
+    for (std::size_t i = 0; i < f.individuals.size(); ++i) {
+      const QcTable t = analyseIndividual(f, i, options);
+      std::size_t flagged = 0, valid = 0, too_fast = 0;
+      for (const Fix& fix : t.fixes) {
+        flagged += fix.flags != 0;
+        if (fix.flags & kInvalid) continue;
+        ++valid;
+        too_fast += (fix.flags & kSpeed) != 0;
+      }
+      EXPECT_EQ(t.summary.flagged, flagged) << file << " " << i;
+      EXPECT_EQ(t.summary.valid, valid) << file << " " << i;
+      EXPECT_EQ(t.summary.valid_too_fast, too_fast) << file << " " << i;
+      EXPECT_GT(t.summary.valid, 0u);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sharksim

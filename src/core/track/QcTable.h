@@ -17,6 +17,11 @@ enum class UseOverride : std::int8_t { Automatic = 0, ForceUse = 1, ForceExclude
 struct QcSummary {
   std::size_t fixes = 0;
   std::size_t used = 0;
+  // Counted once by QC (flags never change after it), so that the window's counts and warnings
+  // need no pass over ten million fixes on its GUI thread.
+  std::size_t flagged = 0;         // fixes with any flag
+  std::size_t valid = 0;           // fixes without kInvalid
+  std::size_t valid_too_fast = 0;  // of those, flagged by the speed filter
   double start_time_s = 0.0;  // time of the first valid fix (time order), in the file's time base
   double end_time_s = 0.0;
   double duration_s = 0.0;

@@ -38,12 +38,7 @@ double sustainedSpeedP95_m_s(const QcTable& table, double min_interval_s) {
 
 std::vector<QcWarning> qcWarnings(const QcTable& table) {
   std::vector<QcWarning> warnings;
-  std::size_t valid = 0, too_fast = 0;
-  for (const Fix& f : table.fixes) {
-    if (f.flags & kInvalid) continue;
-    ++valid;
-    too_fast += (f.flags & kSpeed) != 0;
-  }
+  const std::size_t valid = table.summary.valid, too_fast = table.summary.valid_too_fast;
   if (valid == 0 || static_cast<double>(too_fast) <= kImplausibleSpeedShare * valid)
     return warnings;
   const double p95 = sustainedSpeedP95_m_s(table);

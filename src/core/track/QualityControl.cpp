@@ -282,6 +282,11 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
     }
     table.used[i] = used;
     for (int b = 0; b < kQcFlagCount; ++b) counts[b] += (f.flags >> b) & 1u;
+    s.flagged += f.flags != 0;
+    if ((f.flags & kInvalid) == 0) {
+      ++s.valid;
+      s.valid_too_fast += (f.flags & kSpeed) != 0;
+    }
   }
   for (int b = 0; b < kQcFlagCount; ++b) {
     s.flag_counts[std::string(qcFlagName(static_cast<QcFlag>(1u << b)))] = counts[b];
