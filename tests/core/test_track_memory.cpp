@@ -72,7 +72,9 @@ TEST(TrackMemory, LocalTrackUnderOneHundredAndTwentyBytesAFix) {
     EXPECT_EQ(loaded.table.memoryBytes(), kFixes * 66);
     const double per_fix =
         static_cast<double>(loaded.table.memoryBytes() + loaded.path.memoryBytes()) / n;
-    if (kind != SplineKind::Thesis) EXPECT_LE(per_fix, 120.0);
+    if (kind != SplineKind::Thesis) {
+      EXPECT_LE(per_fix, 120.0);
+    }
   }
 }
 
