@@ -111,7 +111,7 @@ bool CloseUp::update(const View& view, const Simulation& sim, const QcTable& tab
       !sampleNearbyCurve(curve, index.segments, request, gaps, gap_into)) {
     return hide();
   }
-  path.showNear(sim, table, swum, gaps);
+  path.showNear(sim, table, swum, gaps, view.focal, radius_m);
   std::vector<std::size_t> near_fixes, candidates;
   index.fixes.candidates(view.focal, radius_m, candidates);
   for (std::size_t i : candidates) {

@@ -280,8 +280,35 @@ void PathLod::clear() {
   counts_ = Counts{};
 }
 
+namespace {
+
+// The part [t_in, t_out] of the chord a + t (b - a), t in [0, 1], inside the ball; false when
+// it misses the ball.
+bool chordInBall(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& centre,
+                 double radius_m, double& t_in, double& t_out) {
+  const glm::dvec3 d = b - a, m = a - centre;
+  const double dd = glm::dot(d, d);
+  if (!(dd > 0.0)) return false;
+  const double half_b = glm::dot(m, d), c = glm::dot(m, m) - radius_m * radius_m;
+  const double discriminant = half_b * half_b - dd * c;
+  if (discriminant < 0.0) return false;
+  const double root = std::sqrt(discriminant);
+  t_in = std::max((-half_b - root) / dd, 0.0);
+  t_out = std::min((-half_b + root) / dd, 1.0);
+  return t_in < t_out;
+}
+
+// The close-up's chords are as long as the curve allows (a third of a pixel off it): on an
+// Argos track one runs from a knot far behind the animal to one far ahead, and the colours,
+// interpolated along it from a red end to a white one, would be one smear at the animal. So
+// inside the close-up no chord is longer than this share of its radius.
+constexpr double kNearColourStep = 1.0 / 64.0;
+constexpr int kMaxColourSteps = 512;
+
+}  // namespace
+
 void PathLod::showNear(const Simulation& sim, const QcTable& table, const NearbyCurve& path,
-                       const NearbyCurve& gaps) {
+                       const NearbyCurve& gaps, const glm::dvec3& centre, double radius_m) {
   Impl& d = *impl_;
   const KnotData knots(sim, table);
   const SpaceCurve& space = sim.path().spaceCurve();
@@ -294,6 +321,7 @@ void PathLod::showNear(const Simulation& sim, const QcTable& table, const Nearby
       // (they are within a third of a pixel of the curve), so the arc length is integrated
       // only where a run starts inside a segment. Per point it cost 25 ms for a dense track.
       double along_m = 0.0;
+      std::array<float, kAttributeCount> previous{};
       for (std::size_t i = begin; i < end; ++i) {
         const CurvePoint& p = curve.points[i];
         const CurvePoint* before = i > begin ? &curve.points[i - 1] : nullptr;
@@ -307,7 +335,24 @@ void PathLod::showNear(const Simulation& sim, const QcTable& table, const Nearby
         const double length_m = arc.segmentLength_m(p.segment);
         const double f = length_m > 0.0 ? along_m / length_m : p.u;
         const auto values = knots.along(p.segment, std::clamp(f, 0.0, 1.0));
+        double t_in = 0.0, t_out = 0.0;
+        if (before && radius_m > 0.0 &&
+            chordInBall(before->position, p.position, centre, radius_m, t_in, t_out)) {
+          const double chord_m = glm::length(p.position - before->position);
+          const int steps = static_cast<int>(std::min<double>(
+              kMaxColourSteps, std::ceil((t_out - t_in) * chord_m / (kNearColourStep * radius_m))));
+          for (int j = 0; j <= steps; ++j) {
+            const double t = t_in + (t_out - t_in) * j / std::max(steps, 1);
+            if (!(t > 0.0 && t < 1.0)) continue;  // the chord's own ends are pushed as they are
+            std::array<float, kAttributeCount> between;
+            for (int a = 0; a < kAttributeCount; ++a)
+              between[a] = static_cast<float>(previous[a] + t * (values[a] - previous[a]));
+            const glm::dvec3 q = before->position + t * (p.position - before->position);
+            s.push(knots.lifted(q, between[kMarker]), between, true);
+          }
+        }
         s.push(knots.lifted(p.position, values[kMarker]), values, true);
+        previous = values;
       }
       s.endRun();
       begin = end;

@@ -11,6 +11,8 @@
 // horizon: the rest are drawn in a flat colour without any scalar mapping.
 #pragma once
 
+#include <glm/vec3.hpp>
+
 #include <cstddef>
 #include <memory>
 
@@ -66,9 +68,10 @@ class PathLod {
   void update(vtkRenderer* renderer);
 
   // Close views: draw these samples of the spline (the path, and its stretches across gaps)
-  // instead of the levels of detail, until hideNear. `sim` and `table` are the build's.
+  // instead of the levels of detail, until hideNear. `sim` and `table` are the build's; the
+  // samples were taken within `radius_m` of `centre`.
   void showNear(const Simulation& sim, const QcTable& table, const NearbyCurve& path,
-                const NearbyCurve& gaps);
+                const NearbyCurve& gaps, const glm::dvec3& centre, double radius_m);
   void hideNear();
   bool nearShown() const;
   // How far the levels' chords stand off the spline (95th percentile over segments), and the

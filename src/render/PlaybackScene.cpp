@@ -370,7 +370,10 @@ void PlaybackScene::setTime(double t_s, double wall_dt_s) {
   if (const auto pose = p.rig.advance(target, p.bounds, aspect, wall_dt_s, overview))
     apply(*pose, camera);
   p.target = target;
-  p.path->setCurrentMarker(p.frame.state.marker);
+  // The drawn path's markers count fractions of segment length, the time curve's fractions of
+  // time: at the animal the two differ (by kilometres on Argos tracks), and the colours must
+  // split where the animal is.
+  p.path->setCurrentMarker(p.frame.state.path_marker);
   updateView();
   if (p.options.show_hud) p.hud.update(p.renderer, hudReadout());
 }

@@ -131,6 +131,30 @@ TEST(PathAnalysis, IrregularFixesAtConstantSpeedStaySteadyWithDistanceTiming) {
   }
 }
 
+TEST(PathAnalysis, PathMarkerIsWhereTheAnimalIsAlongTheDrawnPath) {
+  // Uneven steps at uneven times: under the distance timing the time curve's progress through
+  // a segment is not the fraction of its length swum, so the drawn path's colours, which count
+  // in that fraction, must split at path_marker, not marker.
+  const QcTable table = tableFrom("t,x,y\n0,0,0\n10,100,0\n11,101,0\n100,1000,0\n");
+  const PathAnalysisOptions options;
+  for (PathTiming timing : {PathTiming::Distance, PathTiming::Marker}) {
+    const Path path(table, SpaceCurveOptions{}, nullptr, timing);
+    double largest_difference = 0.0;
+    for (double t = 0.0; t <= 100.0; t += 0.25) {
+      const PathState state = analysePath(path, t, options);
+      EXPECT_NEAR(path.distanceAtMarker_m(state.path_marker), state.distance_m,
+                  1e-9 * std::max(1.0, state.distance_m))
+          << "t = " << t;
+      largest_difference = std::max(largest_difference, std::abs(state.path_marker - state.marker));
+    }
+    if (timing == PathTiming::Marker) {
+      EXPECT_LT(largest_difference, 1e-9);
+    } else {
+      EXPECT_GT(largest_difference, 0.05);
+    }
+  }
+}
+
 TEST(PathAnalysis, CircleGivesTangentHeadingAndLeftTurn) {
   const double r = 5.0;
   const Path path(tableFrom(circle(r, 0.5, 0.5, 80)), spline(SplineKind::Centripetal));

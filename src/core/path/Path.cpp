@@ -76,6 +76,17 @@ double Path::distanceAtMarker_m(double marker) const {
   return arc_.segmentStart_m(segment) + progress * arc_.segmentLength_m(segment);
 }
 
+double Path::markerAtDistance(double s_m, std::size_t* segment_hint) const {
+  if (space_.segmentCount() == 0 || s_m <= 0.0) return 0.0;
+  if (s_m >= arc_.totalLength_m()) return static_cast<double>(space_.segmentCount());
+  const std::size_t segment =
+      segment_hint ? arc_.segmentAt(s_m, *segment_hint) : arc_.segmentAt(s_m);
+  const double length_m = arc_.segmentLength_m(segment);
+  const double fraction =
+      length_m > 0.0 ? std::clamp((s_m - arc_.segmentStart_m(segment)) / length_m, 0.0, 1.0) : 0.0;
+  return static_cast<double>(segment) + fraction;
+}
+
 double Path::distanceAt_m(double t_s, TimeCurve::Cursor* cursor) const {
   if (timing_ == PathTiming::Distance)
     return distance_.distance_m(distanceKnots(), t_s, cursor ? &cursor->segment : nullptr);

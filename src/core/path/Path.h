@@ -56,6 +56,10 @@ class Path {
   // progress is constant speed within a segment instead of pulsing with |dP/du|.
   double marker(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
   double distanceAtMarker_m(double marker) const;
+  // Its inverse: the knot index plus the fraction of that segment's length at distance s, the
+  // marker the drawn path's colours count in. Equal to marker(t) under the marker timing; under
+  // the distance timing the two differ by up to a segment's fraction, kilometres on Argos tracks.
+  double markerAtDistance(double s_m, std::size_t* segment_hint = nullptr) const;
   // Distance along the path at clock time t, by the path's timing.
   double distanceAt_m(double t_s, TimeCurve::Cursor* cursor = nullptr) const;
   // d(distance)/dt at time t (exact, not a finite difference).

@@ -45,6 +45,7 @@ PathState analysePath(const Path& path, double t_s, const PathAnalysisOptions& o
   std::size_t segment = distance_cursor.segment;
   std::size_t* hint = cursor ? &segment : nullptr;
   state.root = path.locate(state.distance_m, hint).position;
+  state.path_marker = path.markerAtDistance(state.distance_m, hint);
 
   const double nose_m = options.root_to_nose_fraction * options.body_length_m;
   const double bone_m = options.spine_bone_fraction * options.body_length_m;

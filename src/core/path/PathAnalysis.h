@@ -28,6 +28,9 @@ struct PathState {
   double t_s = 0.0;
   double marker = 0.0;
   double distance_m = 0.0;  // along the path
+  // Path::markerAtDistance(distance_m): where the animal is in the drawn path's marker, which
+  // its colours split at (swum behind, next fixes ahead).
+  double path_marker = 0.0;
   glm::dvec3 root{0.0};
   // True bearing: clockwise from north on the ground (for lon/lat input, on the ellipsoid, not
   // the display plane's grid).
