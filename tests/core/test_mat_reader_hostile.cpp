@@ -148,6 +148,29 @@ TEST(MatReaderHostile, AMatrixSmallerThanItsOwnHeaderIsRefused) {
   EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
 }
 
+// Found by the fuzz target in CI: a dimensions tag that is not miINT32 makes matio read no
+// dimensions and take the 8 bytes after the tag as the name tag, whose length it allocates
+// (1.6 GB) before reading. The walker, which follows the tags, saw a valid matrix.
+TEST(MatReaderHostile, ANameTagWhereMatioLooksForItIsCheckedNotWhereTheTagsSay) {
+  std::vector<unsigned char> b = validV5();
+  const std::size_t dims_tag = 128 + 8 + 16;
+  ASSERT_EQ(get32(b, dims_tag), 5u);     // miINT32
+  put32(b, dims_tag, 47u);               // no such type: matio skips the dimensions
+  put32(b, dims_tag + 4, 4u);            // one dimension, 1: within the matrix
+  put32(b, dims_tag + 8, 1u);            // what matio now reads as the name tag: miINT8...
+  put32(b, dims_tag + 12, 0x60000001u);  // ...of 1,610,612,737 bytes
+  EXPECT_NE(errorOf(write("name_at_24.mat", b)).find("declares 1610612744 bytes"),
+            std::string::npos);
+  const std::string found = std::string(SHARKSIM_TEST_DATA_DIR) +
+                            "/../fuzz/corpus/mat/name_tag_where_dims_were_asks_1.6gb.mat";
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  EXPECT_NE(errorOf(found).find("the element at byte 160 declares 1610612744 bytes"),
+            std::string::npos);
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+}
+
 // The checks refuse by size, so a damaged file costs no memory: reading each stays far under
 // 300 MB (the reader memory rule of docs/reliability.md).
 TEST(MatReaderHostile, DamagedFilesCostNoMemory) {

@@ -15,7 +15,7 @@
 namespace sharksim::detail {
 namespace {
 
-constexpr std::uint32_t kMiMatrix = 14, kMiCompressed = 15;
+constexpr std::uint32_t kMiInt8 = 1, kMiInt32 = 5, kMiMatrix = 14, kMiCompressed = 15;
 constexpr std::uint32_t kMxCellClass = 1, kMxStructClass = 2, kMxSparseClass = 5;
 constexpr std::uint64_t kZlibMaxRatio = 1032;
 constexpr std::size_t kInflatePrefix = 64 * 1024;
@@ -51,6 +51,7 @@ class Walker {
              " of a matrix header (damaged file)";
     }
     if (auto error = positionalDims(m, limit, base)) return error;
+    if (auto error = positionalName(m, limit, base)) return error;
     std::uint64_t pos = 0;
     int index = 0;
     // Cells and structs: matio reads their values by count (elements, times fields), past the
@@ -123,6 +124,32 @@ class Walker {
     }
     return std::nullopt;
   }
+
+  // matio allocates a name as long as the name tag says before reading it, and finds that tag
+  // where it stopped reading the dimensions: at 24 when the dimensions tag is not miINT32 (it
+  // then reads no dimensions), else after them, padded to 8 (the fuzz target's 1.6 GB name).
+  // A compressed stream reads them only for miINT32 in the tag's low half, padded from bytes.
+  std::optional<std::string> positionalName(Bytes m, std::uint64_t limit,
+                                            std::uint64_t base) const {
+    if (m.size < 24) return std::nullopt;
+    const std::uint32_t dims_type = u32(m.data + 16);
+    const std::uint64_t dims_bytes = u32(m.data + 20);
+    std::uint64_t at[2];
+    int candidates = 0;
+    if (dims_type != kMiInt32) at[candidates++] = 24;
+    if (dims_type == kMiInt32) at[candidates++] = 24 + padded8(dims_bytes / 4 * 4);
+    if ((dims_type & 0xffff) == kMiInt32) at[candidates++] = 24 + padded8(dims_bytes);
+    for (int k = 0; k < candidates; ++k) {
+      const std::uint64_t pos = at[k];
+      if (pos + 8 > m.size || u32(m.data + pos) != kMiInt8) continue;
+      const std::uint64_t name_bytes = padded8(u32(m.data + pos + 4));
+      const std::uint64_t left = limit - std::min(limit, pos + 8);
+      if (name_bytes > left) return bad(base + pos, name_bytes, left);
+    }
+    return std::nullopt;
+  }
+
+  static std::uint64_t padded8(std::uint64_t bytes) { return (bytes + 7) / 8 * 8; }
 
   // The product of the dimensions where matio reads them (more than `limit` once it passes it).
   std::uint64_t positionalElements(Bytes m, std::uint64_t limit) const {
