@@ -2,7 +2,7 @@
 // 100 ms while loading 1,000,000 fixes; plays at the render frame rate with every panel shown).
 // A 10 ms timer records the longest gap between its ticks during MainWindow::openFile and
 // during 3 s of playback; prints both, the load time and the frames drawn per second; then the
-// same for taking fix 1 off the path.
+// same for taking fix 1 off the path, and the longest stall opening the file again over it.
 // Usage: xvfb-run -a -s "-screen 0 1920x1080x24" sharksim_app_bench TRACK.csv
 #include <QApplication>
 #include <QElapsedTimer>
@@ -83,12 +83,16 @@ int main(int argc, char** argv) {
   bool toggled = false;
   const double toggle_stall = longestStall_ms([&] { toggled = window.setFixUsed(1, false); });
   const double toggle_ms = static_cast<double>(toggle.elapsed());
+  // Opening a file over the loaded one: the old track is freed as the new one comes in.
+  bool reopened = false;
+  const double reopen_stall =
+      longestStall_ms([&] { reopened = window.openFile(QString::fromLocal8Bit(argv[1])); });
   std::printf(
       "load_ms %.0f\nload_longest_stall_ms %.0f\nplay_fps %.1f\nplay_longest_stall_ms %.0f\n"
-      "toggle_ms %.0f\ntoggle_longest_stall_ms %.0f\n",
-      load_ms, load_stall, play_fps, play_stall, toggle_ms, toggle_stall);
-  if (!toggled) {
-    std::fprintf(stderr, "cannot toggle fix 1\n");
+      "toggle_ms %.0f\ntoggle_longest_stall_ms %.0f\nreopen_longest_stall_ms %.0f\n",
+      load_ms, load_stall, play_fps, play_stall, toggle_ms, toggle_stall, reopen_stall);
+  if (!toggled || !reopened) {
+    std::fprintf(stderr, "cannot %s\n", toggled ? "open the file again" : "toggle fix 1");
     return 1;
   }
   return 0;

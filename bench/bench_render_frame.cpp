@@ -11,6 +11,14 @@
 #include <memory>
 #include <vector>
 
+#include <vtkActor.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
+#include <vtkPropCollection.h>
+#include <vtkRenderer.h>
+
+#include <cstdio>
+
 #include "BenchTracks.h"
 #include "core/map/MapContext.h"
 #include "core/sim/TrackLoader.h"
@@ -52,6 +60,42 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
+// SHARKSIM_BENCH_PROP_COST=1: what each visible prop adds to the frame, to stderr. Every prop is
+// drawn with and without, alternating frame by frame (30 pairs), so a drift of the machine's
+// speed does not pass for a prop's cost. This found where the overview's million-fix frame
+// goes (docs/performance.md, "Per-view frame ratio").
+void reportPropCosts(render::OffscreenView& view) {
+  auto frame_ms = [&view] {
+    const auto start = std::chrono::steady_clock::now();
+    view.render();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
+  };
+  std::vector<vtkProp*> props;
+  vtkPropCollection* all = view.renderer()->GetViewProps();
+  all->InitTraversal();
+  while (vtkProp* prop = all->GetNextProp()) props.push_back(prop);
+  std::fprintf(stderr, "%zu props\n", props.size());
+  for (vtkProp* prop : props) {
+    if (!prop->GetVisibility()) continue;
+    std::vector<double> with, without;
+    for (int k = 0; k < 30; ++k) {
+      with.push_back(frame_ms());
+      prop->VisibilityOff();
+      without.push_back(frame_ms());
+      prop->VisibilityOn();
+    }
+    long long points = -1;
+    auto* actor = vtkActor::SafeDownCast(prop);
+    if (actor != nullptr && actor->GetMapper() != nullptr) {
+      if (auto* data = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0)))
+        points = data->GetNumberOfPoints();
+    }
+    std::fprintf(stderr, "  %-28s %6.2f ms  points %lld\n", prop->GetClassName(),
+                 percentile(with, 0.5) - percentile(without, 0.5), points);
+  }
+}
+
 // The frames of `table` played from 37 % in, `clock_dt_s` of clock per frame.
 void playFrames(benchmark::State& state, const QcTable& table, render::CameraMode mode,
                 double clock_dt_s, std::shared_ptr<const MapContext> map = {},
@@ -79,6 +123,7 @@ void playFrames(benchmark::State& state, const QcTable& table, render::CameraMod
     step_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     t += clock_dt_s;
   }
+  if (std::getenv("SHARKSIM_BENCH_PROP_COST")) reportPropCosts(view);
   // The scene's own work before the render (clock, pose, skinning, view-dependent parts).
   state.counters["step_ms"] = percentile(step_ms, 0.5);
   state.counters["median_ms"] = percentile(frame_ms, 0.5);

@@ -179,7 +179,7 @@ void KinematicsPlots::setSeries(KinematicsSeries series, double vmax_m_s, bool d
 
 void KinematicsPlots::adopt(std::shared_ptr<const KinematicsSeries> series, double vmax_m_s,
                             const PlotTimeBase& base) {
-  series_ = std::move(series);
+  release_.release(std::exchange(series_, std::move(series)));
   vmax_m_s_ = vmax_m_s;
   time_base_ = base;
   tail_.x->setTitleText(timeAxisTitle());

@@ -123,6 +123,8 @@ void MainWindow::showTable(bool series_ready) {
   setWindowTitle(QString::fromStdString(session_->title()) + " - SharkSim");
   ui_->trackView->clearMessage();
   updateActions();
+  // The model takes 20-25 ms for ten million fixes and the scene 45-85: not back to back.
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   if (!session_->sim) {
     playback_->clearTrack();
     ui_->trackView->showMessage(tr("No fix is used: tick some in the QC table."));

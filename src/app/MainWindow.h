@@ -15,6 +15,7 @@
 #include "AppSettings.h"
 #include "core/sim/KinematicsSeries.h"
 #include "core/track/QcTable.h"
+#include "render/BackgroundRelease.h"
 
 class QActionGroup;
 class QComboBox;
@@ -133,6 +134,9 @@ class MainWindow : public QMainWindow {
   render::PlaybackOptions playbackOptions() const;
 
   std::unique_ptr<Ui::MainWindow> ui_;
+  // A replaced track's table, path and file are freed on a worker: gigabytes for ten million
+  // fixes, which took the window's thread 30-150 ms to give back.
+  render::BackgroundRelease release_;
   std::unique_ptr<TrackSession> session_;
   render::PlaybackScene* scene_ = nullptr;                // the view's
   std::shared_ptr<render::PlaybackPrep> prepared_scene_;  // from the loading thread, once

@@ -78,7 +78,9 @@ bool MainWindow::openFile(const QString& path, const QString& individual) {
   // Nothing visible changed until here: the old track stays whole if anything above failed.
   model_->setTable(nullptr);
   scene_->clear();
+  release_.release(std::shared_ptr<TrackSession>(std::move(session_)));
   session_ = std::move(result->session);
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   const bool series_ready = result->views.series != nullptr;
   if (series_ready) plotSeries(std::move(*result->views.series));
   // The window stays responsive between the steps left to the GUI thread (plots, scene actors,
@@ -187,12 +189,18 @@ bool MainWindow::setFixUsed(std::size_t fix_index, bool used) {
 bool MainWindow::applyUpdate(SessionUpdate update) {
   model_->setTable(nullptr);  // the model and the scene point into the table being replaced
   scene_->clear();
+  release_.release(std::make_shared<QcTable>(std::move(session_->table)));
+  release_.release(std::shared_ptr<Simulation>(std::move(session_->sim)));
   session_->table = std::move(update.table);
   session_->sim = std::move(update.sim);
   if (update.map) session_->map = std::move(update.map);
+  prepared_scene_ = std::move(update.views.scene);
+  // As when opening, the steps left to this thread (this much, the plots, the table's model,
+  // the scene) are each under 100 ms for ten million fixes, but not back to back.
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   const bool series_ready = update.views.series != nullptr;
   if (series_ready) plotSeries(std::move(*update.views.series));
-  prepared_scene_ = std::move(update.views.scene);
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   return series_ready;
 }
 

@@ -280,6 +280,13 @@ void PathLod::clear() {
   counts_ = Counts{};
 }
 
+void PathLod::dropActors() {
+  impl_->forEachPiece([](Piece& p) {
+    p.actor = nullptr;
+    p.mapper = nullptr;
+  });
+}
+
 namespace {
 
 // The part [t_in, t_out] of the chord a + t (b - a), t in [0, 1], inside the ball; false when

@@ -58,6 +58,10 @@ class PathLod {
   // shown later by attach() on the rendering thread.
   void attach(vtkRenderer* renderer);
   void clear();  // removes the actors from the renderer
+  // Destroys the actors and mappers, keeping the samples: call on the rendering thread after
+  // attach(nullptr) (which released their OpenGL resources), when only destruction is left;
+  // the rest is data, which any thread may free.
+  void dropActors();
 
   void setColouring(PathColouring colouring);
   // Line widths times `scale` (the overlay scale: a 4K screenshot's path is not a hairline).

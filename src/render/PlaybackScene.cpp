@@ -25,6 +25,7 @@
 #include <vtkScalarBarActor.h>
 
 #include "core/util/Angles.h"
+#include "render/BackgroundRelease.h"
 #include "render/CloseUp.h"
 #include "render/FixGlyphs.h"
 #include "render/Graticule.h"
@@ -82,6 +83,7 @@ struct PlaybackScene::Parts {
   const QcTable* table = nullptr;
   vtkRenderer* renderer = nullptr;
   PlaybackOptions options;
+  BackgroundRelease release;           // frees an old prep, data only, on a worker
   std::shared_ptr<PlaybackPrep> prep;  // the heavy half: geometry, lifted table, path levels
   TrackScene track;
   PathLod* path = nullptr;  // in prep
@@ -131,7 +133,10 @@ bool PlaybackScene::empty() const {
 void PlaybackScene::clear() {
   Parts& p = *parts_;
   p.track.clear();
-  if (p.path) p.path->attach(nullptr);
+  if (p.path) {
+    p.path->attach(nullptr);
+    p.path->dropActors();
+  }
   p.path = nullptr;
   if (p.renderer && p.speed_bar) p.renderer->RemoveViewProp(p.speed_bar);
   p.speed_bar = nullptr;
@@ -150,7 +155,8 @@ void PlaybackScene::clear() {
   p.table = nullptr;
   p.overview.reset();
   p.close_up.reset();
-  p.prep.reset();
+  // What is left of the preparation is data, gigabytes of it for ten million fixes.
+  p.release.release(std::move(p.prep));
 }
 
 namespace {
