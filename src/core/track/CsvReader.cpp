@@ -373,6 +373,16 @@ bool parseInTwoHalves(char* data, std::size_t size, std::size_t body, std::int64
   const std::size_t split = static_cast<std::size_t>(mid - data) + 1;
   const ReadOptions strict;
   RecordsOut first, second;
+  // Each half's lines, counted once and on both threads at once (each thread counted the whole
+  // file before: 11-23 ms ahead of its parse): the first half's vector is reserved for the whole
+  // file, since it takes the second half too, and the second half numbers its rows from the
+  // first half's count.
+  std::size_t first_lines = 0, second_lines = 0;
+  runConcurrently(
+      [&] { first_lines = static_cast<std::size_t>(std::count(data + body, data + split, '\n')); },
+      [&] {
+        second_lines = static_cast<std::size_t>(std::count(data + split, data + size, '\n'));
+      });
   // A ReadError in either half means "irregular": the sequential parse reports it exactly.
   // Anything else (out of memory) propagates, after both halves have stopped.
   bool ok = true, second_ok = true;
@@ -380,10 +390,7 @@ bool parseInTwoHalves(char* data, std::size_t size, std::size_t body, std::int64
       [&] {
         try {
           detail::CsvTokenizer tokenizer(data, split, parser.separator(), body, body_line);
-          // The first half's vector takes the second half too, so it is reserved for the whole
-          // file.
-          parseRecords(tokenizer, parser, columns, strict, path,
-                       static_cast<std::size_t>(std::count(data + body, data + size, '\n') + 1),
+          parseRecords(tokenizer, parser, columns, strict, path, first_lines + second_lines + 1,
                        first);
         } catch (const ReadError&) {
           ok = false;
@@ -391,12 +398,9 @@ bool parseInTwoHalves(char* data, std::size_t size, std::size_t body, std::int64
       },
       [&] {
         try {
-          const std::int64_t line =
-              body_line + static_cast<std::int64_t>(std::count(data + body, data + split, '\n'));
+          const std::int64_t line = body_line + static_cast<std::int64_t>(first_lines);
           detail::CsvTokenizer tokenizer(data, size, parser.separator(), split, line);
-          parseRecords(tokenizer, parser, columns, strict, path,
-                       static_cast<std::size_t>(std::count(data + split, data + size, '\n') + 1),
-                       second);
+          parseRecords(tokenizer, parser, columns, strict, path, second_lines + 1, second);
         } catch (const ReadError&) {
           second_ok = false;
         }
