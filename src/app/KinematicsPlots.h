@@ -23,7 +23,7 @@
 
 #include "PlotTimeAxis.h"
 #include "core/sim/KinematicsSeries.h"
-#include "render/BackgroundRelease.h"
+#include "core/util/BackgroundRelease.h"
 
 class QLabel;
 
@@ -120,7 +120,7 @@ class KinematicsPlots : public QWidget {
   double toAxis(double t_s) const { return t_s / time_base_.unit.seconds; }
 
   std::shared_ptr<const KinematicsSeries> series_;
-  render::BackgroundRelease release_;  // a replaced series: 400 MB for ten million fixes
+  BackgroundRelease release_;  // a replaced series: 400 MB for ten million fixes
   double vmax_m_s_ = 0.0;
   double t0_s_ = 0.0, t1_s_ = 1.0;
   double cursor_t_s_ = 0.0;

@@ -15,7 +15,7 @@
 #include "AppSettings.h"
 #include "core/sim/KinematicsSeries.h"
 #include "core/track/QcTable.h"
-#include "render/BackgroundRelease.h"
+#include "core/util/BackgroundRelease.h"
 
 class QActionGroup;
 class QComboBox;
@@ -136,7 +136,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<Ui::MainWindow> ui_;
   // A replaced track's table, path and file are freed on a worker: gigabytes for ten million
   // fixes, which took the window's thread 30-150 ms to give back.
-  render::BackgroundRelease release_;
+  BackgroundRelease release_;
   std::unique_ptr<TrackSession> session_;
   render::PlaybackScene* scene_ = nullptr;                // the view's
   std::shared_ptr<render::PlaybackPrep> prepared_scene_;  // from the loading thread, once

@@ -25,7 +25,7 @@
 #include <vtkScalarBarActor.h>
 
 #include "core/util/Angles.h"
-#include "render/BackgroundRelease.h"
+#include "core/util/BackgroundRelease.h"
 #include "render/CloseUp.h"
 #include "render/FixGlyphs.h"
 #include "render/Graticule.h"

@@ -295,8 +295,8 @@ void TrackScene::setGlyphScale(double factor) {
 void TrackScene::clear() {
   // The close-up's fixes are the renderer's but not in props: left there, every rebuild in a
   // close view kept drawing the old track's fixes near the animal.
-  if (parts_->renderer) hideNearFixes();
   if (parts_->renderer) {
+    hideNearFixes();
     for (auto& prop : parts_->props) parts_->renderer->RemoveViewProp(prop);
   }
   Parts fresh;

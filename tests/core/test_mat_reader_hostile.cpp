@@ -60,6 +60,18 @@ std::string errorOf(const std::string& path) {
   return "";
 }
 
+// How much the process's peak resident set grew while `read` ran, in kB: a damaged file may
+// cost at most the reader memory rule's 300 MB (docs/reliability.md).
+constexpr long kReaderBudgetKb = 300 * 1024;
+template <class Read>
+long peakGrowthKb(Read read) {
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  read();
+  getrusage(RUSAGE_SELF, &after);
+  return after.ru_maxrss - before.ru_maxrss;
+}
+
 // Uncompressed v5: 128-byte header, then the matrix element at 128 whose subelements are array
 // flags (8 + 8 bytes), dimensions (8 + 8), the name, then the data.
 std::vector<unsigned char> validV5() {
@@ -114,11 +126,11 @@ TEST(MatReaderHostile, CompressedVariablesAreCheckedToo) {
 TEST(MatReaderHostile, NoV5HeaderIsRefusedBeforeMatioReadsAV4One) {
   const std::vector<unsigned char> b{0,   0,   0,   0,   'T', '(', 'e', 'x', 'a', 'c',
                                      't', '_', 'd', 'u', 'p', 'l', 'i', 'c', 'a', 't'};
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
-  EXPECT_NE(errorOf(write("v4.mat", b)).find("not a MATLAB .mat file"), std::string::npos);
-  getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+  EXPECT_LT(peakGrowthKb([&] {
+              EXPECT_NE(errorOf(write("v4.mat", b)).find("not a MATLAB .mat file"),
+                        std::string::npos);
+            }),
+            kReaderBudgetKb);
 }
 
 // Found by the fuzz target: a v5 file with HDF5's signature at byte 512 was taken for v7.3 and
@@ -140,12 +152,11 @@ TEST(MatReaderHostile, TheVersionFieldNotASignatureDecidesV73) {
 TEST(MatReaderHostile, AMatrixSmallerThanItsOwnHeaderIsRefused) {
   const std::string path =
       std::string(SHARKSIM_TEST_DATA_DIR) + "/../fuzz/corpus/mat/zero_byte_struct_asks_4.2gb.mat";
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
-  EXPECT_NE(errorOf(path).find("declares 0 bytes, less than the 40 of a matrix header"),
-            std::string::npos);
-  getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+  EXPECT_LT(peakGrowthKb([&] {
+              EXPECT_NE(errorOf(path).find("declares 0 bytes, less than the 40 of a matrix header"),
+                        std::string::npos);
+            }),
+            kReaderBudgetKb);
 }
 
 // Found by the fuzz target in CI: a dimensions tag that is not miINT32 makes matio read no
@@ -163,12 +174,11 @@ TEST(MatReaderHostile, ANameTagWhereMatioLooksForItIsCheckedNotWhereTheTagsSay) 
             std::string::npos);
   const std::string found = std::string(SHARKSIM_TEST_DATA_DIR) +
                             "/../fuzz/corpus/mat/name_tag_where_dims_were_asks_1.6gb.mat";
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
-  EXPECT_NE(errorOf(found).find("the element at byte 160 declares 1610612744 bytes"),
-            std::string::npos);
-  getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+  EXPECT_LT(peakGrowthKb([&] {
+              EXPECT_NE(errorOf(found).find("the element at byte 160 declares 1610612744 bytes"),
+                        std::string::npos);
+            }),
+            kReaderBudgetKb);
 }
 
 // The checks refuse by size, so a damaged file costs no memory: reading each stays far under
@@ -178,11 +188,7 @@ TEST(MatReaderHostile, DamagedFilesCostNoMemory) {
   put32(b, 128 + 8 + 16 + 8, 1u);
   put32(b, 128 + 8 + 16 + 12, 838860801u);
   const std::string path = write("dims_mem.mat", b);
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
-  EXPECT_THROW(readWith(path), ReadError);
-  getrusage(RUSAGE_SELF, &after);
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+  EXPECT_LT(peakGrowthKb([&] { EXPECT_THROW(readWith(path), ReadError); }), kReaderBudgetKb);
 }
 
 // The memory rule (docs/formats.md): what a .mat's variables hold as doubles may be at most
@@ -191,14 +197,12 @@ TEST(MatReaderHostile, DamagedFilesCostNoMemory) {
 TEST(MatReaderHostile, AV73FileOfUnwrittenChunksIsRefusedBeforeHdf5ReadsIt) {
   const std::string path = std::string(SHARKSIM_TEST_DATA_DIR) +
                            "/../fuzz/corpus/mat/v73_unwritten_chunks_asks_12gb.mat";
-  rusage before{}, after{};
-  getrusage(RUSAGE_SELF, &before);
-  const std::string error = errorOf(path);
-  getrusage(RUSAGE_SELF, &after);
+  std::string error;
+  const long growth_kb = peakGrowthKb([&] { error = errorOf(path); });
   EXPECT_NE(error.find("column 't': holds more than SharkSim reads from a file of 2456 bytes"),
             std::string::npos)
       << error;
-  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 300 * 1024);  // kB
+  EXPECT_LT(growth_kb, kReaderBudgetKb);
 }
 
 // zlib compresses zeros about 1000:1, so 3,000,000 fixes of zeros fit in 70 KB; below the

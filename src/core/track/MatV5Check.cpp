@@ -136,8 +136,7 @@ class Walker {
     const std::uint64_t dims_bytes = u32(m.data + 20);
     std::uint64_t at[2];
     int candidates = 0;
-    if (dims_type != kMiInt32) at[candidates++] = 24;
-    if (dims_type == kMiInt32) at[candidates++] = 24 + padded8(dims_bytes / 4 * 4);
+    at[candidates++] = dims_type == kMiInt32 ? 24 + padded8(dims_bytes / 4 * 4) : 24;
     if ((dims_type & 0xffff) == kMiInt32) at[candidates++] = 24 + padded8(dims_bytes);
     for (int k = 0; k < candidates; ++k) {
       const std::uint64_t pos = at[k];

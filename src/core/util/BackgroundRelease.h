@@ -1,15 +1,16 @@
-// Frees a scene's data off the rendering thread. A ten-million-fix track's geometry and path
-// levels are about 1.5 GB of arrays; handing them back to the system took the window's thread
-// 145 ms, during which it drew nothing and took no input (docs/performance.md, "Ten million
-// fixes"). Only data may be given: VTK actors and mappers hold OpenGL resources, which are
-// released on the thread that renders, when they leave the renderer.
+// Frees large data off the calling thread. A ten-million-fix track's scene geometry and path
+// levels are about 1.5 GB of arrays, its table and path gigabytes more; handing them back to
+// the system took the window's thread 145 ms, during which it drew nothing and took no input
+// (docs/performance.md, "Ten million fixes"). Only plain data may be given: VTK actors and
+// mappers hold OpenGL resources, released on the thread that renders when they leave the
+// renderer (PlaybackScene::clear drops them there first).
 #pragma once
 
 #include <future>
 #include <memory>
 #include <vector>
 
-namespace sharksim::render {
+namespace sharksim {
 
 class BackgroundRelease {
  public:
@@ -28,4 +29,4 @@ class BackgroundRelease {
   std::vector<std::future<void>> pending_;
 };
 
-}  // namespace sharksim::render
+}  // namespace sharksim

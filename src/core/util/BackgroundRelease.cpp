@@ -1,11 +1,11 @@
-#include "render/BackgroundRelease.h"
+#include "core/util/BackgroundRelease.h"
 
 #include <algorithm>
 #include <chrono>
 #include <system_error>
 #include <utility>
 
-namespace sharksim::render {
+namespace sharksim {
 
 BackgroundRelease::~BackgroundRelease() {
   wait();
@@ -33,4 +33,4 @@ void BackgroundRelease::wait() {
   pending_.clear();
 }
 
-}  // namespace sharksim::render
+}  // namespace sharksim
