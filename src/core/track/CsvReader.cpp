@@ -152,7 +152,7 @@ bool isTrue(std::string_view s) {
   return l == "true" || l == "t" || l == "1" || l == "yes";
 }
 
-class RowParser {
+class alignas(64) RowParser {  // read by both halves' threads: a cache line of its own
  public:
   RowParser(const std::string& path, const std::vector<std::string>& header, const Columns& columns,
             bool geographic, bool swap_y_z, char separator)
@@ -306,9 +306,16 @@ class TrackHintsOf {
   std::vector<std::unordered_map<std::string, std::size_t>> stations_;  // per individual
 };
 
-void parseRecords(detail::CsvTokenizer& tokenizer, const RowParser& parser, const Columns& columns,
-                  const ReadOptions& options, const std::string& path, std::size_t reserve_fixes,
-                  RecordsOut& out) {
+void parseRecords(detail::CsvTokenizer& tokenizer, const RowParser& parser,
+                  const Columns& shared_columns, const ReadOptions& options,
+                  const std::string& path, std::size_t reserve_fixes, RecordsOut& result) {
+  // Everything the loop writes per row, and the columns it reads per row, are this thread's own:
+  // the two halves' outputs sat side by side in the caller's frame, and each row's writes
+  // (rows_read, the vectors' ends) evicted the cache line the other thread was reading its
+  // columns from. That false sharing was a third of the parse (perf annotate: the hottest
+  // instructions were loads of column indices).
+  const Columns columns = shared_columns;
+  RecordsOut out;
   TrackHintsOf hints(columns);
   std::unordered_map<std::string, std::size_t> individual_index;
   std::string last_id;
@@ -357,6 +364,7 @@ void parseRecords(detail::CsvTokenizer& tokenizer, const RowParser& parser, cons
     hints.add(record, last_index, out.individuals[last_index]);
     ++out.rows_read;
   }
+  result = std::move(out);
 }
 
 // Files this large are parsed by two threads, one per half (split at a line end).
