@@ -120,6 +120,37 @@ TEST(QualityControl, SpeedFilterRemovesOutlierNotItsNeighbours) {
   EXPECT_EQ(qc(csv, o).summary.flag_counts.at("speed"), 0u);
 }
 
+// Past 100,000 fixes the interval median runs on a second thread beside the speed filter:
+// the numbers must be those of the one-thread order, checked against hand-computed values.
+TEST(QualityControl, ALargeTrackGetsTheHandComputedMedianFlagsAndLengths) {
+  constexpr int n = 150000, outlier_every = 10000;
+  std::ostringstream csv;
+  csv << "t,x,y\n";
+  const int intervals[] = {1, 2, 4};  // a third each: the median is 2 s
+  long long t = 0;
+  int outliers = 0;
+  for (int i = 0; i < n; ++i) {
+    const bool outlier = i % outlier_every == 5000;
+    outliers += outlier;
+    csv << t << "," << i << "," << (outlier ? 1000 : 0) << "\n";
+    t += intervals[i % 3];
+  }
+  QcOptions o = noFilters();
+  o.vmax_m_s = 2.0;
+  const QcTable table = qc(csv.str(), o);
+  EXPECT_DOUBLE_EQ(table.summary.median_interval_s, 2.0);
+  EXPECT_DOUBLE_EQ(table.summary.median_step_m, 1.0);
+  EXPECT_EQ(table.summary.flag_counts.at("speed"), static_cast<std::size_t>(outliers));
+  EXPECT_EQ(table.summary.used, static_cast<std::size_t>(n - outliers));
+  for (int i = 5000; i < n; i += outlier_every) {
+    EXPECT_EQ(flagsOfLine(table, static_cast<std::uint32_t>(i + 2)), kSpeed) << "fix " << i;
+  }
+  // The used path is the straight line; every detour adds two hypotenuses less the 2 m skipped.
+  EXPECT_NEAR(table.summary.path_length_m, n - 1.0, 1e-6);
+  EXPECT_NEAR(table.summary.raw_length_m,
+              n - 1.0 + outliers * (2.0 * std::hypot(1.0, 1000.0) - 2.0), 1e-6);
+}
+
 TEST(QualityControl, SpeedFilterIteratesOverConsecutiveOutliers) {
   // Two outliers side by side: after the worst goes, the other still exceeds vmax.
   std::string csv = "t,x,y\n";

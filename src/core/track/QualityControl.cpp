@@ -13,12 +13,15 @@
 #include "core/track/RPackageSpeedFilters.h"
 #include "core/track/SpeedFilter.h"
 #include "core/track/SpikeFilter.h"
+#include "core/util/ParallelHalves.h"
 
 namespace sharksim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Below this many fixes a second thread's start costs more than it saves.
+constexpr std::size_t kConcurrentMinFixes = 100000;
 
 double elapsedMs(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
@@ -183,28 +186,41 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
     if (valid[i] && (fixes[i].flags & kExcludingFlags) == 0) candidates.push_back(i);
   }
   BigVector<double> scratch;  // intervals, then step lengths
-  scratch.reserve(candidates.size());
-  for (std::size_t k = 1; k < candidates.size(); ++k) {
-    scratch.push_back(fixes[candidates[k]].time_s - fixes[candidates[k - 1]].time_s);
-  }
-  const double median_interval_s = median(scratch);
+  double median_interval_s = 0.0;
+  const auto take_median_interval = [&] {
+    scratch.reserve(candidates.size());
+    for (std::size_t k = 1; k < candidates.size(); ++k) {
+      scratch.push_back(fixes[candidates[k]].time_s - fixes[candidates[k - 1]].time_s);
+    }
+    median_interval_s = median(scratch);
+  };
 
   const bool geographic = kind == CoordinateKind::Geographic;
   const double tolerance_m = 2.0 * options.detection_range_m;
   std::vector<bool> too_fast;
-  switch (options.speed_filter) {
-    case SpeedFilterKind::Vmask:
-      too_fast =
-          detail::vmaskSpeedFilter(fixes, candidates, options.vmax_m_s, geographic, tolerance_m);
-      break;
-    case SpeedFilterKind::Trip:
-      too_fast =
-          detail::tripSpeedFilter(fixes, candidates, options.vmax_m_s, geographic, tolerance_m);
-      break;
-    case SpeedFilterKind::McConnell:
-      too_fast =
-          detail::mcConnellSpeedFilter(fixes, candidates, options.vmax_m_s, metric, tolerance_m);
-      break;
+  const auto filter_speeds = [&] {
+    switch (options.speed_filter) {
+      case SpeedFilterKind::Vmask:
+        too_fast =
+            detail::vmaskSpeedFilter(fixes, candidates, options.vmax_m_s, geographic, tolerance_m);
+        break;
+      case SpeedFilterKind::Trip:
+        too_fast =
+            detail::tripSpeedFilter(fixes, candidates, options.vmax_m_s, geographic, tolerance_m);
+        break;
+      case SpeedFilterKind::McConnell:
+        too_fast =
+            detail::mcConnellSpeedFilter(fixes, candidates, options.vmax_m_s, metric, tolerance_m);
+        break;
+    }
+  };
+  // Both only read the fixes: the median's selection (10-15 ms at a million fixes) runs beside
+  // the speed filter (about 28 ms) rather than before it.
+  if (candidates.size() >= kConcurrentMinFixes) {
+    runConcurrently(filter_speeds, take_median_interval);
+  } else {
+    take_median_interval();
+    filter_speeds();
   }
   BigVector<std::size_t>& kept = candidates;  // filtered in place: the candidates are done
   std::size_t kept_count = 0;
@@ -266,14 +282,18 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
         f.time_s - previous_used->time_s > gap_threshold_s) {
       f.flags |= kGapBefore;
     }
+    double step_m = 0.0;
     if (valid[i] && previous_used) {
-      const double step_m = metric.distance_m(*previous_used, f);
+      step_m = metric.distance_m(*previous_used, f);
       const double dt = f.time_s - previous_used->time_s;
       if (dt > 0.0) table.speed_m_s[i] = step_m / dt;
       if (used) s.path_length_m += step_m;
     }
     if (valid[i]) {
-      if (previous_valid) s.raw_length_m += metric.distance_m(*previous_valid, f);
+      if (previous_valid) {  // usually the previous used fix too: its step is already known
+        s.raw_length_m +=
+            previous_valid == previous_used ? step_m : metric.distance_m(*previous_valid, f);
+      }
       previous_valid = &f;
     }
     if (used) {
@@ -281,7 +301,8 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
       ++s.used;
     }
     table.used[i] = used;
-    for (int b = 0; b < kQcFlagCount; ++b) counts[b] += (f.flags >> b) & 1u;
+    for (auto bits = f.flags; bits != 0; bits &= bits - 1)
+      ++counts[static_cast<std::size_t>(__builtin_ctz(bits))];
     s.flagged += f.flags != 0;
     if ((f.flags & kInvalid) == 0) {
       ++s.valid;
