@@ -75,6 +75,7 @@ void BM_LoadWithPath(benchmark::State& state) {
   const std::string path = generateTrack(fixes);
   sharksim::AnalysisOptions options;
   double parse_ms = 0, qc_ms = 0, path_ms = 0, bytes_per_fix = 0;
+  double time_curve_ms = 0, space_curve_ms = 0, arc_length_ms = 0;
   for (auto _ : state) {
     sharksim::PipelineTimings timings;
     sharksim::TrackFile file = sharksim::loadTrackFile(path, options, &timings);
@@ -85,6 +86,9 @@ void BM_LoadWithPath(benchmark::State& state) {
     parse_ms += timings.parse_ms;
     qc_ms += timings.qc_ms + timings.georef_ms;
     path_ms += stages.time_curve_ms + stages.space_curve_ms + stages.arc_length_ms;
+    time_curve_ms += stages.time_curve_ms;
+    space_curve_ms += stages.space_curve_ms;
+    arc_length_ms += stages.arc_length_ms;
     bytes_per_fix = static_cast<double>(table.memoryBytes() + reconstructed.memoryBytes()) /
                     static_cast<double>(fixes);
   }
@@ -94,6 +98,9 @@ void BM_LoadWithPath(benchmark::State& state) {
   state.counters["parse_ms"] = per_iteration(parse_ms);
   state.counters["qc_ms"] = per_iteration(qc_ms);
   state.counters["path_ms"] = per_iteration(path_ms);
+  state.counters["time_curve_ms"] = per_iteration(time_curve_ms);
+  state.counters["space_curve_ms"] = per_iteration(space_curve_ms);
+  state.counters["arc_length_ms"] = per_iteration(arc_length_ms);
   state.counters["bytes_per_fix"] = benchmark::Counter(bytes_per_fix);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

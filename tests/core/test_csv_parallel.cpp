@@ -2,10 +2,13 @@
 // parse (forced here with skip_bad_rows, which always takes the sequential path).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <random>
 #include <sstream>
 
 #include "TestFiles.h"
+#include "core/track/CsvTokenizer.h"
 #include "core/track/TrackReader.h"
 
 namespace sharksim {
@@ -67,6 +70,30 @@ TEST(CsvParallel, ErrorInTheSecondHalfNamesTheRightLine) {
     EXPECT_EQ(e.line(), 250002);  // header is line 1, row i is line i + 2
     EXPECT_EQ(e.column(), "y");
   }
+}
+
+// The line counts that size and number the halves: sixteen bytes at a time, with byte-lane
+// counters that must be emptied before they wrap (a buffer of nothing but newlines) and tails
+// that are not a whole block, at every alignment.
+TEST(CsvParallel, NewlineCountsEqualStdCountAtEveryAlignmentAndDensity) {
+  std::mt19937 random(7);
+  for (const double density : {0.0, 0.03, 0.5, 1.0}) {
+    std::bernoulli_distribution newline(density);
+    std::string text(20000, 'x');
+    for (char& c : text) c = newline(random) ? '\n' : static_cast<char>('0' + random() % 10);
+    for (std::size_t offset = 0; offset < 17; ++offset) {
+      for (const std::size_t length : {std::size_t{0}, std::size_t{15}, std::size_t{16},
+                                       std::size_t{4079}, std::size_t{4096}, std::size_t{19983}}) {
+        const char* begin = text.data() + offset;
+        const auto expected = static_cast<std::size_t>(std::count(begin, begin + length, '\n'));
+        EXPECT_EQ(detail::countNewlines(begin, begin + length), expected)
+            << "density " << density << ", offset " << offset << ", length " << length;
+      }
+    }
+  }
+  const std::string all_newlines(100000, '\n');
+  EXPECT_EQ(detail::countNewlines(all_newlines.data(), all_newlines.data() + all_newlines.size()),
+            100000u);
 }
 
 }  // namespace

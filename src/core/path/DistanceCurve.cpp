@@ -1,6 +1,7 @@
 #include "core/path/DistanceCurve.h"
 
 #include "core/path/PchipSlopes.h"
+#include "core/util/ParallelHalves.h"
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +63,10 @@ DistanceCurve::DistanceCurve(const DistanceKnots& knots) {
   if (n == 0 || knots.distances_m.size() != n)
     throw std::invalid_argument("DistanceCurve: times and distances differ in length");
   slopes_m_s_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) slopes_m_s_[k] = pchipSlope(knots, k);
+  // Each slope reads only its knot's neighbours: two threads on long tracks.
+  forRangeInTwoHalves(n, 100000, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) slopes_m_s_[k] = pchipSlope(knots, k);
+  });
 }
 
 double DistanceCurve::distance_m(const DistanceKnots& knots, double t_s,

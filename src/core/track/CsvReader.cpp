@@ -386,11 +386,8 @@ bool parseInTwoHalves(char* data, std::size_t size, std::size_t body, std::int64
   // file, since it takes the second half too, and the second half numbers its rows from the
   // first half's count.
   std::size_t first_lines = 0, second_lines = 0;
-  runConcurrently(
-      [&] { first_lines = static_cast<std::size_t>(std::count(data + body, data + split, '\n')); },
-      [&] {
-        second_lines = static_cast<std::size_t>(std::count(data + split, data + size, '\n'));
-      });
+  runConcurrently([&] { first_lines = detail::countNewlines(data + body, data + split); },
+                  [&] { second_lines = detail::countNewlines(data + split, data + size); });
   // A ReadError in either half means "irregular": the sequential parse reports it exactly.
   // Anything else (out of memory) propagates, after both halves have stopped.
   bool ok = true, second_ok = true;
@@ -528,7 +525,7 @@ TrackFile readCsvBuffer(const std::string& path, char* data, std::size_t size,
   }
   if (!parsed) {
     RecordsOut out;
-    const auto reserve = static_cast<std::size_t>(std::count(data + body, data + size, '\n') + 1);
+    const auto reserve = detail::countNewlines(data + body, data + size) + 1;
     parseRecords(tokenizer, parser, columns, options, path, reserve, out);
     file.individuals = std::move(out.individuals);
     file.skipped_rows = std::move(out.skipped_rows);

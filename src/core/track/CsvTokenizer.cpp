@@ -1,5 +1,11 @@
 #include "core/track/CsvTokenizer.h"
 
+#include <algorithm>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sharksim::detail {
 
 CsvTokenizer::CsvTokenizer(char* data, std::size_t size, char separator, std::size_t start_offset,
@@ -90,6 +96,28 @@ CsvTokenizer::Status CsvTokenizer::next(CsvRecord& record) {
   }
   record.bytes = pos_ - record_start;
   return Status::Ok;
+}
+
+std::size_t countNewlines(const char* begin, const char* end) {
+  std::size_t count = 0;
+#if defined(__SSE2__)
+  const __m128i newline = _mm_set1_epi8('\n');
+  while (end - begin >= 16) {
+    // Each byte lane counts its matches (cmpeq gives -1) for up to 255 blocks before it could
+    // wrap; then the lanes are summed in two 64-bit halves.
+    __m128i lanes = _mm_setzero_si128();
+    const std::size_t blocks =
+        std::min<std::size_t>(static_cast<std::size_t>(end - begin) / 16, 255);
+    for (std::size_t b = 0; b < blocks; ++b, begin += 16) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(begin));
+      lanes = _mm_sub_epi8(lanes, _mm_cmpeq_epi8(bytes, newline));
+    }
+    const __m128i sums = _mm_sad_epu8(lanes, _mm_setzero_si128());
+    count += static_cast<std::size_t>(_mm_cvtsi128_si32(sums)) +
+             static_cast<std::size_t>(_mm_extract_epi16(sums, 4));
+  }
+#endif
+  return count + static_cast<std::size_t>(std::count(begin, end, '\n'));
 }
 
 char detectSeparator(std::string_view header_line) {
