@@ -235,5 +235,30 @@ TEST(CsvReader, InputIsNeverModified) {
   EXPECT_EQ(after, content);
 }
 
+// The reader unescapes quoted fields in place, in its private map of the file: a large file with
+// quoted fields on every page, and one quoted only in its header (parsed in two halves), are
+// read right and left byte for byte as they were.
+TEST(CsvReader, LargeQuotedInputIsReadAndNeverModified) {
+  TempDir dir;
+  for (const bool quoted_rows : {true, false}) {
+    std::string content = "\"t\",\"x\",\"y\",\"note\"\n";
+    constexpr int rows = 200000;  // about 6 MB: past the two-halves threshold
+    for (int i = 0; i < rows; ++i) {
+      content += std::to_string(i) + "," + std::to_string(i % 997) + ",-2,";
+      content += quoted_rows ? "\"a \"\"quoted\"\" note\"\n" : "plain note\n";
+    }
+    const std::string path = dir.file(quoted_rows ? "rows.csv" : "header.csv", content);
+    const TrackFile file = readTrackFile(path);
+    ASSERT_EQ(file.individuals.size(), 1u);
+    const FixVector& fixes = file.individuals[0].fixes;
+    ASSERT_EQ(fixes.size(), static_cast<std::size_t>(rows));
+    EXPECT_EQ(fixes[123456].x_m, 123456 % 997);
+    EXPECT_EQ(fixes[123456].row, 123458u);
+    std::ifstream in(path, std::ios::binary);
+    const std::string after((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(after == content) << (quoted_rows ? "quoted rows" : "quoted header");
+  }
+}
+
 }  // namespace
 }  // namespace sharksim

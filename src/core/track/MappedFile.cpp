@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <system_error>
 
 #include "core/track/ReadError.h"
 
@@ -25,10 +26,22 @@ MappedFile::MappedFile(const std::string& path, bool populate) {
   if (::fstat(fd_, &st) != 0) fail("cannot read: ");
   size_ = static_cast<std::size_t>(st.st_size);
   if (size_ == 0) return;
-  void* map = ::mmap(nullptr, size_, PROT_READ, MAP_SHARED | (populate ? MAP_POPULATE : 0), fd_, 0);
+  // Private and read-only: populating it maps the page cache's pages without copying them.
+  void* map =
+      ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | (populate ? MAP_POPULATE : 0), fd_, 0);
   if (map == MAP_FAILED) fail("cannot read: ");
   data_ = static_cast<char*>(map);
   ::madvise(map, size_, populate ? MADV_SEQUENTIAL : MADV_RANDOM);
+}
+
+char* MappedFile::writableData() {
+  if (!writable_ && data_) {
+    if (::mprotect(data_, size_, PROT_READ | PROT_WRITE) != 0) {
+      throw std::system_error(errno, std::generic_category(), "mprotect of a file's private map");
+    }
+    writable_ = true;
+  }
+  return data_;
 }
 
 MappedFile::~MappedFile() {

@@ -1,5 +1,5 @@
-// A read-only map of a file: the page cache is used where it lies, with no copy. Internal to the
-// readers (TrackReader, MatV5Check).
+// A private map of a file: the page cache is used where it lies, with no copy, and nothing
+// written to the map ever reaches the file. Internal to the readers (TrackReader, MatV5Check).
 #pragma once
 
 #include <cstddef>
@@ -15,13 +15,17 @@ class MappedFile {
   ~MappedFile();
   MappedFile(const MappedFile&) = delete;
   MappedFile& operator=(const MappedFile&) = delete;
-  char* data() const { return data_; }
+  const char* data() const { return data_; }
+  // The map made writable, for the CSV tokenizer's in-place unescaping of quoted fields: a page
+  // written is copied for this process only (MAP_PRIVATE); the others stay the page cache's.
+  char* writableData();
   std::size_t size() const { return size_; }
 
  private:
   int fd_ = -1;
   char* data_ = nullptr;
   std::size_t size_ = 0;
+  bool writable_ = false;
 };
 
 }  // namespace sharksim::detail
