@@ -246,8 +246,11 @@ class alignas(64) RowParser {  // read by both halves' threads: a cache line of 
   }
 
   void noteDecimals(std::string_view t) const {
-    const std::size_t point = t.find_first_of(decimal_comma_ ? ".," : ".");
-    if (point == std::string_view::npos) return;
+    // A loop over the few characters of the field, not find_first_of: that is a memchr call per
+    // row, which was 2-4 % of a million-row parse.
+    std::size_t point = 0;
+    while (point < t.size() && t[point] != '.' && !(decimal_comma_ && t[point] == ',')) ++point;
+    if (point == t.size()) return;
     int digits = 0;
     for (std::size_t i = point + 1; i < t.size() && t[i] >= '0' && t[i] <= '9'; ++i) ++digits;
     int seen = time_decimals_.load(std::memory_order_relaxed);
