@@ -98,6 +98,24 @@ TEST(SpaceCurve, TwoKnotsIsTheChord) {
   }
 }
 
+// segment(i) computes both ends' tangents together, sharing the chord; they must still be, bit
+// for bit, what tangentOut and tangentIn give, through resting knots and at the track's ends.
+TEST(SpaceCurve, EachSegmentHasItsKnotsAndTangentsBitForBit) {
+  Knots knots = randomWalk(11, 400);
+  for (std::size_t i : {3u, 4u, 5u, 200u, 398u}) knots[i + 1] = knots[i];  // resting
+  knots[0] = knots[1];                                                     // a resting start
+  for (SplineKind k : kAllKinds) {
+    const SpaceCurve curve(knots, kind(k));
+    for (std::size_t i = 0; i < curve.segmentCount(); ++i) {
+      const HermiteSegment h = curve.segment(i);
+      ASSERT_EQ(h.p0, curve.knot(i));
+      ASSERT_EQ(h.p1, curve.knot(i + 1));
+      ASSERT_EQ(h.t0, curve.tangentOut(i)) << splineKindName(k) << " segment " << i;
+      ASSERT_EQ(h.t1, curve.tangentIn(i + 1)) << splineKindName(k) << " segment " << i;
+    }
+  }
+}
+
 TEST(SpaceCurve, CoincidentKnotsGiveAZeroLengthSegmentAndNoLoop) {
   const Knots knots{glm::dvec3(0, 0, 0), glm::dvec3(1, 0, 0), glm::dvec3(1, 0, 0),
                     glm::dvec3(1, 0, 0), glm::dvec3(2, 1, 0)};

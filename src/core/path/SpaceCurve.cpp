@@ -27,6 +27,16 @@ glm::dvec3 limitedBy(glm::dvec3 tangent, double chord_m) {
   return tangent;
 }
 
+// Centripetal Catmull-Rom (Barry-Goldman, knot spacing |chord|^0.5) at a knot, as a Hermite
+// tangent per unit of a side's parameter span (multiply by that side's root to get the side's
+// tangent): `in` and `out` are the chords arriving and leaving, with the square roots of their
+// lengths, and `through` the chord across the knot. Zero at a resting knot.
+glm::dvec3 centripetalKnotTangent(const glm::dvec3& in, double in_root, const glm::dvec3& out,
+                                  double out_root, const glm::dvec3& through) {
+  if (in_root == 0.0 || out_root == 0.0) return glm::dvec3(0.0);
+  return in / in_root - through / (in_root + out_root) + out / out_root;
+}
+
 }  // namespace
 
 SplineKind splineKindFromName(const std::string& name) {
@@ -123,13 +133,10 @@ glm::dvec3 SpaceCurve::rawTangent(std::size_t i, Side side) const {
   if (i == 0) return knots_[1] - knots_[0];
   if (i + 1 == n) return knots_[n - 1] - knots_[n - 2];
   if (options_.kind == SplineKind::CatmullRom) return 0.5 * (knots_[i + 1] - knots_[i - 1]);
-  // Centripetal: Barry-Goldman with knot spacing |chord|^0.5, written as Hermite tangents per
-  // side: the derivative in the centripetal parameter times that side's parameter span.
   const glm::dvec3 a = knots_[i] - knots_[i - 1];
   const glm::dvec3 b = knots_[i + 1] - knots_[i];
   const double d0 = std::sqrt(glm::length(a)), d1 = std::sqrt(glm::length(b));
-  if (d0 == 0.0 || d1 == 0.0) return glm::dvec3(0.0);
-  const glm::dvec3 m = a / d0 - (knots_[i + 1] - knots_[i - 1]) / (d0 + d1) + b / d1;
+  const glm::dvec3 m = centripetalKnotTangent(a, d0, b, d1, knots_[i + 1] - knots_[i - 1]);
   return side == Side::Out ? m * d1 : m * d0;
 }
 
@@ -152,23 +159,23 @@ HermiteSegment SpaceCurve::segment(std::size_t i) const {
     return {p0, p1, limitedBy(rawTangent(i, Side::Out), chord_m),
             limitedBy(rawTangent(i + 1, Side::In), chord_m)};
   }
-  // rawTangent's centripetal expressions for both ends, the chord's length and its square root
-  // computed once: the playback of every frame asks for several segments.
-  const double d_mid = std::sqrt(chord_m);
+  // rawTangent's tangents at both ends, with the chord's length and its square root computed
+  // once: playback asks for several segments a frame. (Carrying the chord and the knot tangent
+  // from one segment to the next in a pass over all of them was tried: a third of the square
+  // roots, but the arc-length pass took 64 ms instead of 58, its segments no longer independent.)
+  const double chord_root = std::sqrt(chord_m);
   glm::dvec3 t0 = chord, t1 = chord;  // an end knot's tangent is its one chord
   if (i > 0) {
     const glm::dvec3 a = p0 - knots_[i - 1];
-    const double d0 = std::sqrt(glm::length(a));
-    t0 = d0 == 0.0 || d_mid == 0.0
-             ? glm::dvec3(0.0)
-             : (a / d0 - (p1 - knots_[i - 1]) / (d0 + d_mid) + chord / d_mid) * d_mid;
+    t0 = centripetalKnotTangent(a, std::sqrt(glm::length(a)), chord, chord_root,
+                                p1 - knots_[i - 1]) *
+         chord_root;
   }
   if (i + 2 < knots_.size()) {
     const glm::dvec3 b = knots_[i + 2] - p1;
-    const double d1 = std::sqrt(glm::length(b));
-    t1 = d_mid == 0.0 || d1 == 0.0
-             ? glm::dvec3(0.0)
-             : (chord / d_mid - (knots_[i + 2] - p0) / (d_mid + d1) + b / d1) * d_mid;
+    t1 = centripetalKnotTangent(chord, chord_root, b, std::sqrt(glm::length(b)),
+                                knots_[i + 2] - p0) *
+         chord_root;
   }
   return {p0, p1, limitedBy(t0, chord_m), limitedBy(t1, chord_m)};
 }
