@@ -301,7 +301,9 @@ QcTable runQualityControl(Track track, CoordinateKind kind, TimeKind time_kind,
       ++s.used;
     }
     table.used[i] = used;
-    for (auto bits = f.flags; bits != 0; bits &= bits - 1)
+    // The set bits only (most fixes have none); a bit past the known flags is not counted.
+    constexpr std::uint32_t kKnownFlags = (1u << kQcFlagCount) - 1u;
+    for (auto bits = f.flags & kKnownFlags; bits != 0; bits &= bits - 1)
       ++counts[static_cast<std::size_t>(__builtin_ctz(bits))];
     s.flagged += f.flags != 0;
     if ((f.flags & kInvalid) == 0) {
