@@ -72,6 +72,36 @@ TEST(CsvParallel, ErrorInTheSecondHalfNamesTheRightLine) {
   }
 }
 
+// A large file's scan for NUL bytes runs in two halves: a NUL in either half, or two NULs, one in
+// each, is the first one, named by its line.
+TEST(CsvParallel, ANulInEitherHalfOfALargeFileIsTheFirstNamedByLine) {
+  TempDir dir;
+  const std::string clean = largeCsv(300000);
+  const std::size_t mid_line = clean.find('\n', clean.size() / 2) + 1;  // a line in the 2nd half
+  const std::size_t early_line = clean.find('\n', 200000) + 1;          // past the 64 KiB probe
+  const auto lineOf = [&](std::size_t at) {
+    return 1 + static_cast<std::int64_t>(std::count(clean.begin(), clean.begin() + at, '\n'));
+  };
+  struct Case {
+    std::vector<std::size_t> nuls;
+    std::size_t first;
+  };
+  for (const Case& c : {Case{{mid_line}, mid_line}, Case{{early_line}, early_line},
+                        Case{{early_line, mid_line}, early_line}}) {
+    std::string text = clean;
+    for (std::size_t at : c.nuls) text[at] = '\0';
+    const std::string path = dir.file("nul.csv", text);
+    try {
+      readTrackFile(path);
+      FAIL() << "expected a ReadError";
+    } catch (const ReadError& e) {
+      EXPECT_EQ(e.line(), lineOf(c.first));
+      EXPECT_NE(std::string(e.what()).find("NUL byte at character 1"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // The line counts that size and number the halves: sixteen bytes at a time, with byte-lane
 // counters that must be emptied before they wrap (a buffer of nothing but newlines) and tails
 // that are not a whole block, at every alignment.

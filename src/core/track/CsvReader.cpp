@@ -449,17 +449,14 @@ struct ByteScan {
 };
 
 ByteScan scanForNulAndQuotes(const char* data, std::size_t size) {
-  const auto scan = [](const char* begin, std::size_t bytes) {
-    return ByteScan{static_cast<const char*>(std::memchr(begin, '\0', bytes)),
-                    static_cast<const char*>(::memrchr(begin, '"', bytes))};
-  };
-  if (size < kParallelMinBytes || std::thread::hardware_concurrency() < 2) return scan(data, size);
-  const std::size_t half = size / 2;
-  ByteScan first, second;
-  runConcurrently([&] { first = scan(data, half); },
-                  [&] { second = scan(data + half, size - half); });
-  return {first.first_nul ? first.first_nul : second.first_nul,
-          second.last_quote ? second.last_quote : first.last_quote};
+  ByteScan halves[2];  // [0] starts at the text's beginning; [1] only when split
+  forRangeInTwoHalves(size, kParallelMinBytes, [&](std::size_t begin, std::size_t end) {
+    halves[begin == 0 ? 0 : 1] =
+        ByteScan{static_cast<const char*>(std::memchr(data + begin, '\0', end - begin)),
+                 static_cast<const char*>(::memrchr(data + begin, '"', end - begin))};
+  });
+  return {halves[0].first_nul ? halves[0].first_nul : halves[1].first_nul,
+          halves[1].last_quote ? halves[1].last_quote : halves[0].last_quote};
 }
 
 }  // namespace
