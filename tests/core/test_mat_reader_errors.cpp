@@ -159,8 +159,8 @@ TEST(MatReaderErrors, ComplexData) {
       contains(errorOf(path), "column 'track': is complex double 2x3; expected real numbers"));
 }
 
-TEST(MatReaderErrors, SparseData) {
-  // 5 x 3, one non-zero per column.
+// 5 x 3, one non-zero per column (matio copies the data).
+Var sparseMatrix(const char* name) {
   std::vector<double> values = {1, 2, 3};
   std::vector<mat_uint32_t> ir = {0, 2, 4}, jc = {0, 1, 2, 3};
   mat_sparse_t sparse{};
@@ -172,9 +172,32 @@ TEST(MatReaderErrors, SparseData) {
   sparse.ndata = 3;
   sparse.data = values.data();
   std::size_t dims[2] = {5, 3};
-  Var var(Mat_VarCreate("fixes", MAT_C_SPARSE, MAT_T_DOUBLE, 2, dims, &sparse, 0));
-  const auto path = writeMat("sparse.mat", kV5, vars(std::move(var)));
+  return Var(Mat_VarCreate(name, MAT_C_SPARSE, MAT_T_DOUBLE, 2, dims, &sparse, 0));
+}
+
+TEST(MatReaderErrors, SparseData) {
+  const auto path = writeMat("sparse.mat", kV5, vars(sparseMatrix("fixes")));
   EXPECT_TRUE(contains(errorOf(path), "column 'fixes': is sparse; expected a full numeric array"));
+}
+
+// A struct is read whole, and matio misreads damaged sparse data (a 647-byte file asked 3.2 GB:
+// tests/fuzz/corpus/mat/sparse_field_*), so a sparse field is refused before the struct is read,
+// even one that names no track quantity, by its place in the struct.
+TEST(MatReaderErrors, ASparseFieldIsRefusedBeforeItsStructIsRead) {
+  for (const auto& format : {kV5, kV5Zlib}) {
+    const auto path =
+        writeMat("sparse_field.mat", format,
+                 vars(structOf("track", vars(column("t", {0, 1, 2}), column("x", {0, 1, 2}),
+                                             column("y", {0, 1, 2}), sparseMatrix("mask")))));
+    const std::string message = errorOf(path);
+    EXPECT_TRUE(contains(message,
+                         "column 'track.mask': is sparse, and SharkSim reads a struct's "
+                         "fields or a cell's elements all at once"))
+        << message;
+  }
+  const std::string found = std::string(SHARKSIM_TEST_DATA_DIR) +
+                            "/../fuzz/corpus/mat/sparse_field_index_tag_of_no_type_asks_3.2gb.mat";
+  EXPECT_TRUE(contains(errorOf(found), "column 'track.lon': is sparse, and SharkSim reads"));
 }
 
 TEST(MatReaderErrors, TwoNamesForOneQuantity) {

@@ -133,6 +133,25 @@ TEST(MatReaderHostile, NoV5HeaderIsRefusedBeforeMatioReadsAV4One) {
             kReaderBudgetKb);
 }
 
+// Found by the fuzz target in CI: a v5 header whose version bytes are damaged makes matio read
+// the file as MATLAB v4 after all, and allocate 543 MB for the name its first bytes declare.
+TEST(MatReaderHostile, AHeaderOfAnotherVersionIsRefusedBeforeMatioReadsItAsV4) {
+  std::vector<unsigned char> b = validV5();
+  b[124] = 't';
+  b[125] = 'o';
+  EXPECT_NE(errorOf(write("version.mat", b))
+                .find("damaged MAT-file header: its version (bytes 124-125) is 0x6f74, where MAT "
+                      "v5 and v7 files have 0x0100 and v7.3 files 0x0200"),
+            std::string::npos);
+  const std::string found = std::string(SHARKSIM_TEST_DATA_DIR) +
+                            "/../fuzz/corpus/mat/v5_header_version_damaged_asks_543mb.mat";
+  EXPECT_LT(peakGrowthKb([&] {
+              EXPECT_NE(errorOf(found).find("its version (bytes 124-125) is 0x6f74"),
+                        std::string::npos);
+            }),
+            kReaderBudgetKb);
+}
+
 // Found by the fuzz target: a v5 file with HDF5's signature at byte 512 was taken for v7.3 and
 // not walked, and matio (which goes by the version field) read its damaged tags.
 TEST(MatReaderHostile, TheVersionFieldNotASignatureDecidesV73) {

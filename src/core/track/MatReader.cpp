@@ -162,6 +162,7 @@ class Reader {
            "save, scipy.io.savemat or matio (MATLAB v4 files are not supported: re-save them "
            "with save(..., '-v7'))");
     }
+    if (const auto damage = checkMatHeaderVersion(path_)) fail("", *damage);
     if (const auto damage = checkMatV5Structure(path_)) fail("", *damage);
     mat_.reset(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
     if (!mat_) {
@@ -185,6 +186,12 @@ class Reader {
   matvar_t& load(const matvar_t& info) {
     if (info.class_type == MAT_C_SPARSE) {
       fail(info.name, "is sparse; expected a full numeric array (save full(...) instead)");
+    }
+    const std::string sparse_member = sparseMemberOf(info);
+    if (!sparse_member.empty()) {
+      fail(sparse_member,
+           "is sparse, and SharkSim reads a struct's fields or a cell's elements all at once; "
+           "expected full numeric arrays (save full(...) instead, or leave the field out)");
     }
     // The memory rule (docs/formats.md): the variables read may hold at most 16 MiB plus 8
     // bytes per byte of the file as doubles. An uncompressed file always passes (8 is int8

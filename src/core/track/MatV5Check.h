@@ -19,4 +19,10 @@ std::optional<std::string> checkMatV5Structure(const std::string& path);
 // "IM" or "MI" at bytes 126-127).
 bool hasMatHeader(const std::string& path);
 
+// What is wrong with the version of a file that has that header: matio reads 0x0100 as v5 or v7
+// and 0x0200 as v7.3, and anything else as MATLAB v4, whose 20-byte header it trusts (543 MB
+// for a v5 file whose version bytes were damaged, the fuzz target found). Nothing when it is
+// one of the two.
+std::optional<std::string> checkMatHeaderVersion(const std::string& path);
+
 }  // namespace sharksim::detail

@@ -155,6 +155,46 @@ std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above) {
   return bytesOnceRead(info, stop_above, 0);
 }
 
+namespace {
+
+std::string sparseMemberOf(const matvar_t& info, const std::string& path, int depth) {
+  if (info.class_type == MAT_C_SPARSE) return path;
+  if (depth > 32) return "";                // MatV5Check refuses deeper nesting
+  auto& var = const_cast<matvar_t&>(info);  // matio's getters take non-const pointers
+  const std::size_t count = elementCount(info);
+  if (info.class_type == MAT_C_STRUCT) {
+    const std::vector<std::string> names = fieldNames(var);
+    for (std::size_t e = 0; e < count; ++e) {
+      for (std::size_t f = 0; f < names.size(); ++f) {
+        const matvar_t* field = Mat_VarGetStructFieldByIndex(&var, f, e);
+        const std::string at =
+            path + (count > 1 ? "(" + std::to_string(e + 1) + ")" : "") + "." + names[f];
+        if (field != nullptr) {
+          std::string found = sparseMemberOf(*field, at, depth + 1);
+          if (!found.empty()) return found;
+        }
+      }
+    }
+  } else if (info.class_type == MAT_C_CELL) {
+    for (std::size_t e = 0; e < count && e < INT32_MAX; ++e) {
+      const matvar_t* cell = Mat_VarGetCell(&var, static_cast<int>(e));
+      if (cell != nullptr) {
+        std::string found =
+            sparseMemberOf(*cell, path + "{" + std::to_string(e + 1) + "}", depth + 1);
+        if (!found.empty()) return found;
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string sparseMemberOf(const matvar_t& info) {
+  if (info.class_type != MAT_C_STRUCT && info.class_type != MAT_C_CELL) return "";
+  return sparseMemberOf(info, info.name != nullptr ? info.name : "", 0);
+}
+
 bool isVector(const matvar_t& var) {
   return var.rank == 2 && var.dims != nullptr && (var.dims[0] <= 1 || var.dims[1] <= 1);
 }

@@ -51,6 +51,12 @@ std::size_t elementCount(const matvar_t& var);
 // dimensions whose product does not fit in 64 bits), and stops counting once past `stop_above`
 // (a cell may declare billions of elements).
 std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above);
+// The first sparse array among a struct's fields or a cell's elements, at any depth, as
+// "track.lon" or "c{2}" (after `info`'s own name), or "" when there is none. matio misreads
+// damaged sparse data: an index tag of unknown type leaves it where the next tag's length is
+// read, 3.2 GB for a 647-byte file the fuzz target made, so the reader refuses a struct or cell
+// with a sparse member before reading it, as it refuses a sparse variable.
+std::string sparseMemberOf(const matvar_t& info);
 bool isVector(const matvar_t& var);          // 2-D with one row or one column (or none)
 std::string dimsText(const matvar_t& var);   // "3x4"
 std::string className(const matvar_t& var);  // "complex double 3x4"
