@@ -1,71 +1,158 @@
 #include "render/FixGlyphs.h"
 
 #include <vtkActor.h>
-#include <vtkPointGaussianMapper.h>
+#include <vtkCamera.h>
+#include <vtkMath.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLHelper.h>
+#include <vtkOpenGLPolyDataMapper.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLState.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
+#include <vtkRenderer.h>
 #include <vtkScalarsToColors.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
+
+#include <cmath>
+#include <string>
 
 namespace sharksim::render {
 namespace {
 
-// Fragment code run for every sprite pixel. offsetVCVSOutput is the offset from the centre in
-// units of the radius. The depth nudge puts glyphs in front of the path's lines, which pass
-// through their centres and would otherwise cover half of each glyph.
-constexpr const char* kDisc =
-    "//VTK::Color::Impl\n"
-    "float dist2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+// Fragment code run for every sprite pixel: spriteOffset is the offset from the centre in units
+// of the radius (gl_PointCoord runs from 0 to 1 across the point).
+#define SPRITE_OFFSET                                \
+  "//VTK::Color::Impl\n"                             \
+  "vec2 spriteOffset = gl_PointCoord * 2.0 - 1.0;\n" \
+  "float dist2 = dot(spriteOffset, spriteOffset);\n"
+
+constexpr const char* kDisc = SPRITE_OFFSET
     "if (dist2 > 1.0) { discard; }\n"
-    "if (dist2 > 0.55) { ambientColor = vec3(0.12, 0.12, 0.12); diffuseColor = vec3(0.0); }\n"
-    "gl_FragDepth = gl_FragCoord.z - 0.002;\n";
+    "if (dist2 > 0.55) { ambientColor = vec3(0.12, 0.12, 0.12); diffuseColor = vec3(0.0); }\n";
 
 // Time-coloured fixes along the path: outlined in a darker shade of their own colour, so a
 // dense track reads as beads on a string rather than as black noise.
-constexpr const char* kBead =
-    "//VTK::Color::Impl\n"
-    "float dist2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+constexpr const char* kBead = SPRITE_OFFSET
     "if (dist2 > 1.0) { discard; }\n"
     // fwidth: radii per pixel. Below about 4 pixels an outline would be all there is to see.
-    "if (dist2 > 0.45 && fwidth(offsetVCVSOutput.x) < 0.25) {\n"
+    "if (dist2 > 0.45 && fwidth(spriteOffset.x) < 0.25) {\n"
     "  ambientColor *= 0.55; diffuseColor *= 0.55;\n"
-    "}\n"
-    "gl_FragDepth = gl_FragCoord.z - 0.002;\n";
+    "}\n";
 
-// Rings sit slightly behind the lines instead: where outliers cluster the path stays on top.
-constexpr const char* kRing =
-    "//VTK::Color::Impl\n"
-    "float dist2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
-    "if (dist2 > 1.0 || dist2 < 0.45) { discard; }\n"
-    "gl_FragDepth = gl_FragCoord.z + 0.0005;\n";
+constexpr const char* kRing = SPRITE_OFFSET "if (dist2 > 1.0 || dist2 < 0.45) { discard; }\n";
 
-constexpr const char* kHalo =
-    "//VTK::Color::Impl\n"
-    "float dist2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+constexpr const char* kHalo = SPRITE_OFFSET
     "if (dist2 > 1.0 || dist2 < 0.7) { discard; }\n"
-    "ambientColor = vec3(0.0); diffuseColor = vec3(0.0);\n"
-    "gl_FragDepth = gl_FragCoord.z - 0.003;\n";
+    "ambientColor = vec3(0.0); diffuseColor = vec3(0.0);\n";
+
+#undef SPRITE_OFFSET
+
+// How far each glyph is drawn in front of its centre's depth, in the depth buffer's 0-1 range.
+// The path's lines pass through the glyphs' centres and would otherwise cover half of each
+// glyph; rings go slightly behind instead, so that where outliers cluster the path stays on
+// top; the halo comes in front of the disc it surrounds. (Set in the vertex shader, not as
+// gl_FragDepth, which would turn off the early depth test for every glyph pixel.)
+double depthNudge(GlyphShape shape) {
+  switch (shape) {
+    case GlyphShape::Ring:
+      return 0.0005;
+    case GlyphShape::Halo:
+      return -0.003;
+    default:
+      return -0.002;
+  }
+}
+
+constexpr unsigned kGlProgramPointSize = 0x8642;  // GL_PROGRAM_POINT_SIZE
+
+// Each glyph is one GL_POINTS vertex whose size the vertex shader sets from its depth, so that
+// it keeps its radius in metres. A vtkPointGaussianMapper sprite is a triangle, three vertices:
+// llvmpipe shades, clips and bins vertices on the drawing thread, so the point is a third of
+// that work (docs/performance.md, "Per-view frame ratio").
+class SpriteMapper : public vtkOpenGLPolyDataMapper {
+ public:
+  static SpriteMapper* New();
+  vtkTypeMacro(SpriteMapper, vtkOpenGLPolyDataMapper);
+
+  void setRadius(double radius_m) { radius_m_ = radius_m; }
+  void setFragmentCode(const char* code) { fragment_code_ = code; }
+  void setDepthNudge(double nudge) { depth_nudge_ = nudge; }
+
+ protected:
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                           vtkActor* act) override {
+    std::string vs = shaders[vtkShader::Vertex]->GetSource();
+    vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec",
+                                 "//VTK::PositionVC::Dec\n"
+                                 "uniform float spriteDiameterPxW;\n"
+                                 "uniform float spriteDepthNudge;");
+    // After VTK's own position code, which sets gl_Position. Window depth is (z / w + 1) / 2,
+    // so a nudge of d in it is 2 d w in clip-space z; x, y and w stay, and with them the
+    // point's place and size.
+    vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl",
+                                 "//VTK::PositionVC::Impl\n"
+                                 "gl_PointSize = spriteDiameterPxW / gl_Position.w;\n"
+                                 "gl_Position.z += 2.0 * spriteDepthNudge * gl_Position.w;");
+    shaders[vtkShader::Vertex]->SetSource(vs);
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    vtkShaderProgram::Substitute(fs, "//VTK::Color::Impl", fragment_code_);
+    shaders[vtkShader::Fragment]->SetSource(fs);
+    Superclass::ReplaceShaderValues(shaders, ren, act);
+  }
+
+  void SetMapperShaderParameters(vtkOpenGLHelper& cells, vtkRenderer* ren, vtkActor* act) override {
+    Superclass::SetMapperShaderParameters(cells, ren, act);
+    // A sphere of radius r at clip-space w spans r * P[1][1] / w of normalised device
+    // coordinates, which are 2 across the viewport's height.
+    int width = 0, height = 0;
+    ren->GetTiledSize(&width, &height);
+    vtkCamera* camera = ren->GetActiveCamera();
+    const double p11 =
+        camera->GetParallelProjection()
+            ? 1.0 / camera->GetParallelScale()
+            : 1.0 / std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
+    cells.Program->SetUniformf("spriteDiameterPxW", static_cast<float>(radius_m_ * p11 * height));
+    cells.Program->SetUniformf("spriteDepthNudge", static_cast<float>(depth_nudge_));
+  }
+
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override {
+    // Without it the shader's gl_PointSize is ignored; other points must not inherit it.
+    vtkOpenGLState* state = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow())->GetState();
+    state->vtkglEnable(kGlProgramPointSize);
+    Superclass::RenderPieceDraw(ren, act);
+    state->vtkglDisable(kGlProgramPointSize);
+  }
+
+ private:
+  double radius_m_ = 1.0;
+  double depth_nudge_ = 0.0;
+  std::string fragment_code_;
+};
+vtkStandardNewMacro(SpriteMapper);
 
 }  // namespace
 
 vtkSmartPointer<vtkActor> makeGlyphActor(vtkPolyData* points, GlyphShape shape, double radius_m,
                                          vtkScalarsToColors* colours) {
-  auto mapper = vtkSmartPointer<vtkPointGaussianMapper>::New();
+  auto mapper = vtkSmartPointer<SpriteMapper>::New();
   mapper->SetInputData(points);
-  mapper->SetScaleFactor(radius_m);
-  mapper->EmissiveOff();
-  mapper->SetTriangleScale(1.0f);  // the sprites draw nothing beyond one radius
+  mapper->setRadius(radius_m);
+  mapper->setDepthNudge(depthNudge(shape));
+  mapper->setDepthNudge(depthNudge(shape));
   switch (shape) {
     case GlyphShape::Disc:
-      mapper->SetSplatShaderCode(kDisc);
+      mapper->setFragmentCode(kDisc);
       break;
     case GlyphShape::Bead:
-      mapper->SetSplatShaderCode(kBead);
+      mapper->setFragmentCode(kBead);
       break;
     case GlyphShape::Ring:
-      mapper->SetSplatShaderCode(kRing);
+      mapper->setFragmentCode(kRing);
       break;
     case GlyphShape::Halo:
-      mapper->SetSplatShaderCode(kHalo);
+      mapper->setFragmentCode(kHalo);
       break;
   }
   if (colours) {
@@ -85,6 +172,12 @@ vtkSmartPointer<vtkActor> makeGlyphActor(vtkPolyData* points, GlyphShape shape, 
   actor->GetProperty()->SetDiffuse(0.0);
   actor->GetProperty()->SetSpecular(0.0);
   return actor;
+}
+
+void setGlyphRadius(vtkActor* glyphs, double radius_m) {
+  if (auto* mapper = SpriteMapper::SafeDownCast(glyphs ? glyphs->GetMapper() : nullptr)) {
+    mapper->setRadius(radius_m);
+  }
 }
 
 }  // namespace sharksim::render

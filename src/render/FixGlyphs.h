@@ -1,5 +1,5 @@
-// Fixes drawn as flat, camera-facing glyphs (point sprites through vtkPointGaussianMapper): a
-// disc for a fix the path uses, a ring for one it does not, a halo around the selected fix.
+// Fixes drawn as flat, camera-facing glyphs (GL_POINTS sprites shaped in their fragment shader):
+// a disc for a fix the path uses, a ring for one it does not, a halo around the selected fix.
 // Their radius is in metres, so glyphs scale with the track when the user zooms.
 #pragma once
 
@@ -23,5 +23,9 @@ enum class GlyphShape {
 // lines through them, so the path never cuts a glyph in half; rings go slightly behind them.
 vtkSmartPointer<vtkActor> makeGlyphActor(vtkPolyData* points, GlyphShape shape, double radius_m,
                                          vtkScalarsToColors* colours = nullptr);
+
+// Changes the radius of an actor makeGlyphActor made (nothing for any other actor). It is a
+// shader uniform: nothing is rebuilt, and the next render draws the new size.
+void setGlyphRadius(vtkActor* glyphs, double radius_m);
 
 }  // namespace sharksim::render

@@ -12,6 +12,8 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkShaderProperty.h>
+#include <vtkUniforms.h>
 #include <vtkUnsignedCharArray.h>
 
 namespace sharksim::render {
@@ -82,6 +84,13 @@ SharkActor::SharkActor(const SharkMesh& mesh) : mesh_(mesh) {
   if (mesh.closed) property->BackfaceCullingOn();
   model_to_world_ = vtkSmartPointer<vtkMatrix4x4>::New();
   actor_->SetUserMatrix(model_to_world_);
+  // An enlarged animal is a map symbol, drawn over the track's lines and fix glyphs (which come
+  // 0.002-0.003 of the depth range forward of their own depth: FixGlyphs), not hidden among
+  // the seal's fixes in the overview. At true size it takes its place in depth like the rest.
+  actor_->GetShaderProperty()->AddVertexShaderReplacement(
+      "//VTK::PositionVC::Impl", true,
+      "//VTK::PositionVC::Impl\ngl_Position.z += 2.0 * symbolDepthNudge * gl_Position.w;\n", false);
+  actor_->GetShaderProperty()->GetVertexCustomUniforms()->SetUniformf("symbolDepthNudge", 0.0f);
 }
 
 SharkActor::~SharkActor() = default;
@@ -112,6 +121,8 @@ void SharkActor::update(const SimFrame& frame) {
 void SharkActor::setDisplayScale(double factor) {
   if (!(factor > 0.0) || !std::isfinite(factor) || factor == display_scale_) return;
   display_scale_ = factor;
+  actor_->GetShaderProperty()->GetVertexCustomUniforms()->SetUniformf(
+      "symbolDepthNudge", display_scale_ > 1.0 ? -0.004f : 0.0f);
   place();
 }
 

@@ -9,7 +9,6 @@
 #include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkNew.h>
-#include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -181,8 +180,7 @@ void TrackScene::setPlainGlyphScale(double factor) {
   for (vtkActor* actor : {p.plain_glyphs.Get(), near ? p.near_glyphs[0].Get() : nullptr}) {
     if (!actor) continue;
     actor->SetVisibility(factor > 0.0 && (actor == p.plain_glyphs) != near);
-    auto* mapper = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper());
-    if (factor > 0.0 && mapper->GetScaleFactor() != radius_m) mapper->SetScaleFactor(radius_m);
+    if (factor > 0.0) setGlyphRadius(actor, radius_m);
   }
 }
 
@@ -285,11 +283,7 @@ int TrackScene::legendWidthPx() const {
 
 void TrackScene::setGlyphScale(double factor) {
   if (!(factor > 0.0)) return;
-  for (const auto& [actor, radius_m] : parts_->glyphs) {
-    auto* mapper = vtkPointGaussianMapper::SafeDownCast(actor->GetMapper());
-    if (mapper && mapper->GetScaleFactor() != radius_m * factor)
-      mapper->SetScaleFactor(radius_m * factor);
-  }
+  for (const auto& [actor, radius_m] : parts_->glyphs) setGlyphRadius(actor, radius_m * factor);
 }
 
 void TrackScene::clear() {
