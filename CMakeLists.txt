@@ -14,6 +14,9 @@ option(SHARKSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SHARKSIM_BUILD_APP "Build the Qt desktop application" ON)
 option(SHARKSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHARKSIM_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# The Python module `sharksim` (pybind11; off in sanitizer builds: python3 itself is not built
+# with ASan, so the module could not be loaded into it).
+option(SHARKSIM_BUILD_PYTHON "Build the Python module" ON)
 # The libFuzzer targets of tests/fuzz: clang, the core only, ASan + UBSan (scripts/fuzz.sh).
 option(SHARKSIM_FUZZ "Build only the core library and its libFuzzer targets (clang)" OFF)
 # CI builds with warnings as errors (.ci/run sets SHARKSIM_WERROR=ON for scripts/build.sh).
@@ -54,6 +57,9 @@ if(SHARKSIM_FUZZ)
 endif()
 add_subdirectory(src/render)
 add_subdirectory(src/cli)
+if(SHARKSIM_BUILD_PYTHON AND NOT SHARKSIM_SANITIZE)
+  add_subdirectory(src/python)
+endif()
 if(SHARKSIM_BUILD_APP)
   add_subdirectory(src/app)
 endif()

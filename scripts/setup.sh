@@ -13,6 +13,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgdal-dev libgeos-dev
   qgis-common  # Natural Earth 1:10m countries (world_map.gpkg): the land under lon/lat tracks
   xvfb xauth libgl1-mesa-dri mesa-utils ffmpeg imagemagick
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest  # the Python module
 )
 for option in "$@"; do
   case "$option" in

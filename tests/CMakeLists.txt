@@ -45,6 +45,14 @@ sharksim_add_test_suite(sharksim_cli_tests LABEL cli SOURCES ${SHARKSIM_CLI_TEST
   DEFINITIONS SHARKSIM_CLI="$<TARGET_FILE:sharksim-cli>")
 add_dependencies(sharksim_cli_tests sharksim-cli)
 
+# The Python module: pytest against the command line's CSVs (tests/python).
+if(TARGET _sharksim)
+  add_test(NAME python.module
+           COMMAND ${SHARKSIM_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES LABELS python ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SHARKSIM_CLI=$<TARGET_FILE:sharksim-cli>;SHARKSIM_DATA=${PROJECT_SOURCE_DIR}/data")
+endif()
+
 # Render and GUI tests need an X display (Xvfb); they live in their own folders. Under the
 # sanitizers, leak checking stays on for core and CLI tests but not for these: Mesa's llvmpipe
 # driver keeps about 100 bytes per process that it never frees (seen in every GL test).

@@ -1,0 +1,241 @@
+// _sharksim: the compiled half of the Python module (src/python/sharksim/__init__.py turns its
+// arrays into pandas DataFrames). Thin over core: the same loader, QC and formatting as the
+// command line, with the GIL released while core works.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ModuleOptions.h"
+#include "core/Version.h"
+#include "core/sim/TrackLoader.h"
+#include "core/track/QcCsv.h"
+#include "core/track/QcFlags.h"
+#include "core/track/QcWarnings.h"
+#include "core/track/ReadError.h"
+
+namespace py = pybind11;
+
+namespace sharksim::python {
+namespace {
+
+const char* coordinateName(CoordinateKind kind) {
+  return kind == CoordinateKind::Geographic ? "lon/lat" : "local metres";
+}
+
+const char* timeName(TimeKind kind) {
+  return kind == TimeKind::UtcDateTime ? "utc" : "seconds";
+}
+
+py::dict fileHead(const TrackFile& file) {
+  py::dict head;
+  head["path"] = file.path;
+  head["format"] = file.format;
+  head["coordinates"] = coordinateName(file.coordinates);
+  head["time_kind"] = timeName(file.time_kind);
+  head["time_decimals"] = file.time_decimals;
+  head["has_depth"] = file.has_depth;
+  py::list skipped;
+  for (const SkippedRow& row : file.skipped_rows)
+    skipped.append(py::make_tuple(row.line, row.message));
+  head["skipped_rows"] = skipped;
+  return head;
+}
+
+// A column of the fixes themselves, without a copy: a strided view into the Fix array, kept
+// alive by `owner` (the loaded file).
+template <class T>
+py::array_t<T> fixColumn(const FixVector& fixes, const T* first, const py::object& owner) {
+  const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(fixes.size())};
+  const std::vector<py::ssize_t> strides{static_cast<py::ssize_t>(sizeof(Fix))};
+  py::array_t<T> column(shape, strides, first, owner);
+  py::detail::array_proxy(column.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return column;
+}
+
+// read(): every individual's fixes as read.
+py::dict readFile(const std::string& path, const py::dict& keywords) {
+  const ModuleOptions options = moduleOptions(keywords);
+  auto file = std::make_shared<TrackFile>();
+  {
+    py::gil_scoped_release release;
+    *file = loadTrackFile(path, options.analysis);
+  }
+  py::dict out = fileHead(*file);
+  // The capsule owns one reference to the file; every array view holds the capsule.
+  auto* keep = new std::shared_ptr<TrackFile>(file);
+  const py::capsule owner(keep,
+                          [](void* p) { delete static_cast<std::shared_ptr<TrackFile>*>(p); });
+  py::list individuals;
+  for (std::size_t i = 0; i < file->individuals.size(); ++i) {
+    const Track& track = file->individuals[i];
+    if (!options.individual.empty() && track.individual != options.individual) continue;
+    py::dict columns;
+    const FixVector& fixes = track.fixes;
+    const Fix* base = fixes.empty() ? nullptr : &fixes[0];
+    static const Fix kEmpty{};
+    const Fix& f = base ? *base : kEmpty;
+    columns["row"] = fixColumn<std::uint32_t>(fixes, &f.row, owner);
+    columns["time_s"] = fixColumn<double>(fixes, &f.time_s, owner);
+    // A lon/lat file's metres come from geo-referencing each individual (qc()); as read, its
+    // x and y are not positions, so they are left out.
+    if (file->coordinates == CoordinateKind::Geographic) {
+      columns["lon"] = fixColumn<double>(fixes, &f.lon_deg, owner);
+      columns["lat"] = fixColumn<double>(fixes, &f.lat_deg, owner);
+    } else {
+      columns["x_m"] = fixColumn<double>(fixes, &f.x_m, owner);
+      columns["y_m"] = fixColumn<double>(fixes, &f.y_m, owner);
+    }
+    columns["z_m"] = fixColumn<double>(fixes, &f.z_m, owner);
+    if (track.hasStations()) {
+      py::list stations;
+      for (std::size_t k = 0; k < fixes.size(); ++k)
+        stations.append(track.station_names[track.station_of_fix[k]]);
+      columns["station"] = stations;
+    }
+    py::dict individual;
+    individual["id"] = track.individual;
+    individual["columns"] = columns;
+    individuals.append(individual);
+  }
+  if (!options.individual.empty() && individuals.empty()) {
+    selectIndividual(*file, options.individual);  // throws, listing the ids
+  }
+  out["individuals"] = individuals;
+  return out;
+}
+
+template <class T>
+py::array_t<T> newColumn(std::size_t n) {
+  return py::array_t<T>(static_cast<py::ssize_t>(n));
+}
+
+// One QC table's columns, as numbers: the QC CSV's (qc_csv.md) at full precision, with the
+// flags as their bits and the station as a code into `station_names`; the package turns those
+// into the CSV's texts once per distinct value (a million Python strings cost more than the
+// whole QC).
+py::dict qcColumns(const QcTable& table) {
+  const std::size_t n = table.size();
+  auto time_s = newColumn<double>(n), t_s = newColumn<double>(n), x = newColumn<double>(n),
+       y = newColumn<double>(n), z = newColumn<double>(n), lon = newColumn<double>(n),
+       lat = newColumn<double>(n), speed = newColumn<double>(n);
+  auto row = newColumn<std::uint32_t>(n), flag_bits = newColumn<std::uint32_t>(n);
+  auto used = newColumn<bool>(n);
+  auto station = newColumn<std::int32_t>(table.hasStations() ? n : 0);
+  const bool geographic = table.coordinates == CoordinateKind::Geographic;
+  {
+    double *time = time_s.mutable_data(), *t = t_s.mutable_data(), *xs = x.mutable_data(),
+           *ys = y.mutable_data(), *zs = z.mutable_data(), *lons = lon.mutable_data(),
+           *lats = lat.mutable_data(), *v = speed.mutable_data();
+    std::uint32_t *r = row.mutable_data(), *bits = flag_bits.mutable_data();
+    bool* u = used.mutable_data();
+    std::int32_t* codes = table.hasStations() ? station.mutable_data() : nullptr;
+    py::gil_scoped_release release;  // the pointers first: taking them may raise
+    for (std::size_t i = 0; i < n; ++i) {
+      const Fix& f = table.fixes[i];
+      const bool has_position = (f.flags & kInvalid) == 0;
+      r[i] = f.row;
+      time[i] = f.time_s;
+      t[i] = table.t_s(i);
+      xs[i] = has_position ? f.x_m : NAN;
+      ys[i] = has_position ? f.y_m : NAN;
+      zs[i] = f.z_m;
+      lons[i] = geographic ? f.lon_deg : NAN;
+      lats[i] = geographic ? f.lat_deg : NAN;
+      v[i] = table.speed_m_s[i];
+      u[i] = table.used[i] != 0;
+      bits[i] = f.flags;
+      if (codes) codes[i] = static_cast<std::int32_t>(table.station_of_fix[i]);
+    }
+  }
+  py::dict columns;
+  columns["row"] = row;
+  columns["time_s"] = time_s;
+  columns["t_s"] = t_s;
+  columns["x_m"] = x;
+  columns["y_m"] = y;
+  columns["z_m"] = z;
+  columns["lon"] = lon;
+  columns["lat"] = lat;
+  columns["speed_m_s"] = speed;
+  columns["flag_bits"] = flag_bits;
+  columns["used"] = used;
+  if (table.hasStations()) {
+    columns["station_codes"] = station;
+    columns["station_names"] = table.station_names;
+  }
+  return columns;
+}
+
+// qc(): every individual (or the one asked for) through the same QC as `sharksim-cli qc`.
+py::dict qcFile(const std::string& path, const py::dict& keywords) {
+  const ModuleOptions options = moduleOptions(keywords);
+  std::vector<QcTable> tables;
+  TrackFile file;
+  {
+    py::gil_scoped_release release;
+    file = loadTrackFile(path, options.analysis);
+    std::vector<std::size_t> indices;
+    if (options.individual.empty()) {
+      for (std::size_t i = 0; i < file.individuals.size(); ++i) indices.push_back(i);
+    } else {
+      indices.push_back(selectIndividual(file, options.individual));
+    }
+    for (std::size_t i : indices)
+      tables.push_back(takeAndAnalyseIndividual(file, i, options.analysis));
+  }
+  py::dict out = fileHead(file);
+  py::list individuals;
+  for (const QcTable& table : tables) {
+    py::dict individual;
+    individual["id"] = table.individual;
+    individual["columns"] = qcColumns(table);
+    py::list warnings;
+    for (const QcWarning& w : qcWarnings(table)) warnings.append(py::make_tuple(w.code, w.message));
+    individual["warnings"] = warnings;
+    individuals.append(individual);
+  }
+  out["individuals"] = individuals;
+  return out;
+}
+
+}  // namespace
+}  // namespace sharksim::python
+
+PYBIND11_MODULE(_sharksim, m) {
+  using namespace sharksim;
+  m.doc() = "SharkSim's core: reading, geo-referencing and quality control of animal tracks";
+  m.attr("__version__") = SHARKSIM_VERSION;
+  // ValueError, so `except ValueError` catches it too; carries where the input is wrong.
+  static py::exception<ReadError> read_error(m, "ReadError", PyExc_ValueError);
+  // pybind11's translator type takes the pointer by value.
+  // NOLINTNEXTLINE(performance-unnecessary-value-param)
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const ReadError& e) {
+      py::object error = py::reinterpret_borrow<py::object>(read_error.ptr())(e.what());
+      error.attr("path") = e.path();
+      error.attr("line") = e.line();
+      error.attr("column") = e.column();
+      error.attr("detail") = e.detail();
+      PyErr_SetObject(read_error.ptr(), error.ptr());
+    }
+  });
+  m.def("read_file", &python::readFile, py::arg("path"), py::arg("options"));
+  m.def("qc_file", &python::qcFile, py::arg("path"), py::arg("options"));
+  // The QC CSV's text for a set of flag bits ("speed;gap_before", "" for none).
+  m.def("flag_names", &qcFlagList, py::arg("bits"));
+  // A time as the QC CSV writes it, for a file whose times are `time_kind` with `decimals`.
+  m.def(
+      "format_time",
+      [](double time_s, const std::string& time_kind, int decimals) {
+        return formatTrackTime(
+            time_s, time_kind == "utc" ? TimeKind::UtcDateTime : TimeKind::Seconds, decimals);
+      },
+      py::arg("time_s"), py::arg("time_kind"), py::arg("decimals"));
+}

@@ -1,0 +1,118 @@
+"""SharkSim from Python: tracks read, geo-referenced and quality-controlled by the same core as
+the desktop application and ``sharksim-cli``, as pandas DataFrames.
+
+    import sharksim
+    fixes = sharksim.read("track.csv")            # every individual's fixes as read
+    qc = sharksim.qc("track.csv", preset="argos") # the QC table, as ``sharksim-cli qc`` writes it
+
+Options are named as the command line's (docs/python.md): individual, skip_bad_rows, up_axis,
+origin=(lat, lon), preset, vmax, speed_filter, detection_range, false_detection_window, gap,
+body_length. Bad input raises ``sharksim.ReadError`` (a ValueError) with ``path``, ``line``,
+``column`` and ``detail``.
+"""
+
+import numpy as np
+import pandas as pd
+
+from . import _sharksim
+from ._sharksim import ReadError
+
+__version__ = _sharksim.__version__
+__all__ = ["read", "read_arrays", "qc", "ReadError"]
+
+
+def read_arrays(path, **options):
+    """The fixes of every individual as numpy arrays, without copies: read-only views into the
+    reader's own memory, kept alive by the arrays. Returns the file's description (path, format,
+    coordinates, time_kind, skipped_rows) with ``individuals``, a list of
+    ``{"id": ..., "columns": {...}}``, the columns of ``read``.
+    """
+    return _sharksim.read_file(str(path), options)
+
+
+def _frame(individuals, first_columns):
+    frames = []
+    for individual in individuals:
+        columns = individual["columns"]
+        n = len(columns["row"])
+        data = {"individual": np.full(n, individual["id"], dtype=object)}
+        data.update(columns)
+        frames.append(pd.DataFrame(data, columns=first_columns + [c for c in columns if c not in first_columns]))
+    if not frames:
+        return pd.DataFrame(columns=first_columns)
+    return pd.concat(frames, ignore_index=True) if len(frames) > 1 else frames[0]
+
+
+def read(path, **options):
+    """Every individual's fixes as read, one row each, in file order: individual, row (the
+    file's line), time_s (seconds since 1970 for date-times, else as in the file), timestamp
+    (UTC, for date-time files), then lon and lat for lon/lat files or x_m and y_m for local
+    ones, z_m (up, metres; a depth d is z = -d), and station (acoustic arrays). A lon/lat
+    file's metres are the QC table's (``qc``), geo-referenced per individual."""
+    result = read_arrays(path, **options)
+    frame = _frame(result["individuals"], ["individual", "row", "time_s"])
+    if result["time_kind"] == "utc":
+        frame.insert(3, "timestamp", pd.to_datetime(frame["time_s"], unit="s", utc=True))
+    frame.attrs["sharksim"] = {k: v for k, v in result.items() if k != "individuals"}
+    return frame
+
+
+def _timestamps(time_s, time_kind, decimals):
+    """The QC CSV's timestamp column: UTC date-times as datetime64 (to the microsecond: the
+    CSV's at most 6 decimals), seconds as the file's numbers."""
+    if time_kind != "utc":
+        return time_s
+    micro = np.round(time_s * 1e6)
+    finite = np.isfinite(micro)
+    ns = np.where(finite, micro, 0).astype("int64") * 1000
+    stamps = pd.to_datetime(ns, utc=True)
+    return stamps.where(finite, pd.NaT)
+
+
+def _texts(codes, text_of):
+    """A categorical column from integer codes, each distinct code's text computed once."""
+    values, inverse = np.unique(codes, return_inverse=True)
+    return pd.Categorical.from_codes(inverse, categories=[text_of(int(v)) for v in values])
+
+
+def qc(path, **options):
+    """The QC table of every individual (or of ``individual=``), with the columns, names and
+    units of ``sharksim-cli qc --all-individuals``: individual, row, timestamp, t_s, x_m, y_m,
+    z_m, lon, lat, speed_m_s, flags, used, station. Numbers at full precision (the CSV rounds
+    them); missing values are NaN. timestamp is datetime64 (UTC) for date-time files and the
+    file's seconds otherwise, as ``pd.read_csv(..., parse_dates=["timestamp"])`` reads the CSV;
+    flags is categorical with the CSV's texts ("speed;gap_before", "" for none); used is a
+    bool. Warnings are in ``frame.attrs["warnings"]``."""
+    result = _sharksim.qc_file(str(path), options)
+    frames = []
+    for individual in result["individuals"]:
+        c = individual["columns"]
+        n = len(c["row"])
+        stations = (pd.Categorical.from_codes(c["station_codes"], categories=c["station_names"])
+                    if "station_codes" in c else np.full(n, np.nan))
+        frames.append(pd.DataFrame({
+            "individual": pd.Categorical.from_codes(np.zeros(n, dtype=np.int8),
+                                                    categories=[individual["id"]]),
+            "row": c["row"],
+            "timestamp": _timestamps(c["time_s"], result["time_kind"], result["time_decimals"]),
+            "t_s": c["t_s"], "x_m": c["x_m"], "y_m": c["y_m"], "z_m": c["z_m"],
+            "lon": c["lon"], "lat": c["lat"], "speed_m_s": c["speed_m_s"],
+            "flags": _texts(c["flag_bits"], _sharksim.flag_names),
+            "used": c["used"],
+            "station": stations,
+        }))
+    if not frames:
+        frame = pd.DataFrame(columns=["individual", "row", "timestamp", "t_s", "x_m", "y_m", "z_m",
+                                      "lon", "lat", "speed_m_s", "flags", "used", "station"])
+    elif len(frames) == 1:
+        frame = frames[0]
+    else:
+        # Categories differ by individual; concat unions them.
+        frame = pd.concat(frames, ignore_index=True)
+        for column in ("individual", "flags", "station"):
+            if frame[column].dtype == object and any(
+                    isinstance(f[column].dtype, pd.CategoricalDtype) for f in frames):
+                frame[column] = frame[column].astype("category")
+    frame.attrs["sharksim"] = {k: v for k, v in result.items() if k != "individuals"}
+    frame.attrs["warnings"] = {i["id"]: i["warnings"] for i in result["individuals"]}
+    return frame
