@@ -11,6 +11,7 @@
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "core/path/Path.h"
+#include "core/track/InfoJson.h"
 #include "core/track/QcCsv.h"
 #include "core/track/QcWarnings.h"
 #include "core/util/TimeText.h"
@@ -23,53 +24,13 @@ struct InfoArguments {
   bool json = false;
 };
 
-constexpr const char* kNoZoneWarning =
-    "time stamps carry no time zone (no Z or offset such as +02:00): they were read as UTC";
-
-nlohmann::json individualJson(const QcTable& table) {
-  const QcSummary& s = table.summary;
-  nlohmann::json j;
-  j["id"] = table.individual;
-  j["fixes"] = s.fixes;
-  j["used"] = s.used;
-  if (table.time_kind == TimeKind::UtcDateTime) {
-    j["start"] = formatTrackTime(s.start_time_s, table.time_kind, table.time_decimals);
-    j["end"] = formatTrackTime(s.end_time_s, table.time_kind, table.time_decimals);
-  } else {
-    j["start"] = s.start_time_s;
-    j["end"] = s.end_time_s;
-  }
-  j["duration_s"] = s.duration_s;
-  j["raw_length_m"] = s.raw_length_m;
-  j["path_length_m"] = s.path_length_m;
-  j["median_interval_s"] = s.median_interval_s;
-  j["median_step_m"] = s.median_step_m;
-  j["gap_threshold_s"] = s.gap_threshold_s;
-  j["flags"] = s.flag_counts;
-  const QcOptions& o = table.options;
-  j["qc"] = {{"preset", o.preset},
-             {"preset_reason", o.preset_reason},
-             {"speed_filter", speedFilterName(o.speed_filter)},
-             {"vmax_m_s", o.vmax_m_s},
-             {"detection_range_m", o.detection_range_m},
-             {"false_detection_window_s", o.false_detection_window_s
-                                              ? nlohmann::json(*o.false_detection_window_s)
-                                              : nlohmann::json()}};
-  if (table.hasStations()) j["stations"] = table.station_names;
-  j["warnings"] = nlohmann::json::array();
-  for (const QcWarning& w : qcWarnings(table)) {
-    j["warnings"].push_back({{"code", w.code}, {"message", w.message}});
-  }
-  return j;
-}
-
 void printTextHead(const TrackFile& file) {
   std::cout << file.path << ": " << file.format << ", "
             << (file.coordinates == CoordinateKind::Geographic ? "lon/lat" : "local metres")
             << (file.has_depth ? " with depth" : "") << ", time in "
             << (file.time_kind == TimeKind::UtcDateTime ? "UTC date-times" : "seconds") << ", "
             << file.rows_read << " fixes, " << file.individuals.size() << " individual(s)\n";
-  if (file.times_without_zone) std::cout << "warning: " << kNoZoneWarning << "\n";
+  if (file.times_without_zone) std::cout << "warning: " << kTimesWithoutZoneWarning << "\n";
 }
 
 void printTextIndividual(const QcTable& t) {
@@ -104,26 +65,6 @@ void printTextIndividual(const QcTable& t) {
   for (const QcWarning& w : qcWarnings(t)) std::cout << "  warning: " << w.message << "\n";
 }
 
-nlohmann::json fileJson(const TrackFile& file) {
-  nlohmann::json j;
-  j["file"] = file.path;
-  j["format"] = file.format;
-  j["coordinates"] = file.coordinates == CoordinateKind::Geographic ? "lonlat" : "local";
-  j["time"] = file.time_kind == TimeKind::UtcDateTime ? "utc" : "seconds";
-  j["has_depth"] = file.has_depth;
-  j["fixes"] = file.rows_read;
-  j["skipped_rows"] = nlohmann::json::array();
-  for (const auto& s : file.skipped_rows) {
-    j["skipped_rows"].push_back({{"line", s.line}, {"message", s.message}});
-  }
-  // What concerns the whole file; each individual has its own list too.
-  j["warnings"] = nlohmann::json::array();
-  if (file.times_without_zone) {
-    j["warnings"].push_back({{"code", "times_without_zone"}, {"message", kNoZoneWarning}});
-  }
-  return j;
-}
-
 // Ids and file names are bytes from the file system and the file: bytes that are not UTF-8
 // become U+FFFD rather than an exception (JSON must be UTF-8).
 std::string dumpJson(const nlohmann::json& j) {
@@ -147,11 +88,11 @@ std::string jsonMembers(const nlohmann::json& object, const std::string& indent)
 class StreamedInfoJson {
  public:
   explicit StreamedInfoJson(const TrackFile& file) {
-    std::cout << "{\n" << jsonMembers(fileJson(file), "") << ",\n  \"individuals\": [";
+    std::cout << "{\n" << jsonMembers(infoFileJson(file), "") << ",\n  \"individuals\": [";
   }
   void add(const QcTable& table) {
     std::cout << (first_ ? "\n" : ",\n") << "    {\n"
-              << jsonMembers(individualJson(table), "    ") << "\n    }";
+              << jsonMembers(infoIndividualJson(table), "    ") << "\n    }";
     first_ = false;
   }
   void finish(const nlohmann::json& tail) {

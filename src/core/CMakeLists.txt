@@ -10,7 +10,8 @@ target_include_directories(sharksim_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)  # MatV5Check inflates the head of compressed .mat variables
 target_link_libraries(sharksim_core PUBLIC ${GeographicLib_LIBRARIES} glm::glm Threads::Threads
-                                    PRIVATE PkgConfig::MATIO ZLIB::ZLIB nlohmann_json::nlohmann_json
+                                           nlohmann_json::nlohmann_json  # InfoJson.h
+                                    PRIVATE PkgConfig::MATIO ZLIB::ZLIB
                                             FastFloat::fast_float)
 
 if(NOT SHARKSIM_FUZZ)  # map layers need GDAL, which the fuzz build leaves out

@@ -13,6 +13,7 @@
 #include "ModuleOptions.h"
 #include "core/Version.h"
 #include "core/sim/TrackLoader.h"
+#include "core/track/InfoJson.h"
 #include "core/track/QcCsv.h"
 #include "core/track/QcFlags.h"
 #include "core/track/QcWarnings.h"
@@ -203,6 +204,29 @@ py::dict qcFile(const std::string& path, const py::dict& keywords) {
   return out;
 }
 
+// info(): what `sharksim-cli info --json` says of the file and of each individual (or of the
+// one asked for), as JSON text for the package to load; without the command's own timings and
+// memory figures, which describe that process.
+std::string infoFile(const std::string& path, const py::dict& keywords) {
+  const ModuleOptions options = moduleOptions(keywords);
+  py::gil_scoped_release release;
+  TrackFile file = loadTrackFile(path, options.analysis);
+  nlohmann::json j = infoFileJson(file);
+  j["individuals"] = nlohmann::json::array();
+  std::vector<std::size_t> indices;
+  if (options.individual.empty()) {
+    for (std::size_t i = 0; i < file.individuals.size(); ++i) indices.push_back(i);
+  } else {
+    indices.push_back(selectIndividual(file, options.individual));
+  }
+  for (std::size_t i : indices) {
+    j["individuals"].push_back(
+        infoIndividualJson(takeAndAnalyseIndividual(file, i, options.analysis)));
+  }
+  // Ids and names are bytes from the file: what is not UTF-8 becomes U+FFFD, as in the CLI.
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 }  // namespace
 }  // namespace sharksim::python
 
@@ -228,6 +252,7 @@ PYBIND11_MODULE(_sharksim, m) {
   });
   m.def("read_file", &python::readFile, py::arg("path"), py::arg("options"));
   m.def("qc_file", &python::qcFile, py::arg("path"), py::arg("options"));
+  m.def("info_file", &python::infoFile, py::arg("path"), py::arg("options"));
   // The QC CSV's text for a set of flag bits ("speed;gap_before", "" for none).
   m.def("flag_names", &qcFlagList, py::arg("bits"));
   // A time as the QC CSV writes it, for a file whose times are `time_kind` with `decimals`.

@@ -20,7 +20,7 @@ CSV_DECIMALS = {"x_m": 3, "y_m": 3, "z_m": 3, "lon": 7, "lat": 7, "speed_m_s": 4
 
 
 def cli_options(options):
-    return [a for key, value in options.items() for a in ("--" + key.replace("_", "-"), value)]
+    return [a for key, value in options.items() for a in ("--" + key.replace("_", "-"), str(value))]
 
 
 @pytest.mark.parametrize("name,options", BUNDLED)
@@ -143,3 +143,23 @@ def test_an_acoustic_arrays_receivers_are_the_station_column(tmp_path, cli_csv):
     assert list(frame["station"].astype(str)) == list(csv["station"])
     assert set(frame["station"].cat.categories) == {"VR2-A", "VR2-B", "VR2-C"}
     assert list(frame["flags"].astype(str)) == list(csv["flags"].fillna(""))
+
+
+@pytest.mark.parametrize("name,options", BUNDLED)
+def test_info_is_the_command_lines_json_without_its_process_figures(name, options):
+    import json
+    import subprocess
+
+    from conftest import CLI
+    path = DATA / name
+    ours = sharksim.info(path, **options)
+    run = subprocess.run([CLI, "info", str(path), "--json", *cli_options(options)], check=True,
+                         capture_output=True, text=True)
+    theirs = json.loads(run.stdout)
+    for key in ("timings_ms", "peak_rss_mb", "loaded_resident_mb", "loaded_bytes_per_fix"):
+        assert key in theirs
+        del theirs[key]
+    assert ours == theirs
+    assert len(ours["individuals"]) >= 1
+    one = sharksim.info(path, individual=ours["individuals"][-1]["id"], **options)
+    assert one["individuals"] == ours["individuals"][-1:]

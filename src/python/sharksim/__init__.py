@@ -3,13 +3,16 @@ the desktop application and ``sharksim-cli``, as pandas DataFrames.
 
     import sharksim
     fixes = sharksim.read("track.csv")            # every individual's fixes as read
-    qc = sharksim.qc("track.csv", preset="argos") # the QC table, as ``sharksim-cli qc`` writes it
+    qc = sharksim.qc("track.csv", vmax=2.5)       # the QC table, as ``sharksim-cli qc`` writes it
+    summary = sharksim.info("track.csv")          # as ``sharksim-cli info --json``
 
 Options are named as the command line's (docs/python.md): individual, skip_bad_rows, up_axis,
 origin=(lat, lon), preset, vmax, speed_filter, detection_range, false_detection_window, gap,
 body_length. Bad input raises ``sharksim.ReadError`` (a ValueError) with ``path``, ``line``,
 ``column`` and ``detail``.
 """
+
+import json
 
 import numpy as np
 import pandas as pd
@@ -18,7 +21,7 @@ from . import _sharksim
 from ._sharksim import ReadError
 
 __version__ = _sharksim.__version__
-__all__ = ["read", "read_arrays", "qc", "ReadError"]
+__all__ = ["read", "read_arrays", "qc", "info", "ReadError"]
 
 
 def read_arrays(path, **options):
@@ -116,3 +119,13 @@ def qc(path, **options):
     frame.attrs["sharksim"] = {k: v for k, v in result.items() if k != "individuals"}
     frame.attrs["warnings"] = {i["id"]: i["warnings"] for i in result["individuals"]}
     return frame
+
+
+def info(path, **options):
+    """What ``sharksim-cli info --json`` says of the file and of every individual (or of
+    ``individual=``), as a dict: file, format, coordinates, time, has_depth, fixes,
+    skipped_rows, warnings and individuals (id, fixes, used, start, end, duration_s,
+    raw_length_m, path_length_m, median_interval_s, median_step_m, gap_threshold_s, flags, qc,
+    stations, warnings). The command's timings_ms, peak_rss_mb and loaded_* describe its own
+    process and are left out."""
+    return json.loads(_sharksim.info_file(str(path), options))
