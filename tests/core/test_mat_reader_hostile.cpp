@@ -152,6 +152,21 @@ TEST(MatReaderHostile, AHeaderOfAnotherVersionIsRefusedBeforeMatioReadsItAsV4) {
             kReaderBudgetKb);
 }
 
+// Found by the fuzz target while checking the fixes above: a struct whose name tag declares 64
+// bytes more than its name. matio reads the field-names tag where the name ends (plus the 8 of
+// the field-name-length tag), not where the walk of the tags found it, and allocated the 512 MB
+// that tag declared.
+TEST(MatReaderHostile, AStructsFieldNamesTagIsCheckedWhereMatioReadsIt) {
+  const std::string found =
+      std::string(SHARKSIM_TEST_DATA_DIR) +
+      "/../fuzz/corpus/mat/struct_field_names_tag_after_a_long_name_asks_512mb.mat";
+  EXPECT_LT(peakGrowthKb([&] {
+              EXPECT_NE(errorOf(found).find("the element at byte 256 declares 536870950 bytes"),
+                        std::string::npos);
+            }),
+            kReaderBudgetKb);
+}
+
 // Found by the fuzz target: a v5 file with HDF5's signature at byte 512 was taken for v7.3 and
 // not walked, and matio (which goes by the version field) read its damaged tags.
 TEST(MatReaderHostile, TheVersionFieldNotASignatureDecidesV73) {

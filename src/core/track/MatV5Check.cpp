@@ -53,6 +53,7 @@ class Walker {
     }
     if (auto error = positionalDims(m, limit, base)) return error;
     if (auto error = positionalName(m, limit, base)) return error;
+    if (auto error = positionalFieldNames(m, limit, base)) return error;
     std::uint64_t pos = 0;
     int index = 0;
     // Cells and structs: matio reads their values by count (elements, times fields), past the
@@ -133,20 +134,44 @@ class Walker {
   std::optional<std::string> positionalName(Bytes m, std::uint64_t limit,
                                             std::uint64_t base) const {
     if (m.size < 24) return std::nullopt;
-    const std::uint32_t dims_type = u32(m.data + 16);
-    const std::uint64_t dims_bytes = u32(m.data + 20);
-    std::uint64_t at[2];
-    int candidates = 0;
-    at[candidates++] = dims_type == kMiInt32 ? 24 + padded8(dims_bytes / 4 * 4) : 24;
-    if ((dims_type & 0xffff) == kMiInt32) at[candidates++] = 24 + padded8(dims_bytes);
-    for (int k = 0; k < candidates; ++k) {
-      const std::uint64_t pos = at[k];
+    for (const std::uint64_t pos : nameTagPositions(m)) {
       if (pos + 8 > m.size || u32(m.data + pos) != kMiInt8) continue;
       const std::uint64_t name_bytes = padded8(u32(m.data + pos + 4));
       const std::uint64_t left = limit - std::min(limit, pos + 8);
       if (name_bytes > left) return bad(base + pos, name_bytes, left);
     }
     return std::nullopt;
+  }
+
+  // A struct's field names: matio reads the field-name-length tag right after the name, takes
+  // its second word as the length whatever the tag's form, and reads the field-names tag 8
+  // bytes on, allocating what that tag declares before reading it (512 MB for a 745-byte file
+  // the fuzz target made, whose name tag was 64 bytes longer than its name: the tags that
+  // followed it were no longer where the walk found them).
+  std::optional<std::string> positionalFieldNames(Bytes m, std::uint64_t limit,
+                                                  std::uint64_t base) const {
+    if (m.size < 24 || (u32(m.data + 8) & 0xff) != kMxStructClass) return std::nullopt;
+    for (const std::uint64_t name_at : nameTagPositions(m)) {
+      if (name_at + 8 > m.size) continue;
+      const bool full_name = u32(m.data + name_at) == kMiInt8;
+      const std::uint64_t after_name =
+          name_at + 8 + (full_name ? padded8(u32(m.data + name_at + 4)) : 0);
+      const std::uint64_t names_at = after_name + 8;
+      if (names_at + 8 > m.size || u32(m.data + names_at) != kMiInt8) continue;
+      const std::uint64_t names_bytes = u32(m.data + names_at + 4);
+      const std::uint64_t left = limit - std::min(limit, names_at + 8);
+      if (names_bytes > left) return bad(base + names_at, names_bytes, left);
+    }
+    return std::nullopt;
+  }
+
+  // Where matio reads a matrix's name tag (positionalName): one or two candidates.
+  std::vector<std::uint64_t> nameTagPositions(Bytes m) const {
+    const std::uint32_t dims_type = u32(m.data + 16);
+    const std::uint64_t dims_bytes = u32(m.data + 20);
+    std::vector<std::uint64_t> at{dims_type == kMiInt32 ? 24 + padded8(dims_bytes / 4 * 4) : 24};
+    if ((dims_type & 0xffff) == kMiInt32) at.push_back(24 + padded8(dims_bytes));
+    return at;
   }
 
   static std::uint64_t padded8(std::uint64_t bytes) { return (bytes + 7) / 8 * 8; }
