@@ -140,7 +140,6 @@ vtkSmartPointer<vtkActor> makeGlyphActor(vtkPolyData* points, GlyphShape shape, 
   mapper->SetInputData(points);
   mapper->setRadius(radius_m);
   mapper->setDepthNudge(depthNudge(shape));
-  mapper->setDepthNudge(depthNudge(shape));
   switch (shape) {
     case GlyphShape::Disc:
       mapper->setFragmentCode(kDisc);

@@ -72,6 +72,14 @@ long peakGrowthKb(Read read) {
   return after.ru_maxrss - before.ru_maxrss;
 }
 
+// An input the fuzz target found (tests/fuzz/corpus/mat/NAME) is refused with `message`, within
+// the reader memory rule.
+void expectCorpusFileRefusedCheaply(const std::string& name, const std::string& message) {
+  const std::string path = std::string(SHARKSIM_TEST_DATA_DIR) + "/../fuzz/corpus/mat/" + name;
+  EXPECT_LT(peakGrowthKb([&] { EXPECT_NE(errorOf(path).find(message), std::string::npos); }),
+            kReaderBudgetKb);
+}
+
 // Uncompressed v5: 128-byte header, then the matrix element at 128 whose subelements are array
 // flags (8 + 8 bytes), dimensions (8 + 8), the name, then the data.
 std::vector<unsigned char> validV5() {
@@ -143,13 +151,8 @@ TEST(MatReaderHostile, AHeaderOfAnotherVersionIsRefusedBeforeMatioReadsItAsV4) {
                 .find("damaged MAT-file header: its version (bytes 124-125) is 0x6f74, where MAT "
                       "v5 and v7 files have 0x0100 and v7.3 files 0x0200"),
             std::string::npos);
-  const std::string found = std::string(SHARKSIM_TEST_DATA_DIR) +
-                            "/../fuzz/corpus/mat/v5_header_version_damaged_asks_543mb.mat";
-  EXPECT_LT(peakGrowthKb([&] {
-              EXPECT_NE(errorOf(found).find("its version (bytes 124-125) is 0x6f74"),
-                        std::string::npos);
-            }),
-            kReaderBudgetKb);
+  expectCorpusFileRefusedCheaply("v5_header_version_damaged_asks_543mb.mat",
+                                 "its version (bytes 124-125) is 0x6f74");
 }
 
 // Found by the fuzz target while checking the fixes above: a struct whose name tag declares 64
@@ -157,14 +160,8 @@ TEST(MatReaderHostile, AHeaderOfAnotherVersionIsRefusedBeforeMatioReadsItAsV4) {
 // the field-name-length tag), not where the walk of the tags found it, and allocated the 512 MB
 // that tag declared.
 TEST(MatReaderHostile, AStructsFieldNamesTagIsCheckedWhereMatioReadsIt) {
-  const std::string found =
-      std::string(SHARKSIM_TEST_DATA_DIR) +
-      "/../fuzz/corpus/mat/struct_field_names_tag_after_a_long_name_asks_512mb.mat";
-  EXPECT_LT(peakGrowthKb([&] {
-              EXPECT_NE(errorOf(found).find("the element at byte 256 declares 536870950 bytes"),
-                        std::string::npos);
-            }),
-            kReaderBudgetKb);
+  expectCorpusFileRefusedCheaply("struct_field_names_tag_after_a_long_name_asks_512mb.mat",
+                                 "the element at byte 256 declares 536870950 bytes");
 }
 
 // Found by the fuzz target: a v5 file with HDF5's signature at byte 512 was taken for v7.3 and
@@ -184,13 +181,8 @@ TEST(MatReaderHostile, TheVersionFieldNotASignatureDecidesV73) {
 // Found by the fuzz target on a clean clone: a struct declaring 0 bytes, whose header matio
 // reads by position anyway; its field-names tag asked 4.2 GB of a Release build.
 TEST(MatReaderHostile, AMatrixSmallerThanItsOwnHeaderIsRefused) {
-  const std::string path =
-      std::string(SHARKSIM_TEST_DATA_DIR) + "/../fuzz/corpus/mat/zero_byte_struct_asks_4.2gb.mat";
-  EXPECT_LT(peakGrowthKb([&] {
-              EXPECT_NE(errorOf(path).find("declares 0 bytes, less than the 40 of a matrix header"),
-                        std::string::npos);
-            }),
-            kReaderBudgetKb);
+  expectCorpusFileRefusedCheaply("zero_byte_struct_asks_4.2gb.mat",
+                                 "declares 0 bytes, less than the 40 of a matrix header");
 }
 
 // Found by the fuzz target in CI: a dimensions tag that is not miINT32 makes matio read no
@@ -206,13 +198,8 @@ TEST(MatReaderHostile, ANameTagWhereMatioLooksForItIsCheckedNotWhereTheTagsSay) 
   put32(b, dims_tag + 12, 0x60000001u);  // ...of 1,610,612,737 bytes
   EXPECT_NE(errorOf(write("name_at_24.mat", b)).find("declares 1610612744 bytes"),
             std::string::npos);
-  const std::string found = std::string(SHARKSIM_TEST_DATA_DIR) +
-                            "/../fuzz/corpus/mat/name_tag_where_dims_were_asks_1.6gb.mat";
-  EXPECT_LT(peakGrowthKb([&] {
-              EXPECT_NE(errorOf(found).find("the element at byte 160 declares 1610612744 bytes"),
-                        std::string::npos);
-            }),
-            kReaderBudgetKb);
+  expectCorpusFileRefusedCheaply("name_tag_where_dims_were_asks_1.6gb.mat",
+                                 "the element at byte 160 declares 1610612744 bytes");
 }
 
 // The checks refuse by size, so a damaged file costs no memory: reading each stays far under

@@ -162,7 +162,6 @@ class Reader {
            "save, scipy.io.savemat or matio (MATLAB v4 files are not supported: re-save them "
            "with save(..., '-v7'))");
     }
-    if (const auto damage = checkMatHeaderVersion(path_)) fail("", *damage);
     if (const auto damage = checkMatV5Structure(path_)) fail("", *damage);
     mat_.reset(Mat_Open(path_.c_str(), MAT_ACC_RDONLY));
     if (!mat_) {

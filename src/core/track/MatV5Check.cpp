@@ -220,20 +220,6 @@ bool hasMatHeader(const std::string& path) {
   return (header[126] == 'I' && header[127] == 'M') || (header[126] == 'M' && header[127] == 'I');
 }
 
-std::optional<std::string> checkMatHeaderVersion(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char header[128];
-  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return std::nullopt;
-  const bool big = header[126] == 'M' && header[127] == 'I';
-  const unsigned version =
-      big ? (header[124] << 8 | header[125]) : (header[125] << 8 | header[124]);
-  if (version == 0x0100 || version == 0x0200) return std::nullopt;
-  char hex[8];
-  std::snprintf(hex, sizeof hex, "0x%04x", version);
-  return std::string("damaged MAT-file header: its version (bytes 124-125) is ") + hex +
-         ", where MAT v5 and v7 files have 0x0100 and v7.3 files 0x0200";
-}
-
 std::optional<std::string> checkMatV5Structure(const std::string& path) {
   // Mapped, not read: a 100 MB .mat would otherwise be held twice while matio reads it.
   std::optional<MappedFile> mapped;
@@ -248,11 +234,18 @@ std::optional<std::string> checkMatV5Structure(const std::string& path) {
   const bool big = file.data[126] == 'M' && file.data[127] == 'I';
   if (!little && !big) return std::nullopt;  // not v5 (v4, or v7.3's HDF5 after its header)
   // The version decides, as it does for matio: 0x0200 is v7.3 (HDF5, not walked), 0x0100 is
-  // v5, whatever follows (the fuzz target made a v5 file with HDF5's signature); the reader
-  // refuses any other version first (checkMatHeaderVersion).
+  // v5, whatever follows (the fuzz target made a v5 file with HDF5's signature). matio reads
+  // any other as MATLAB v4, whose 20-byte header it trusts (543 MB for a v5 file whose version
+  // bytes were damaged, the fuzz target found).
   const unsigned version =
       big ? (file.data[124] << 8 | file.data[125]) : (file.data[125] << 8 | file.data[124]);
   if (version == 0x0200) return std::nullopt;
+  if (version != 0x0100) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%04x", version);
+    return std::string("damaged MAT-file header: its version (bytes 124-125) is ") + hex +
+           ", where MAT v5 and v7 files have 0x0100 and v7.3 files 0x0200";
+  }
   const Walker walker(big);
   std::uint64_t pos = 128;
   const std::uint64_t size = file.size;

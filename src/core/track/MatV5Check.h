@@ -12,17 +12,12 @@ namespace sharksim::detail {
 // subelements of each matrix fit in it, that a matrix's dimensions ask for no more elements
 // than its data could hold, and for compressed elements the same of their first 64 KiB once
 // inflated, each bounded by zlib's largest ratio (1032:1). Returns what is wrong, naming the
-// byte offset, or nothing when the file passes (or is not v5: v7.3 is HDF5).
+// byte offset, or nothing when the file passes (or is not v5: v7.3 is HDF5). A header version
+// other than v5's 0x0100 or v7.3's 0x0200 is refused too: matio would read the file as v4.
 std::optional<std::string> checkMatV5Structure(const std::string& path);
 
 // Whether the file begins with the 128-byte MAT-file header of v5, v7 and v7.3 (its endian mark
 // "IM" or "MI" at bytes 126-127).
 bool hasMatHeader(const std::string& path);
-
-// What is wrong with the version of a file that has that header: matio reads 0x0100 as v5 or v7
-// and 0x0200 as v7.3, and anything else as MATLAB v4, whose 20-byte header it trusts (543 MB
-// for a v5 file whose version bytes were damaged, the fuzz target found). Nothing when it is
-// one of the two.
-std::optional<std::string> checkMatHeaderVersion(const std::string& path);
 
 }  // namespace sharksim::detail
