@@ -164,6 +164,14 @@ TEST(MatReaderHostile, AStructsFieldNamesTagIsCheckedWhereMatioReadsIt) {
                                  "the element at byte 256 declares 536870950 bytes");
 }
 
+// Found by the fuzz target in CI: "track" twice, the second complete and checked, the first a
+// struct whose sparse field's indices are typed as doubles, so that matio takes the next tag from
+// the data, 1 GB. matio read the first of the name (tests/fuzz/make_named_twice.py).
+TEST(MatReaderHostile, AVariableNamedTwiceIsRefusedBeforeMatioReadsTheOtherOne) {
+  expectCorpusFileRefusedCheaply("variable_named_twice_sparse_indices_as_doubles_asks_1gb.mat",
+                                 "column 'track': appears twice in the file");
+}
+
 // Found by the fuzz target: a v5 file with HDF5's signature at byte 512 was taken for v7.3 and
 // not walked, and matio (which goes by the version field) read its damaged tags.
 TEST(MatReaderHostile, TheVersionFieldNotASignatureDecidesV73) {

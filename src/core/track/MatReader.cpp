@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <string>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -176,9 +177,19 @@ class Reader {
            "not a MATLAB v5, v7 or v7.3 .mat file (matio reads it as MATLAB v4, which is not "
            "supported; re-save it with save(..., '-v7'))");
     }
+    std::unordered_map<std::string, int> seen;
     while (matvar_t* info = Mat_VarReadNextInfo(mat_.get())) {
       VarPtr owned(info);
-      if (owned->name != nullptr) infos_.push_back(std::move(owned));
+      if (owned->name == nullptr) continue;
+      // matio reads a variable by name, the first of that name: the checks below would pass the
+      // one chosen while matio read another (a cell of damaged sparse data asked 1 GB, found in
+      // CI). MATLAB, scipy.io.savemat and matio's own writer never repeat a name.
+      if (seen[owned->name]++ > 0) {
+        fail(owned->name,
+             "appears twice in the file; expected each variable once (as MATLAB, "
+             "scipy.io.savemat and matio write them); the file is damaged");
+      }
+      infos_.push_back(std::move(owned));
     }
   }
 

@@ -116,6 +116,32 @@ std::uint64_t saturatingMultiply(std::uint64_t a, std::uint64_t b) {
   return __builtin_mul_overflow(a, b, &product) ? UINT64_MAX : product;
 }
 
+// The members Mat_VarRead5 (matio 1.5.23, mat5.c) reads after a struct or cell, visited exactly
+// as it visits them: the nelems x num_fields fields of a struct whose nbytes, data_size and data
+// are set, the nelems elements of a cell whose data is set, null entries skipped. Walking matio's
+// own arrays, not the getters, keeps the checks on what matio will read: a struct whose field
+// names failed to read keeps its fields, which the getters by name never reach.
+template <typename Visit>
+void forEachMemberMatioReads(const matvar_t& var, Visit visit) {
+  if (var.rank == 0 || var.dims == nullptr || var.data == nullptr) return;
+  std::size_t nelems = 1;
+  for (int i = 0; i < var.rank; ++i) {
+    if (__builtin_mul_overflow(nelems, var.dims[i], &nelems)) return;  // matio stops there too
+  }
+  std::size_t count = 0;
+  if (var.class_type == MAT_C_STRUCT) {
+    const unsigned fields = Mat_VarGetNumberOfFields(const_cast<matvar_t*>(&var));
+    if (fields == 0 || var.nbytes == 0 || var.data_size == 0) return;
+    if (__builtin_mul_overflow(nelems, static_cast<std::size_t>(fields), &count)) return;
+  } else if (var.class_type == MAT_C_CELL) {
+    count = nelems;
+  }
+  const auto* const* members = static_cast<const matvar_t* const*>(var.data);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (members[i] != nullptr && !visit(*members[i], i)) return;
+  }
+}
+
 std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above, int depth) {
   constexpr std::uint64_t kPerVariable = sizeof(matvar_t) + 64;  // matio's bookkeeping
   std::uint64_t count = 1;
@@ -123,29 +149,20 @@ std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above, int 
     count = saturatingMultiply(count, info.dims[i]);
   }
   if (info.rank <= 0 || info.dims == nullptr) count = 0;
-  if (depth > 32) return UINT64_MAX;        // deeper than any track; MatV5Check refuses it too
-  auto& var = const_cast<matvar_t&>(info);  // matio's getters take non-const pointers
+  if (depth > 32) return UINT64_MAX;  // deeper than any track; MatV5Check refuses it too
   std::uint64_t total = kPerVariable;
   if (info.class_type == MAT_C_STRUCT) {
-    const unsigned fields = Mat_VarGetNumberOfFields(&var);
+    const unsigned fields = Mat_VarGetNumberOfFields(const_cast<matvar_t*>(&info));
     total = saturatingAdd(total, saturatingMultiply(saturatingMultiply(count, fields), 8));
-    for (std::uint64_t e = 0; e < count && total <= stop_above; ++e) {
-      for (unsigned f = 0; f < fields; ++f) {
-        const matvar_t* field = Mat_VarGetStructFieldByIndex(&var, f, static_cast<std::size_t>(e));
-        if (field != nullptr)
-          total = saturatingAdd(total, bytesOnceRead(*field, stop_above, depth + 1));
-      }
-    }
   } else if (info.class_type == MAT_C_CELL) {
     total = saturatingAdd(total, saturatingMultiply(count, 8));
-    for (std::uint64_t e = 0; e < count && e < INT32_MAX && total <= stop_above; ++e) {
-      const matvar_t* cell = Mat_VarGetCell(&var, static_cast<int>(e));
-      if (cell != nullptr)
-        total = saturatingAdd(total, bytesOnceRead(*cell, stop_above, depth + 1));
-    }
   } else {
     total = saturatingAdd(total, saturatingMultiply(count, sizeof(double)));
   }
+  forEachMemberMatioReads(info, [&](const matvar_t& member, std::size_t) {
+    total = saturatingAdd(total, bytesOnceRead(member, stop_above, depth + 1));
+    return total <= stop_above;
+  });
   return total;
 }
 
@@ -157,35 +174,29 @@ std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above) {
 
 namespace {
 
+// A member's place after its parent's: ".lon" or "(2).lon" for a struct's field (or ".field 3"
+// where matio could not read the names), "{2}" for a cell's element.
+std::string memberPlace(const matvar_t& parent, std::size_t index) {
+  if (parent.class_type == MAT_C_CELL) return "{" + std::to_string(index + 1) + "}";
+  auto& var = const_cast<matvar_t&>(parent);  // matio's getters take non-const pointers
+  const auto fields = static_cast<std::size_t>(Mat_VarGetNumberOfFields(&var));
+  const std::size_t element = index / fields, field = index % fields;
+  char* const* names = Mat_VarGetStructFieldnames(&var);
+  const std::string name = names != nullptr && names[field] != nullptr
+                               ? std::string(names[field])
+                               : "field " + std::to_string(field + 1);
+  return (elementCount(parent) > 1 ? "(" + std::to_string(element + 1) + ")" : "") + "." + name;
+}
+
 std::string sparseMemberOf(const matvar_t& info, const std::string& path, int depth) {
   if (info.class_type == MAT_C_SPARSE) return path;
-  if (depth > 32) return "";                // MatV5Check refuses deeper nesting
-  auto& var = const_cast<matvar_t&>(info);  // matio's getters take non-const pointers
-  const std::size_t count = elementCount(info);
-  if (info.class_type == MAT_C_STRUCT) {
-    const std::vector<std::string> names = fieldNames(var);
-    for (std::size_t e = 0; e < count; ++e) {
-      for (std::size_t f = 0; f < names.size(); ++f) {
-        const matvar_t* field = Mat_VarGetStructFieldByIndex(&var, f, e);
-        const std::string at =
-            path + (count > 1 ? "(" + std::to_string(e + 1) + ")" : "") + "." + names[f];
-        if (field != nullptr) {
-          std::string found = sparseMemberOf(*field, at, depth + 1);
-          if (!found.empty()) return found;
-        }
-      }
-    }
-  } else if (info.class_type == MAT_C_CELL) {
-    for (std::size_t e = 0; e < count && e < INT32_MAX; ++e) {
-      const matvar_t* cell = Mat_VarGetCell(&var, static_cast<int>(e));
-      if (cell != nullptr) {
-        std::string found =
-            sparseMemberOf(*cell, path + "{" + std::to_string(e + 1) + "}", depth + 1);
-        if (!found.empty()) return found;
-      }
-    }
-  }
-  return "";
+  if (depth > 32) return "";  // MatV5Check refuses deeper nesting
+  std::string found;
+  forEachMemberMatioReads(info, [&](const matvar_t& member, std::size_t index) {
+    found = sparseMemberOf(member, path + memberPlace(info, index), depth + 1);
+    return found.empty();
+  });
+  return found;
 }
 
 }  // namespace

@@ -49,7 +49,8 @@ std::size_t elementCount(const matvar_t& var);
 // What reading `info` will hold once its values are doubles (the reader widens every class),
 // fields and cells included; saturates instead of overflowing (a damaged file may declare
 // dimensions whose product does not fit in 64 bits), and stops counting once past `stop_above`
-// (a cell may declare billions of elements).
+// (a cell may declare billions of elements). Members are walked as Mat_VarRead5 walks them, in
+// matio's own arrays, so that what is checked is what matio will read.
 std::uint64_t bytesOnceRead(const matvar_t& info, std::uint64_t stop_above);
 // The first sparse array among a struct's fields or a cell's elements, at any depth, as
 // "track.lon" or "c{2}" (after `info`'s own name), or "" when there is none. matio misreads
