@@ -5,6 +5,7 @@
 #include "Commands.h"
 #include "CommonOptions.h"
 #include "core/sim/KinematicsCsv.h"
+#include "core/sim/KinematicsTimes.h"
 #include "core/util/AtomicFile.h"
 
 namespace sharksim::cli {
@@ -12,9 +13,7 @@ namespace {
 
 struct KinematicsArguments {
   TrackArguments track;
-  std::optional<double> dt_s;  // default: defaultKinematicsStep_s
-  std::optional<double> from_s, to_s;
-  bool at_fixes = false;
+  KinematicsRequest request;
   ModelArguments model;
   std::string out;
 };
@@ -30,14 +29,14 @@ Runner addKinematicsCommand(CLI::App& app) {
   addTrackArguments(*command, args->track);
   addQcArguments(*command, args->track);
   command
-      ->add_option("--dt", args->dt_s,
+      ->add_option("--dt", args->request.dt_s,
                    "Time step, s (default: a tenth of the median fix interval, rounded down to "
                    "1, 2 or 5 x 10^k s, raised so the range has at most 1,000,000 rows)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--from", args->from_s,
+  command->add_option("--from", args->request.from_s,
                       "First time, s since the individual's first fix (default: first used fix)");
-  command->add_option("--to", args->to_s, "Last time, s (default: last used fix)");
-  command->add_flag("--at-fixes", args->at_fixes,
+  command->add_option("--to", args->request.to_s, "Last time, s (default: last used fix)");
+  command->add_flag("--at-fixes", args->request.at_fixes,
                     "One row at each used fix's time instead of every --dt");
   addModelArguments(*command, args->model);
   command->add_option("--out", args->out, "Output CSV (default: stdout); written atomically");
@@ -50,26 +49,17 @@ Runner addKinematicsCommand(CLI::App& app) {
     SimulationOptions model = simulationOptions(args->model, args->track);
     model.mesh_vertices = kMinSharkVertices;  // the table needs the rig, not a fine mesh
     const Simulation sim(table, model);
-    const Path& path = sim.path();
-    const double from = args->from_s.value_or(path.startTime_s());
-    const double to = args->to_s.value_or(path.endTime_s());
-    if (!(to >= from)) throw UsageError("--to must not be before --from");
-    std::vector<double> times;
-    if (args->at_fixes) {
-      times = knotTimes(sim, table, from, to);
-    } else {
-      const double dt_s =
-          args->dt_s.value_or(defaultKinematicsStep_s(table.summary.median_interval_s, from, to));
-      try {
-        times = regularTimes(from, to, dt_s);
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-      }
-      // A chosen step is news to a script's log; stdout may be the table itself.
-      if (!args->dt_s) {
-        std::cerr << "kinematics: default --dt " << dt_s << " s (median fix interval "
-                  << table.summary.median_interval_s << " s), rows: " << times.size() << "\n";
-      }
+    KinematicsSampling sampling;
+    try {
+      sampling = kinematicsSampling(sim, table, args->request);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+    const std::vector<double>& times = sampling.times;
+    // A chosen step is news to a script's log; stdout may be the table itself.
+    if (sampling.step_chosen) {
+      std::cerr << "kinematics: default --dt " << sampling.dt_s << " s (median fix interval "
+                << table.summary.median_interval_s << " s), rows: " << times.size() << "\n";
     }
     if (args->out.empty()) {
       writeKinematicsCsv(std::cout, sim, table, times);

@@ -16,11 +16,22 @@ constexpr const char* kKeys[] = {"individual",   "skip_bad_rows",   "up_axis",
                                  "origin",       "preset",          "vmax",
                                  "speed_filter", "detection_range", "false_detection_window",
                                  "gap",          "body_length"};
+constexpr const char* kKinematicsKeys[] = {"spline", "handle_scale", "min_fraction",
+                                           "timing", "harmonics",    "dt",
+                                           "from_",  "to",           "at_fixes"};
 
-std::string knownKeys() {
+std::string knownKeys(OptionSet set) {
   std::string out;
   for (const char* key : kKeys) out += (out.empty() ? "" : ", ") + std::string(key);
+  if (set == OptionSet::Kinematics) {
+    for (const char* key : kKinematicsKeys) out += ", " + std::string(key);
+  }
   return out;
+}
+
+bool isKinematicsKey(const std::string& key) {
+  return std::find_if(std::begin(kKinematicsKeys), std::end(kKinematicsKeys),
+                      [&](const char* k) { return key == k; }) != std::end(kKinematicsKeys);
 }
 
 // A number that must be > 0 (or >= 0 when `zero_ok`), as the command line's checks.
@@ -44,9 +55,37 @@ std::string text(const py::handle& value, const std::string& key,
   return v;
 }
 
+// The model's and the sampling's keys, as `sharksim-cli kinematics` takes them.
+void kinematicsOption(ModuleOptions& out, const std::string& key, const py::handle& value) {
+  SimulationOptions& m = out.model;
+  KinematicsRequest& k = out.sampling;
+  if (key == "spline") {
+    m.spline.kind = splineKindFromName(text(value, key, {"thesis", "catmull-rom", "centripetal"}));
+  } else if (key == "handle_scale") {
+    m.spline.handle_scale = number(value, key);
+  } else if (key == "min_fraction") {
+    const double v = number(value, key, true);
+    if (v > 0.5) throw py::value_error("min_fraction: expected a number from 0 to 0.5");
+    m.spline.min_fraction = v;
+  } else if (key == "timing") {
+    m.timing = pathTimingFromName(text(value, key, {"distance", "marker"}));
+  } else if (key == "harmonics") {
+    m.harmonics = harmonicModeFromName(text(value, key, {"A", "B", "C", "D"}));
+  } else if (key == "dt") {
+    if (!value.is_none()) k.dt_s = number(value, key);
+  } else if (key == "from_" || key == "to") {
+    if (value.is_none()) return;
+    const double v = value.cast<double>();
+    if (!std::isfinite(v)) throw py::value_error(key + ": expected a finite number of seconds");
+    (key == "to" ? k.to_s : k.from_s) = v;
+  } else if (key == "at_fixes") {
+    k.at_fixes = value.cast<bool>();
+  }
+}
+
 }  // namespace
 
-ModuleOptions moduleOptions(const py::dict& keywords) {
+ModuleOptions moduleOptions(const py::dict& keywords, OptionSet set) {
   ModuleOptions out;
   AnalysisOptions& a = out.analysis;
   for (const auto& [key_handle, value] : keywords) {
@@ -80,10 +119,15 @@ ModuleOptions moduleOptions(const py::dict& keywords) {
       a.gap_threshold_s = number(value, key);
     } else if (key == "body_length") {
       a.body_length_m = number(value, key);
+    } else if (set == OptionSet::Kinematics && isKinematicsKey(key)) {
+      kinematicsOption(out, key, value);
     } else {
-      throw py::type_error("unexpected option '" + key + "'; the options are " + knownKeys());
+      throw py::type_error("unexpected option '" + key + "'" +
+                           (isKinematicsKey(key) ? " (it is kinematics()'s)" : "") +
+                           "; the options are " + knownKeys(set));
     }
   }
+  out.model.body_length_m = a.body_length_m;
   return out;
 }
 

@@ -12,6 +12,10 @@
 
 #include "ModuleOptions.h"
 #include "core/Version.h"
+#include "core/shark/SharkMesh.h"
+#include "core/sim/KinematicsRow.h"
+#include "core/sim/KinematicsTimes.h"
+#include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
 #include "core/track/InfoJson.h"
 #include "core/track/QcCsv.h"
@@ -172,6 +176,17 @@ py::dict qcColumns(const QcTable& table) {
   return columns;
 }
 
+// The individuals asked for: the one named, or every one.
+std::vector<std::size_t> chosenIndividuals(const TrackFile& file, const ModuleOptions& options) {
+  std::vector<std::size_t> indices;
+  if (options.individual.empty()) {
+    for (std::size_t i = 0; i < file.individuals.size(); ++i) indices.push_back(i);
+  } else {
+    indices.push_back(selectIndividual(file, options.individual));
+  }
+  return indices;
+}
+
 // qc(): every individual (or the one asked for) through the same QC as `sharksim-cli qc`.
 py::dict qcFile(const std::string& path, const py::dict& keywords) {
   const ModuleOptions options = moduleOptions(keywords);
@@ -180,13 +195,7 @@ py::dict qcFile(const std::string& path, const py::dict& keywords) {
   {
     py::gil_scoped_release release;
     file = loadTrackFile(path, options.analysis);
-    std::vector<std::size_t> indices;
-    if (options.individual.empty()) {
-      for (std::size_t i = 0; i < file.individuals.size(); ++i) indices.push_back(i);
-    } else {
-      indices.push_back(selectIndividual(file, options.individual));
-    }
-    for (std::size_t i : indices)
+    for (std::size_t i : chosenIndividuals(file, options))
       tables.push_back(takeAndAnalyseIndividual(file, i, options.analysis));
   }
   py::dict out = fileHead(file);
@@ -204,6 +213,122 @@ py::dict qcFile(const std::string& path, const py::dict& keywords) {
   return out;
 }
 
+// One individual's kinematics table as numbers: the columns of `sharksim-cli kinematics` at
+// full precision (the CSV rounds them), from the same rows (KinematicsRow) the CSV is written
+// from; the vertical state as its code into `vertical_names`.
+py::dict kinematicsColumns(const Simulation& sim, const QcTable& table,
+                           const std::vector<double>& times) {
+  const std::size_t n = times.size();
+  const bool geographic = table.coordinates == CoordinateKind::Geographic;
+  constexpr int kNumbers = 17;  // t_s .. pectoral_beta_deg, then the epoch seconds, lon, lat
+  std::vector<py::array_t<double>> number;
+  for (int c = 0; c < kNumbers + 3; ++c) number.push_back(newColumn<double>(n));
+  auto vertical = newColumn<std::int8_t>(n);
+  auto illegal = newColumn<bool>(n);
+  std::vector<double*> out;
+  for (auto& column : number) out.push_back(column.mutable_data());
+  std::int8_t* v = vertical.mutable_data();
+  bool* bad = illegal.mutable_data();
+  {
+    py::gil_scoped_release release;
+    const double body_length_m = sim.analysisOptions().body_length_m;
+    TimeCurve::Cursor cursor;
+    for (std::size_t i = 0; i < n; ++i) {
+      const KinematicsRow row = kinematicsRowAt(sim, times[i], cursor);
+      const PathState& s = row.state;
+      const SharkPose& p = row.pose;
+      const double values[kNumbers] = {times[i],
+                                       s.marker,
+                                       s.root.x,
+                                       s.root.y,
+                                       s.root.z,
+                                       s.speed_m_s,
+                                       s.speed_m_s / body_length_m,
+                                       s.heading_deg,
+                                       s.turn_deg,
+                                       p.tail_beat_hz,
+                                       p.tail_amplitude_bl,
+                                       tailLateral_deg(p),
+                                       p.body_pitch_deg,
+                                       p.pectoral.alpha_deg,
+                                       p.pectoral.centre_deg,
+                                       p.pectoral.beta_deg,
+                                       table.summary.start_time_s + times[i]};
+      for (int c = 0; c < kNumbers; ++c) out[c][i] = values[c];
+      const LonLat ll =
+          geographic ? lonLatOf(table.geo_frame, s.root.x, s.root.y) : LonLat{NAN, NAN};
+      out[kNumbers][i] = ll.lon_deg;
+      out[kNumbers + 1][i] = ll.lat_deg;
+      v[i] = static_cast<std::int8_t>(s.vertical);
+      bad[i] = s.illegal;
+    }
+  }
+  static const char* const kNames[kNumbers] = {"t_s",
+                                               "marker",
+                                               "x_m",
+                                               "y_m",
+                                               "z_m",
+                                               "speed_m_s",
+                                               "speed_bl_s",
+                                               "heading_deg",
+                                               "turn_deg",
+                                               "tail_beat_hz",
+                                               "tail_amplitude_bl",
+                                               "tail_lateral_deg",
+                                               "pitch_deg",
+                                               "pectoral_alpha_deg",
+                                               "pectoral_centre_deg",
+                                               "pectoral_beta_deg",
+                                               "time_s"};
+  py::dict columns;
+  for (int c = 0; c < kNumbers; ++c) columns[kNames[c]] = number[c];
+  columns["lon"] = number[kNumbers];
+  columns["lat"] = number[kNumbers + 1];
+  columns["vertical_codes"] = vertical;
+  py::list vertical_names;  // in the codes' order
+  for (VerticalState state :
+       {VerticalState::Rising, VerticalState::Holding, VerticalState::Sinking}) {
+    vertical_names.append(verticalStateName(state));
+  }
+  columns["vertical_names"] = vertical_names;
+  columns["illegal"] = illegal;
+  return columns;
+}
+
+// kinematics(): every individual (or the one asked for) sampled as `sharksim-cli kinematics`
+// samples the one it is given, with the same default step, range and model.
+py::dict kinematicsFile(const std::string& path, const py::dict& keywords) {
+  const ModuleOptions options = moduleOptions(keywords, OptionSet::Kinematics);
+  TrackFile file;
+  std::vector<QcTable> tables;
+  {
+    py::gil_scoped_release release;
+    file = loadTrackFile(path, options.analysis);
+    for (std::size_t i : chosenIndividuals(file, options))
+      tables.push_back(takeAndAnalyseIndividual(file, i, options.analysis));
+  }
+  py::dict out = fileHead(file);
+  py::list individuals;
+  SimulationOptions model = options.model;
+  model.mesh_vertices = kMinSharkVertices;  // the table needs the rig, not a fine mesh
+  for (const QcTable& table : tables) {
+    std::unique_ptr<Simulation> sim;
+    KinematicsSampling sampling;
+    {
+      py::gil_scoped_release release;
+      sim = std::make_unique<Simulation>(table, model);
+      sampling = kinematicsSampling(*sim, table, options.sampling);  // ValueError if bad
+    }
+    py::dict individual;
+    individual["id"] = table.individual;
+    individual["dt_s"] = sampling.dt_s;
+    individual["columns"] = kinematicsColumns(*sim, table, sampling.times);
+    individuals.append(individual);
+  }
+  out["individuals"] = individuals;
+  return out;
+}
+
 // info(): what `sharksim-cli info --json` says of the file and of each individual (or of the
 // one asked for), as JSON text for the package to load; without the command's own timings and
 // memory figures, which describe that process.
@@ -213,13 +338,7 @@ std::string infoFile(const std::string& path, const py::dict& keywords) {
   TrackFile file = loadTrackFile(path, options.analysis);
   nlohmann::json j = infoFileJson(file);
   j["individuals"] = nlohmann::json::array();
-  std::vector<std::size_t> indices;
-  if (options.individual.empty()) {
-    for (std::size_t i = 0; i < file.individuals.size(); ++i) indices.push_back(i);
-  } else {
-    indices.push_back(selectIndividual(file, options.individual));
-  }
-  for (std::size_t i : indices) {
+  for (std::size_t i : chosenIndividuals(file, options)) {
     j["individuals"].push_back(
         infoIndividualJson(takeAndAnalyseIndividual(file, i, options.analysis)));
   }
@@ -253,6 +372,7 @@ PYBIND11_MODULE(_sharksim, m) {
   m.def("read_file", &python::readFile, py::arg("path"), py::arg("options"));
   m.def("qc_file", &python::qcFile, py::arg("path"), py::arg("options"));
   m.def("info_file", &python::infoFile, py::arg("path"), py::arg("options"));
+  m.def("kinematics_file", &python::kinematicsFile, py::arg("path"), py::arg("options"));
   // The QC CSV's text for a set of flag bits ("speed;gap_before", "" for none).
   m.def("flag_names", &qcFlagList, py::arg("bits"));
   // A time as the QC CSV writes it, for a file whose times are `time_kind` with `decimals`.

@@ -163,3 +163,68 @@ def test_info_is_the_command_lines_json_without_its_process_figures(name, option
     assert len(ours["individuals"]) >= 1
     one = sharksim.info(path, individual=ours["individuals"][-1]["id"], **options)
     assert one["individuals"] == ours["individuals"][-1:]
+
+
+# The kinematics CSV's decimals (KinematicsCsv.cpp, LocomotionColumns.cpp).
+KINEMATICS_DECIMALS = {"marker": 6, "x_m": 4, "y_m": 4, "z_m": 4, "speed_m_s": 4, "speed_bl_s": 4,
+                       "heading_deg": 3, "turn_deg": 4, "tail_beat_hz": 4, "tail_amplitude_bl": 4,
+                       "tail_lateral_deg": 3, "pitch_deg": 3, "pectoral_alpha_deg": 3,
+                       "pectoral_centre_deg": 3, "pectoral_beta_deg": 3, "lon": 7, "lat": 7}
+
+
+def assert_kinematics_equal(frame, csv):
+    assert list(frame.columns) == ["individual"] + list(csv.columns)
+    assert len(frame) == len(csv) > 0
+    np.testing.assert_allclose(frame["t_s"], csv["t_s"], rtol=0, atol=0.5e-3 + 1e-9)
+    assert (frame["vertical"].astype(str) == csv["vertical"]).all()
+    assert (frame["illegal"].to_numpy() == (csv["illegal"].to_numpy() == 1)).all()
+    if "timestamp" in csv:
+        expected = pd.to_datetime(csv["timestamp"], utc=True)
+        assert (abs(frame["timestamp"] - expected) <= pd.Timedelta(milliseconds=1)).all()
+    for column, places in KINEMATICS_DECIMALS.items():
+        if column not in csv:
+            continue
+        ours, theirs = frame[column].to_numpy(), csv[column].to_numpy(dtype=float)
+        assert (np.isnan(ours) == np.isnan(theirs)).all(), column
+        both = ~np.isnan(ours)
+        np.testing.assert_allclose(ours[both], theirs[both], rtol=0,
+                                   atol=0.5 * 10.0**-places + 1e-9, err_msg=column)
+
+
+@pytest.mark.parametrize("name,options,dt", [
+    ("sample_leopard_shark_auv.csv", {}, None),  # the step chosen for the track, 0.2 s
+    ("bearded_seal_argos_alaska.csv", {}, 900),
+    ("atlantic_storm_tracks_hurdat2.csv", {"preset": "argos-marine-mammal", "vmax": 20}, 1800),
+])
+def test_kinematics_equals_the_command_lines_csv_number_for_number(name, options, dt, cli_csv):
+    path = DATA / name
+    last = sharksim.info(path, **options)["individuals"][-1]["id"]
+    step = [] if dt is None else ["--dt", dt]
+    csv = cli_csv("kinematics", path, "--individual", last, *step, *cli_options(options))
+    frame = sharksim.kinematics(path, dt=dt, individual=last, **options)
+    assert_kinematics_equal(frame, csv)
+    if dt is None:
+        assert frame.attrs["dt_s"] == {last: 0.2}
+    at_fixes = sharksim.kinematics(path, individual=last, at_fixes=True, **options)
+    assert_kinematics_equal(at_fixes, cli_csv("kinematics", path, "--individual", last,
+                                              "--at-fixes", *cli_options(options)))
+    assert len(at_fixes) == int(sharksim.qc(path, individual=last, **options)["used"].sum())
+
+
+def test_kinematics_of_every_individual_and_its_options():
+    path = DATA / "bearded_seal_argos_alaska.csv"
+    every = sharksim.kinematics(path, dt=3600)
+    ids = [i["id"] for i in sharksim.info(path)["individuals"]]
+    assert set(every["individual"].astype(str)) == set(ids)
+    one = sharksim.kinematics(path, dt=3600, individual=ids[0], from_=3600, to=36000)
+    assert one["t_s"].iloc[0] == 3600 and one["t_s"].iloc[-1] == 36000 and len(one) == 10
+    with pytest.raises(ValueError, match="--to must not be before --from"):
+        sharksim.kinematics(path, individual=ids[0], from_=100, to=10)
+    with pytest.raises(ValueError, match="spline: expected one of thesis, catmull-rom, centripetal"):
+        sharksim.kinematics(path, spline="bezier")
+    with pytest.raises(TypeError, match="unexpected option 'dt' \\(it is kinematics\\(\\)'s\\)"):
+        sharksim.qc(path, dt=1)
+    # The thesis's spline is another path: the module takes the model's options as the CLI does.
+    thesis = sharksim.kinematics(path, dt=3600, individual=ids[0], spline="thesis")
+    centripetal = sharksim.kinematics(path, dt=3600, individual=ids[0])
+    assert not np.allclose(thesis["x_m"], centripetal["x_m"])

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/shark/LocomotionColumns.h"
+#include "core/sim/KinematicsRow.h"
 #include "core/track/GeoReference.h"
 #include "core/track/QcCsv.h"
 #include "core/track/TimeParse.h"
@@ -44,10 +45,7 @@ std::string kinematicsCsvHeader(const QcTable& table) {
 
 bool writeKinematicsCsv(std::ostream& out, const Simulation& sim, const QcTable& table,
                         const std::vector<double>& times, const KinematicsProgress& progress) {
-  const Path& path = sim.path();
   const PathAnalysisOptions& options = sim.analysisOptions();
-  const Locomotion& locomotion = sim.locomotion();
-  const PhaseTable& phases = sim.phases();
   const bool timestamps = hasTimestamps(table), lon_lat = hasLonLat(table);
   const bool milliseconds = timestamps && timestampsNeedMilliseconds(table, times);
   // Times at the fixes keep the input's sub-millisecond digits (QcCsv does the same).
@@ -58,7 +56,8 @@ bool writeKinematicsCsv(std::ostream& out, const Simulation& sim, const QcTable&
   for (std::size_t row = 0; row < times.size(); ++row) {
     if (progress && row % kProgressRows == 0 && !progress(row, times.size())) return false;
     const double t = times[row];
-    const PathState s = analysePath(path, t, options, &cursor);
+    const KinematicsRow k = kinematicsRowAt(sim, t, cursor);
+    const PathState& s = k.state;
     line.clear();
     appendCsvNumber(line, t, t_decimals);
     line += ',';
@@ -80,9 +79,7 @@ bool writeKinematicsCsv(std::ostream& out, const Simulation& sim, const QcTable&
     line += ',';
     line += verticalStateName(s.vertical);
     line += s.illegal ? ",1" : ",0";
-    const SharkPose pose = locomotion.poseAt(s, phases.phase_rad(t),
-                                             smoothedInputs(path, t, locomotion.options(), cursor));
-    appendLocomotionColumns(line, pose);
+    appendLocomotionColumns(line, k.pose);
     if (timestamps) {
       line += ',';
       const double epoch_s = table.summary.start_time_s + t;

@@ -77,4 +77,22 @@ std::vector<double> knotTimes(const Simulation& sim, const QcTable& table, doubl
   return times;
 }
 
+KinematicsSampling kinematicsSampling(const Simulation& sim, const QcTable& table,
+                                      const KinematicsRequest& request) {
+  const Path& path = sim.path();
+  const double from = request.from_s.value_or(path.startTime_s());
+  const double to = request.to_s.value_or(path.endTime_s());
+  if (!(to >= from)) throw std::invalid_argument("--to must not be before --from");
+  KinematicsSampling sampling;
+  if (request.at_fixes) {
+    sampling.times = knotTimes(sim, table, from, to);
+    return sampling;
+  }
+  sampling.step_chosen = !request.dt_s.has_value();
+  sampling.dt_s =
+      request.dt_s.value_or(defaultKinematicsStep_s(table.summary.median_interval_s, from, to));
+  sampling.times = regularTimes(from, to, sampling.dt_s);
+  return sampling;
+}
+
 }  // namespace sharksim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "core/sim/Simulation.h"
@@ -39,5 +40,22 @@ std::vector<double> regularTimes(double from_s, double to_s, double dt_s);
 // The times of the used fixes within [from_s, to_s].
 std::vector<double> knotTimes(const Simulation& sim, const QcTable& table, double from_s,
                               double to_s);
+
+// What a front end asks for (the command line's --dt, --from, --to, --at-fixes; the Python
+// module's keywords of the same names), and the times that gives.
+struct KinematicsRequest {
+  std::optional<double> dt_s;          // default: defaultKinematicsStep_s over the range
+  std::optional<double> from_s, to_s;  // default: the first and last used fix
+  bool at_fixes = false;               // the used fixes' times instead of every dt_s
+};
+struct KinematicsSampling {
+  std::vector<double> times;
+  double dt_s = 0.0;         // the step taken (0 at the fixes)
+  bool step_chosen = false;  // dt_s was chosen for the track, not asked for
+};
+// Throws std::invalid_argument for a range that ends before it starts, or a step that is not
+// positive or gives over kMaxKinematicsRows rows.
+KinematicsSampling kinematicsSampling(const Simulation& sim, const QcTable& table,
+                                      const KinematicsRequest& request);
 
 }  // namespace sharksim

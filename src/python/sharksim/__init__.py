@@ -5,10 +5,12 @@ the desktop application and ``sharksim-cli``, as pandas DataFrames.
     fixes = sharksim.read("track.csv")            # every individual's fixes as read
     qc = sharksim.qc("track.csv", vmax=2.5)       # the QC table, as ``sharksim-cli qc`` writes it
     summary = sharksim.info("track.csv")          # as ``sharksim-cli info --json``
+    kin = sharksim.kinematics("track.csv", dt=1)  # as ``sharksim-cli kinematics --dt 1``
 
 Options are named as the command line's (docs/python.md): individual, skip_bad_rows, up_axis,
 origin=(lat, lon), preset, vmax, speed_filter, detection_range, false_detection_window, gap,
-body_length. Bad input raises ``sharksim.ReadError`` (a ValueError) with ``path``, ``line``,
+body_length; ``kinematics`` also takes the model's (spline, handle_scale, min_fraction, timing,
+harmonics) and the sampling's (dt, from_, to, at_fixes). Bad input raises ``sharksim.ReadError`` (a ValueError) with ``path``, ``line``,
 ``column`` and ``detail``.
 """
 
@@ -21,7 +23,7 @@ from . import _sharksim
 from ._sharksim import ReadError
 
 __version__ = _sharksim.__version__
-__all__ = ["read", "read_arrays", "qc", "info", "ReadError"]
+__all__ = ["read", "read_arrays", "qc", "kinematics", "info", "ReadError"]
 
 
 def read_arrays(path, **options):
@@ -118,6 +120,57 @@ def qc(path, **options):
                 frame[column] = frame[column].astype("category")
     frame.attrs["sharksim"] = {k: v for k, v in result.items() if k != "individuals"}
     frame.attrs["warnings"] = {i["id"]: i["warnings"] for i in result["individuals"]}
+    return frame
+
+
+KINEMATICS_COLUMNS = ["t_s", "marker", "x_m", "y_m", "z_m", "speed_m_s", "speed_bl_s",
+                      "heading_deg", "turn_deg", "vertical", "illegal", "tail_beat_hz",
+                      "tail_amplitude_bl", "tail_lateral_deg", "pitch_deg", "pectoral_alpha_deg",
+                      "pectoral_centre_deg", "pectoral_beta_deg"]
+
+
+def kinematics(path, dt=None, **options):
+    """The kinematics table of every individual (or of ``individual=``), with the columns,
+    names and units of ``sharksim-cli kinematics`` after a first column, individual: t_s,
+    marker, x_m, y_m, z_m, speed_m_s, speed_bl_s, heading_deg, turn_deg, vertical, illegal, the
+    locomotion columns (tail_beat_hz .. pectoral_beta_deg), then timestamp (date-time files) and
+    lon, lat (lon/lat files). Numbers at full precision (the CSV rounds them); vertical is
+    categorical (rising, holding, sinking), illegal a bool. ``dt`` (s) is the step, chosen per
+    individual as the command line chooses it when left out (``frame.attrs["dt_s"]``);
+    ``from_``, ``to`` (s since the individual's first fix) bound it and ``at_fixes=True``
+    samples at the used fixes instead."""
+    if dt is not None:
+        options["dt"] = dt
+    result = _sharksim.kinematics_file(str(path), options)
+    geographic = result["coordinates"] == "lon/lat"
+    utc = result["time_kind"] == "utc"
+    names = KINEMATICS_COLUMNS + (["timestamp"] if utc else []) + (["lon", "lat"] if geographic else [])
+    frames = []
+    for individual in result["individuals"]:
+        c = individual["columns"]
+        n = len(c["t_s"])
+        data = {"individual": pd.Categorical.from_codes(np.zeros(n, dtype=np.int8),
+                                                        categories=[individual["id"]])}
+        for name in names:
+            if name == "vertical":
+                data[name] = pd.Categorical.from_codes(c["vertical_codes"],
+                                                       categories=c["vertical_names"])
+            elif name == "timestamp":
+                data[name] = _timestamps(c["time_s"], "utc", result["time_decimals"])
+            else:
+                data[name] = c[name]
+        frames.append(pd.DataFrame(data, columns=["individual"] + names))
+    if not frames:
+        frame = pd.DataFrame(columns=["individual"] + names)
+    elif len(frames) == 1:
+        frame = frames[0]
+    else:
+        frame = pd.concat(frames, ignore_index=True)
+        frame["individual"] = frame["individual"].astype("category")
+        frame["vertical"] = pd.Categorical(frame["vertical"],
+                                           categories=frames[0]["vertical"].cat.categories)
+    frame.attrs["sharksim"] = {k: v for k, v in result.items() if k != "individuals"}
+    frame.attrs["dt_s"] = {i["id"]: i["dt_s"] for i in result["individuals"]}
     return frame
 
 
