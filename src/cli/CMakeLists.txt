@@ -4,7 +4,7 @@
 # hands render and video to sharksim-cli-render, which links the render library, VTK and GDAL
 # (their shared libraries alone take 0.3 s to load: docs/performance.md).
 set(SHARKSIM_CLI_CORE_SOURCES main.cpp CommonOptions.cpp InfoCommand.cpp QcCommand.cpp
-                              KinematicsCommand.cpp ModelCommand.cpp)
+                              KinematicsCommand.cpp ModelCommand.cpp BatchCommand.cpp)
 
 add_executable(sharksim-cli ${SHARKSIM_CLI_CORE_SOURCES} SceneForward.cpp)
 target_link_libraries(sharksim-cli PRIVATE sharksim_core nlohmann_json::nlohmann_json CLI11::CLI11)

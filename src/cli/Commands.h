@@ -15,5 +15,6 @@ Runner addKinematicsCommand(CLI::App& app);
 Runner addModelCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addVideoCommand(CLI::App& app);
+Runner addBatchCommand(CLI::App& app);
 
 }  // namespace sharksim::cli

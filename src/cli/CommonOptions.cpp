@@ -15,6 +15,10 @@ void addTrackArguments(CLI::App& command, TrackArguments& args) {
   command.add_option("FILE", args.file, "Track file: CSV, Movebank CSV or MATLAB .mat")->required();
   command.add_option("--individual", args.individual,
                      "Individual (animal) to use in a multi-animal file; default: the first");
+  addReadArguments(command, args);
+}
+
+void addReadArguments(CLI::App& command, TrackArguments& args) {
   command.add_flag("--skip-bad-rows", args.skip_bad_rows,
                    "Skip rows that do not parse (each reported on stderr) instead of failing");
   command
@@ -107,6 +111,10 @@ SimulationOptions simulationOptions(const ModelArguments& args, const TrackArgum
 
 void finishTrackArguments(TrackArguments& args) {
   protectInputFile(args.file);  // no output of this run may replace it
+  finishReadArguments(args);
+}
+
+void finishReadArguments(TrackArguments& args) {
   args.analysis.read.skip_bad_rows = args.skip_bad_rows;
   args.analysis.read.up_axis =
       args.up_axis == "y" ? UpAxis::Y : (args.up_axis == "z" ? UpAxis::Z : UpAxis::Auto);

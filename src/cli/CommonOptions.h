@@ -29,8 +29,10 @@ struct TrackArguments {
   AnalysisOptions analysis;
 };
 
-// FILE, --individual, --skip-bad-rows, --up-axis, --origin.
+// FILE, --individual, then addReadArguments.
 void addTrackArguments(CLI::App& command, TrackArguments& args);
+// --skip-bad-rows, --up-axis, --origin: how any track file is read (batch takes many files).
+void addReadArguments(CLI::App& command, TrackArguments& args);
 // --preset, --vmax, --gap, --body-length.
 void addQcArguments(CLI::App& command, TrackArguments& args);
 
@@ -47,8 +49,11 @@ void addModelArguments(CLI::App& command, ModelArguments& args);
 // The simulation options these arguments and the track's body length stand for.
 SimulationOptions simulationOptions(const ModelArguments& args, const TrackArguments& track);
 
-// Turns the parsed strings into AnalysisOptions; throws UsageError.
+// Turns the parsed strings into AnalysisOptions and protects FILE from every output; throws
+// UsageError.
 void finishTrackArguments(TrackArguments& args);
+// The same without FILE.
+void finishReadArguments(TrackArguments& args);
 
 // Prints "sharksim-cli: warning: skipped line N: ..." for each skipped row.
 void reportSkippedRows(const TrackFile& file);

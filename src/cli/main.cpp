@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   NamedRunners commands{{"info", addInfoCommand(app)},
                         {"qc", addQcCommand(app)},
                         {"kinematics", addKinematicsCommand(app)},
-                        {"model", addModelCommand(app)}};
+                        {"model", addModelCommand(app)},
+                        {"batch", addBatchCommand(app)}};
   for (auto& scene_command : addSceneCommands(app, argc > 0 ? argv[0] : "sharksim-cli"))
     commands.push_back(std::move(scene_command));
   try {

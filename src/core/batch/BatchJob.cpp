@@ -1,0 +1,146 @@
+#include "core/batch/BatchJob.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <set>
+
+#include "core/shark/SharkMesh.h"
+#include "core/sim/KinematicsCsv.h"
+#include "core/track/QcCsv.h"
+#include "core/track/QcWarnings.h"
+#include "core/util/AtomicFile.h"
+
+namespace sharksim {
+namespace fs = std::filesystem;
+namespace {
+
+bool isTrackFileName(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".csv" || ext == ".tsv" || ext == ".txt" || ext == ".mat";
+}
+
+// An id as part of a file name: letters, digits, '.', '-' and '_' kept, anything else '_'.
+std::string fileNamePart(const std::string& id) {
+  std::string out;
+  for (unsigned char c : id) out += (std::isalnum(c) || c == '.' || c == '-') ? char(c) : '_';
+  return out;
+}
+
+// The q-quantile by linear interpolation between order statistics (R's type 7, numpy's
+// default), so the numbers match quantile() and np.percentile on the QC CSV's column.
+double quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return NAN;
+  const double h = q * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(h));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (h - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+void summariseSpeeds(const QcTable& table, IndividualSummary& row) {
+  std::vector<double> speeds;
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (table.used[i] != 0 && std::isfinite(table.speed_m_s[i]))
+      speeds.push_back(table.speed_m_s[i]);
+  }
+  std::sort(speeds.begin(), speeds.end());
+  row.speed_p05_m_s = quantile(speeds, 0.05);
+  row.speed_p50_m_s = quantile(speeds, 0.50);
+  row.speed_p95_m_s = quantile(speeds, 0.95);
+  row.speed_max_m_s = speeds.empty() ? NAN : speeds.back();
+}
+
+void writeKinematics(const QcTable& table, const BatchOptions& options, const std::string& path,
+                     const std::string& input) {
+  SimulationOptions model = options.model;
+  model.body_length_m = options.analysis.body_length_m;
+  model.mesh_vertices = kMinSharkVertices;  // the table needs the rig, not a fine mesh
+  const Simulation sim(table, model);
+  const KinematicsSampling sampling = kinematicsSampling(sim, table, options.sampling);
+  AtomicFile output(path, input);
+  writeKinematicsCsv(output.stream(), sim, table, sampling.times);
+  output.commit();
+}
+
+}  // namespace
+
+std::vector<std::string> batchInputs(const std::vector<std::string>& files_or_dirs) {
+  std::vector<std::string> out;
+  for (const std::string& given : files_or_dirs) {
+    std::error_code error;
+    if (!fs::is_directory(given, error)) {
+      out.push_back(given);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(given, error)) {
+      std::error_code ignored;
+      if (entry.is_regular_file(ignored) && isTrackFileName(entry.path()))
+        found.push_back(entry.path().string());
+    }
+    std::sort(found.begin(), found.end());
+    out.insert(out.end(), found.begin(), found.end());
+  }
+  return out;
+}
+
+std::vector<std::string> outputBases(const std::vector<std::string>& inputs) {
+  std::vector<std::string> bases;
+  std::set<std::string> taken;
+  for (const std::string& input : inputs) {
+    const std::string stem = fileNamePart(fs::path(input).stem().string());
+    std::string base = stem;
+    for (int k = 2; !taken.insert(base).second; ++k) base = stem + "_" + std::to_string(k);
+    bases.push_back(base);
+  }
+  return bases;
+}
+
+IndividualSummary runBatchIndividual(TrackFile& file, std::size_t index,
+                                     const BatchOptions& options, const std::string& base) {
+  IndividualSummary row;
+  row.file = file.path;
+  row.individual = file.individuals.at(index).individual;
+  try {
+    const QcTable table = takeAndAnalyseIndividual(file, index, options.analysis);
+    const QcSummary& s = table.summary;
+    row.fixes = s.fixes;
+    row.used = s.used;
+    row.flag_counts = s.flag_counts;
+    row.path_length_m = s.path_length_m;
+    row.duration_s = s.duration_s;
+    summariseSpeeds(table, row);
+    for (const QcWarning& w : qcWarnings(table)) row.warnings.push_back(w.code);
+    const std::string name =
+        base + (row.individual.empty() ? "" : "__" + fileNamePart(row.individual));
+    const fs::path dir(options.out_dir);
+    {
+      AtomicFile output((dir / (name + ".qc.csv")).string(), file.path);
+      writeQcCsvHeader(output.stream());
+      writeQcCsvRows(output.stream(), table);
+      output.commit();
+    }
+    row.qc_csv = name + ".qc.csv";
+    if (options.kinematics) {
+      writeKinematics(table, options, (dir / (name + ".kinematics.csv")).string(), file.path);
+      row.kinematics_csv = name + ".kinematics.csv";
+    }
+    row.ok = true;
+  } catch (const std::exception& e) {
+    row.ok = false;
+    row.error = e.what();
+  }
+  return row;
+}
+
+IndividualSummary failedFileSummary(const std::string& path, const std::string& message) {
+  IndividualSummary row;
+  row.file = path;
+  row.error = message;
+  return row;
+}
+
+}  // namespace sharksim
