@@ -14,6 +14,7 @@ packages=(
   qgis-common  # Natural Earth 1:10m countries (world_map.gpkg): the land under lon/lat tracks
   xvfb xauth libgl1-mesa-dri mesa-utils ffmpeg imagemagick
   pybind11-dev python3-dev python3-numpy python3-pandas python3-pytest  # the Python module
+  python3-distributed  # sharksim.dask (and dask)
 )
 for option in "$@"; do
   case "$option" in

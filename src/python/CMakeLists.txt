@@ -16,7 +16,7 @@ pybind11_add_module(_sharksim SharksimModule.cpp ModuleOptions.cpp)
 target_link_libraries(_sharksim PRIVATE sharksim_core)
 set_target_properties(_sharksim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SHARKSIM_PYTHON_PACKAGE_DIR})
 
-set(SHARKSIM_PYTHON_FILES sharksim/__init__.py)
+set(SHARKSIM_PYTHON_FILES sharksim/__init__.py sharksim/dask.py)
 foreach(file ${SHARKSIM_PYTHON_FILES})
   configure_file(${file} ${CMAKE_BINARY_DIR}/python/${file} COPYONLY)
 endforeach()

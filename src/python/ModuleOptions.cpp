@@ -23,9 +23,11 @@ constexpr const char* kKinematicsKeys[] = {"spline", "handle_scale", "min_fracti
 std::string knownKeys(OptionSet set) {
   std::string out;
   for (const char* key : kKeys) out += (out.empty() ? "" : ", ") + std::string(key);
-  if (set == OptionSet::Kinematics) {
+  if (set == OptionSet::Batch) out = out.substr(std::string("individual, ").size());
+  if (set != OptionSet::Track) {
     for (const char* key : kKinematicsKeys) out += ", " + std::string(key);
   }
+  if (set == OptionSet::Batch) out += ", kinematics";
   return out;
 }
 
@@ -90,7 +92,11 @@ ModuleOptions moduleOptions(const py::dict& keywords, OptionSet set) {
   AnalysisOptions& a = out.analysis;
   for (const auto& [key_handle, value] : keywords) {
     const std::string key = key_handle.cast<std::string>();
-    if (key == "individual") {
+    if (set == OptionSet::Batch && key == "kinematics") {
+      out.kinematics = value.cast<bool>();
+    } else if (set == OptionSet::Batch && key == "individual") {
+      throw py::type_error("unexpected option 'individual': batch runs every individual");
+    } else if (key == "individual") {
       out.individual = value.is_none() ? "" : py::str(value).cast<std::string>();
     } else if (key == "skip_bad_rows") {
       a.read.skip_bad_rows = value.cast<bool>();
@@ -119,7 +125,7 @@ ModuleOptions moduleOptions(const py::dict& keywords, OptionSet set) {
       a.gap_threshold_s = number(value, key);
     } else if (key == "body_length") {
       a.body_length_m = number(value, key);
-    } else if (set == OptionSet::Kinematics && isKinematicsKey(key)) {
+    } else if (set != OptionSet::Track && isKinematicsKey(key)) {
       kinematicsOption(out, key, value);
     } else {
       throw py::type_error("unexpected option '" + key + "'" +

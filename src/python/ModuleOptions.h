@@ -18,11 +18,13 @@ struct ModuleOptions {
   // kinematics() only; its body length is analysis.body_length_m, as on the command line.
   SimulationOptions model;
   KinematicsRequest sampling;
+  bool kinematics = true;  // batch only: also the kinematics tables
 };
 
 // Which function the keywords are for: the model's and the sampling's keys belong to
 // kinematics() alone, as --spline or --dt to `sharksim-cli kinematics`.
-enum class OptionSet { Track, Kinematics };
+// batch() takes kinematics()'s and `kinematics` (bool), but not `individual`: it runs them all.
+enum class OptionSet { Track, Kinematics, Batch };
 
 // Keys: individual, skip_bad_rows, up_axis, origin, preset, vmax, speed_filter,
 // detection_range, false_detection_window, gap, body_length; for kinematics also spline,

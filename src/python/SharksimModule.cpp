@@ -7,11 +7,14 @@
 
 #include <cstddef>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ModuleOptions.h"
 #include "core/Version.h"
+#include "core/batch/BatchRunner.h"
+#include "core/batch/BatchSummaryCsv.h"
 #include "core/shark/SharkMesh.h"
 #include "core/sim/KinematicsRow.h"
 #include "core/sim/KinematicsTimes.h"
@@ -329,6 +332,24 @@ py::dict kinematicsFile(const std::string& path, const py::dict& keywords) {
   return out;
 }
 
+// batch_files(): `sharksim-cli batch`'s work on these inputs, with their output names, on
+// `threads` threads; summary.csv's rows for them, without the header, as text.
+std::string batchFiles(const std::vector<std::string>& inputs,
+                       const std::vector<std::string>& bases, const py::dict& keywords,
+                       const std::string& out_dir, unsigned threads) {
+  const ModuleOptions options = moduleOptions(keywords, OptionSet::Batch);
+  BatchOptions batch;
+  batch.analysis = options.analysis;
+  batch.model = options.model;
+  batch.sampling = options.sampling;
+  batch.kinematics = options.kinematics;
+  batch.out_dir = out_dir;
+  py::gil_scoped_release release;
+  std::ostringstream rows;
+  writeBatchSummaryRows(rows, runBatch(inputs, bases, batch, threads));
+  return rows.str();
+}
+
 // info(): what `sharksim-cli info --json` says of the file and of each individual (or of the
 // one asked for), as JSON text for the package to load; without the command's own timings and
 // memory figures, which describe that process.
@@ -373,6 +394,11 @@ PYBIND11_MODULE(_sharksim, m) {
   m.def("qc_file", &python::qcFile, py::arg("path"), py::arg("options"));
   m.def("info_file", &python::infoFile, py::arg("path"), py::arg("options"));
   m.def("kinematics_file", &python::kinematicsFile, py::arg("path"), py::arg("options"));
+  m.def("batch_inputs", &batchInputs, py::arg("files_or_dirs"));
+  m.def("output_bases", &outputBases, py::arg("inputs"));
+  m.def("batch_files", &python::batchFiles, py::arg("inputs"), py::arg("bases"), py::arg("options"),
+        py::arg("out_dir"), py::arg("threads"));
+  m.def("batch_summary_header", &batchSummaryCsvHeader);
   // The QC CSV's text for a set of flag bits ("speed;gap_before", "" for none).
   m.def("flag_names", &qcFlagList, py::arg("bits"));
   // A time as the QC CSV writes it, for a file whose times are `time_kind` with `decimals`.

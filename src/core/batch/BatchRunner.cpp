@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 #include <new>
+#include <stdexcept>
 #include <thread>
 
 namespace sharksim {
@@ -64,8 +65,15 @@ class TaskPool {
 std::vector<IndividualSummary> runBatch(const std::vector<std::string>& inputs,
                                         const BatchOptions& options, unsigned threads,
                                         const BatchProgressCallback& progress) {
+  return runBatch(inputs, outputBases(inputs), options, threads, progress);
+}
+
+std::vector<IndividualSummary> runBatch(const std::vector<std::string>& inputs,
+                                        const std::vector<std::string>& bases,
+                                        const BatchOptions& options, unsigned threads,
+                                        const BatchProgressCallback& progress) {
+  if (bases.size() != inputs.size()) throw std::invalid_argument("runBatch: a base per input");
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  const std::vector<std::string> bases = outputBases(inputs);
   // Per input: its rows, filled by its individuals' tasks (each its own slot, no lock needed).
   std::vector<std::vector<IndividualSummary>> rows(inputs.size());
   std::mutex progress_mutex;

@@ -23,5 +23,11 @@ using BatchProgressCallback = std::function<void(const BatchProgress&)>;
 std::vector<IndividualSummary> runBatch(const std::vector<std::string>& inputs,
                                         const BatchOptions& options, unsigned threads,
                                         const BatchProgressCallback& progress = {});
+// The same with each input's output name given (outputBases of the whole run): what one task
+// of a cluster runs on its share of the inputs.
+std::vector<IndividualSummary> runBatch(const std::vector<std::string>& inputs,
+                                        const std::vector<std::string>& bases,
+                                        const BatchOptions& options, unsigned threads,
+                                        const BatchProgressCallback& progress = {});
 
 }  // namespace sharksim

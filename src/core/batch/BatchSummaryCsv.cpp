@@ -25,12 +25,21 @@ std::vector<std::string> flagNames() {
 
 }  // namespace
 
-void writeBatchSummaryCsv(std::ostream& out, const std::vector<IndividualSummary>& rows) {
-  const std::vector<std::string> flags = flagNames();
-  out << "file,individual,status,error,fixes,used";
-  for (const auto& name : flags) out << ",flag_" << name;
-  out << ",path_length_m,duration_s,speed_p05_m_s,speed_p50_m_s,speed_p95_m_s,speed_max_m_s,"
+std::string batchSummaryCsvHeader() {
+  std::string header = "file,individual,status,error,fixes,used";
+  for (const auto& name : flagNames()) header += ",flag_" + name;
+  return header +
+         ",path_length_m,duration_s,speed_p05_m_s,speed_p50_m_s,speed_p95_m_s,speed_max_m_s,"
          "warnings,qc_csv,kinematics_csv\n";
+}
+
+void writeBatchSummaryCsv(std::ostream& out, const std::vector<IndividualSummary>& rows) {
+  out << batchSummaryCsvHeader();
+  writeBatchSummaryRows(out, rows);
+}
+
+void writeBatchSummaryRows(std::ostream& out, const std::vector<IndividualSummary>& rows) {
+  const std::vector<std::string> flags = flagNames();
   std::string line;
   for (const IndividualSummary& row : rows) {
     line = csvField(row.file) + "," + csvField(row.individual) + "," + (row.ok ? "ok" : "failed") +

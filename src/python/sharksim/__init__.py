@@ -14,7 +14,10 @@ harmonics) and the sampling's (dt, from_, to, at_fixes). Bad input raises ``shar
 ``column`` and ``detail``.
 """
 
+import io
 import json
+import os
+import tempfile
 
 import numpy as np
 import pandas as pd
@@ -23,7 +26,7 @@ from . import _sharksim
 from ._sharksim import ReadError
 
 __version__ = _sharksim.__version__
-__all__ = ["read", "read_arrays", "qc", "kinematics", "info", "ReadError"]
+__all__ = ["read", "read_arrays", "qc", "kinematics", "info", "batch", "ReadError"]
 
 
 def read_arrays(path, **options):
@@ -182,3 +185,61 @@ def info(path, **options):
     stations, warnings). The command's timings_ms, peak_rss_mb and loaded_* describe its own
     process and are left out."""
     return json.loads(_sharksim.info_file(str(path), options))
+
+
+# summary.csv's text columns: read as text even when every value looks like a number or is empty.
+_SUMMARY_TEXT = {c: str for c in ("file", "individual", "status", "error", "warnings", "qc_csv",
+                                  "kinematics_csv")}
+
+
+def _summary_frame(text):
+    frame = pd.read_csv(io.StringIO(text), keep_default_na=False, na_values=[""],
+                        dtype=_SUMMARY_TEXT)
+    # Counts stay integers; a file that could not be read has none (<NA>, not 0).
+    for column in frame.columns:
+        if column in ("fixes", "used") or column.startswith("flag_"):
+            frame[column] = frame[column].astype("Int64")
+    return frame
+
+
+def _write_atomically(path, text):
+    """Writes `text` to `path` whole or not at all, as the command line's AtomicFile does."""
+    directory = os.path.dirname(os.path.abspath(path))
+    handle, temporary = tempfile.mkstemp(dir=directory, prefix=".summary.", suffix=".tmp")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
+            out.write(text)
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        os.unlink(temporary)
+        raise
+
+
+def _batch_plan(files_or_dirs, out):
+    """The inputs (directories expanded as the command line expands them) and their output
+    names, and the output directory made."""
+    if isinstance(files_or_dirs, (str, os.PathLike)):
+        files_or_dirs = [files_or_dirs]
+    inputs = _sharksim.batch_inputs([str(p) for p in files_or_dirs])
+    os.makedirs(out, exist_ok=True)
+    return inputs, _sharksim.output_bases(inputs)
+
+
+def _finish_batch(out, row_texts):
+    text = _sharksim.batch_summary_header() + "".join(row_texts)
+    _write_atomically(os.path.join(out, "summary.csv"), text)
+    return _summary_frame(text)
+
+
+def batch(files_or_dirs, out, jobs=0, **options):
+    """``sharksim-cli batch`` in this process: QC and kinematics of every individual of the
+    files (and of the directories' .csv, .tsv, .txt and .mat files) on ``jobs`` threads (0: one
+    per core), each individual's ``<name>.qc.csv`` and ``<name>.kinematics.csv`` written to
+    ``out``, and ``out/summary.csv``, which is returned as a DataFrame (one row per individual,
+    and one per file that could not be read, with status "failed" and the reader's message).
+    Options: those of ``kinematics`` without ``individual``, and ``kinematics=False`` for the QC
+    tables alone (docs/batch.md)."""
+    inputs, bases = _batch_plan(files_or_dirs, out)
+    return _finish_batch(out, [_sharksim.batch_files(inputs, bases, options, str(out), jobs)])
