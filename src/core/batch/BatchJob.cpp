@@ -23,11 +23,27 @@ bool isTrackFileName(const fs::path& path) {
   return ext == ".csv" || ext == ".tsv" || ext == ".txt" || ext == ".mat";
 }
 
-// An id as part of a file name: letters, digits, '.', '-' and '_' kept, anything else '_'.
-std::string fileNamePart(const std::string& id) {
+// Text as part of a file name: letters, digits, '.' and '-' kept, any run of other characters
+// one '_', none at the end; "" becomes "track".
+std::string fileNamePart(const std::string& text) {
   std::string out;
-  for (unsigned char c : id) out += (std::isalnum(c) || c == '.' || c == '-') ? char(c) : '_';
-  return out;
+  for (unsigned char c : text) {
+    const bool kept = std::isalnum(c) || c == '.' || c == '-';
+    if (kept) {
+      out += static_cast<char>(c);
+    } else if (out.empty() || out.back() != '_') {
+      out += '_';
+    }
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? "track" : out;
+}
+
+// `name`, or name_2, name_3, ... : the first that `taken` does not hold, then taken.
+std::string firstFree(const std::string& name, std::set<std::string>& taken) {
+  std::string candidate = name;
+  for (int k = 2; !taken.insert(candidate).second; ++k) candidate = name + "_" + std::to_string(k);
+  return candidate;
 }
 
 // The q-quantile by linear interpolation between order statistics (R's type 7, numpy's
@@ -90,17 +106,24 @@ std::vector<std::string> batchInputs(const std::vector<std::string>& files_or_di
 std::vector<std::string> outputBases(const std::vector<std::string>& inputs) {
   std::vector<std::string> bases;
   std::set<std::string> taken;
-  for (const std::string& input : inputs) {
-    const std::string stem = fileNamePart(fs::path(input).stem().string());
-    std::string base = stem;
-    for (int k = 2; !taken.insert(base).second; ++k) base = stem + "_" + std::to_string(k);
-    bases.push_back(base);
-  }
+  for (const std::string& input : inputs)
+    bases.push_back(firstFree(fileNamePart(fs::path(input).stem().string()), taken));
   return bases;
 }
 
+std::vector<std::string> individualOutputNames(const std::string& base, const TrackFile& file) {
+  std::vector<std::string> names;
+  std::set<std::string> taken;
+  for (const Track& track : file.individuals) {
+    names.push_back(track.individual.empty()
+                        ? firstFree(base, taken)
+                        : firstFree(base + "__" + fileNamePart(track.individual), taken));
+  }
+  return names;
+}
+
 IndividualSummary runBatchIndividual(TrackFile& file, std::size_t index,
-                                     const BatchOptions& options, const std::string& base) {
+                                     const BatchOptions& options, const std::string& name) {
   IndividualSummary row;
   row.file = file.path;
   row.individual = file.individuals.at(index).individual;
@@ -114,8 +137,6 @@ IndividualSummary runBatchIndividual(TrackFile& file, std::size_t index,
     row.duration_s = s.duration_s;
     summariseSpeeds(table, row);
     for (const QcWarning& w : qcWarnings(table)) row.warnings.push_back(w.code);
-    const std::string name =
-        base + (row.individual.empty() ? "" : "__" + fileNamePart(row.individual));
     const fs::path dir(options.out_dir);
     {
       AtomicFile output((dir / (name + ".qc.csv")).string(), file.path);

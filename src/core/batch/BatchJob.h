@@ -44,15 +44,21 @@ struct IndividualSummary {
 // it fails as a file, by name.
 std::vector<std::string> batchInputs(const std::vector<std::string>& files_or_dirs);
 
-// The output name of each input (before .qc.csv): its file name without the extension, with
-// "_2", "_3", ... for a name an earlier input already took.
+// The output name of each input: its file name without the extension (characters other than
+// letters, digits, '.' and '-' as one '_', none at the end), with "_2", "_3", ... for a name an
+// earlier input already took. A base never holds "__", which joins it to an id.
 std::vector<std::string> outputBases(const std::vector<std::string>& inputs);
 
+// The output name of each individual of a file (before .qc.csv): the base, then "__" and the id
+// (its characters as above) for a file that names its animals; "_2", ... for an id that comes
+// out as an earlier one's (a/b and a_b). Unique across a run whose bases are outputBases'.
+std::vector<std::string> individualOutputNames(const std::string& base, const TrackFile& file);
+
 // QC (and kinematics) of file.individuals[index], moved out of `file`; writes
-// <out_dir>/<base>[__<id>].qc.csv (and .kinematics.csv) atomically. Never throws for bad data:
-// a failure is a row with ok = false. Different indices may run on different threads at once.
+// <out_dir>/<name>.qc.csv (and .kinematics.csv) atomically. Never throws for bad data: a
+// failure is a row with ok = false. Different indices may run on different threads at once.
 IndividualSummary runBatchIndividual(TrackFile& file, std::size_t index,
-                                     const BatchOptions& options, const std::string& base);
+                                     const BatchOptions& options, const std::string& name);
 
 // The row of a file that could not be read.
 IndividualSummary failedFileSummary(const std::string& path, const std::string& message);

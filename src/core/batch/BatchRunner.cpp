@@ -101,11 +101,13 @@ std::vector<IndividualSummary> runBatch(const std::vector<std::string>& inputs,
         return;
       }
       const std::size_t n = file->individuals.size();
+      auto names =
+          std::make_shared<std::vector<std::string>>(individualOutputNames(bases[f], *file));
       rows[f].resize(n);
       auto left = std::make_shared<std::size_t>(n);
       for (std::size_t i = 0; i < n; ++i) {
-        pool.add([&, f, i, file, left] {
-          rows[f][i] = runBatchIndividual(*file, i, options, bases[f]);
+        pool.add([&, f, i, file, left, names] {
+          rows[f][i] = runBatchIndividual(*file, i, options, (*names)[i]);
           report([&](BatchProgress& c) {
             ++c.individuals_done;
             if (--*left == 0) ++c.files_done;
