@@ -160,5 +160,17 @@ TEST(CliBatch, AnOutputThatIsAFileIsRefusedAndAnEmptyFolderGivesAnEmptySummary) 
   EXPECT_EQ(csvRows(readFile(out + "/summary.csv")).size(), 1u);  // the header alone
 }
 
+// A run into its own input folder, twice: the second reads the tracks, not the first's tables.
+TEST(CliBatch, ARunIntoItsInputFolderDoesNotReadItsOwnTablesNextTime) {
+  const std::string dir = makeTempDir();
+  write(dir, "walk.csv", "t,x,y\n0,0,0\n1,1,0\n2,3,0\n");
+  ASSERT_EQ(runCli({"batch", dir, "--out", dir, "--quiet"}).exit_status, 0);
+  const std::string first = readFile(dir + "/summary.csv");
+  ASSERT_TRUE(fs::exists(dir + "/walk.qc.csv"));
+  ASSERT_EQ(runCli({"batch", dir, "--out", dir, "--quiet"}).exit_status, 0);
+  EXPECT_EQ(readFile(dir + "/summary.csv"), first);
+  EXPECT_EQ(summaryRows(dir).size(), 1u);
+}
+
 }  // namespace
 }  // namespace sharksim::testing

@@ -17,10 +17,19 @@ namespace sharksim {
 namespace fs = std::filesystem;
 namespace {
 
+bool endsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+// A track by its extension, and not a batch run's own output: a run into its input folder
+// must not read its tables as tracks the next time.
 bool isTrackFileName(const fs::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".csv" || ext == ".tsv" || ext == ".txt" || ext == ".mat";
+  std::string name = path.filename().string();
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (endsWith(name, ".qc.csv") || endsWith(name, ".kinematics.csv") || name == "summary.csv")
+    return false;
+  return endsWith(name, ".csv") || endsWith(name, ".tsv") || endsWith(name, ".txt") ||
+         endsWith(name, ".mat");
 }
 
 // Text as part of a file name: letters, digits, '.' and '-' kept, any run of other characters

@@ -40,7 +40,8 @@ struct IndividualSummary {
 };
 
 // The files to read: each FILE as given, each directory's track files (.csv, .tsv, .txt, .mat,
-// any case; not recursive), sorted by name. A path that is neither stays in the list, so that
+// any case; not recursive; not a batch run's *.qc.csv, *.kinematics.csv or summary.csv),
+// sorted by name. A path that is neither stays in the list, so that
 // it fails as a file, by name.
 std::vector<std::string> batchInputs(const std::vector<std::string>& files_or_dirs);
 
