@@ -223,12 +223,15 @@ py::dict kinematicsColumns(const Simulation& sim, const QcTable& table,
                            const std::vector<double>& times) {
   const std::size_t n = times.size();
   const bool geographic = table.coordinates == CoordinateKind::Geographic;
-  constexpr int kNumbers = 17;  // t_s .. pectoral_beta_deg, then the epoch seconds, lon, lat
+  // t_s .. pectoral_beta_deg and the epoch seconds (for the timestamps), then lon and lat.
+  constexpr int kNumbers = 17;
   std::vector<py::array_t<double>> number;
-  for (int c = 0; c < kNumbers + 3; ++c) number.push_back(newColumn<double>(n));
+  number.reserve(kNumbers + 2);
+  for (int c = 0; c < kNumbers + 2; ++c) number.push_back(newColumn<double>(n));
   auto vertical = newColumn<std::int8_t>(n);
   auto illegal = newColumn<bool>(n);
   std::vector<double*> out;
+  out.reserve(number.size());
   for (auto& column : number) out.push_back(column.mutable_data());
   std::int8_t* v = vertical.mutable_data();
   bool* bad = illegal.mutable_data();

@@ -114,6 +114,7 @@ std::vector<std::string> batchInputs(const std::vector<std::string>& files_or_di
 
 std::vector<std::string> outputBases(const std::vector<std::string>& inputs) {
   std::vector<std::string> bases;
+  bases.reserve(inputs.size());
   std::set<std::string> taken;
   for (const std::string& input : inputs)
     bases.push_back(firstFree(fileNamePart(fs::path(input).stem().string()), taken));
@@ -122,6 +123,7 @@ std::vector<std::string> outputBases(const std::vector<std::string>& inputs) {
 
 std::vector<std::string> individualOutputNames(const std::string& base, const TrackFile& file) {
   std::vector<std::string> names;
+  names.reserve(file.individuals.size());
   std::set<std::string> taken;
   for (const Track& track : file.individuals) {
     names.push_back(track.individual.empty()
