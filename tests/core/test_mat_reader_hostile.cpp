@@ -164,6 +164,15 @@ TEST(MatReaderHostile, AStructsFieldNamesTagIsCheckedWhereMatioReadsIt) {
                                  "the element at byte 256 declares 536870950 bytes");
 }
 
+// Found by the fuzz target from seed 42: a struct declaring 48 bytes, its header alone, whose
+// field-names tag lies past its end and declares 3 GB. matio read it there anyway, as 95 million
+// fields of 32 bytes: a Release build reached 3 GB and 14 s on this 512-byte file.
+TEST(MatReaderHostile, AStructsFieldNamesMustLieInsideIt) {
+  expectCorpusFileRefusedCheaply("struct_field_names_past_its_end_asks_3gb.mat",
+                                 "a struct at byte 136 declares 48 bytes, too few for its field "
+                                 "names");
+}
+
 // Found by the fuzz target in CI: "track" twice, the second complete and checked, the first a
 // struct whose sparse field's indices are typed as doubles, so that matio takes the next tag from
 // the data, 1 GB. matio read the first of the name (tests/fuzz/make_named_twice.py).

@@ -157,6 +157,14 @@ class Walker {
       const std::uint64_t after_name =
           name_at + 8 + (full_name ? padded8(u32(m.data + name_at + 4)) : 0);
       const std::uint64_t names_at = after_name + 8;
+      // Both tags belong inside the struct, and matio reads them there whatever size the struct
+      // declares: a 48-byte struct whose field-names tag, past its end, declared 3 GB (95
+      // million fields of 32 bytes) took a Release build to 3 GB and 14 s (found by the fuzz
+      // target from seed 42).
+      if (names_at + 8 > limit) {
+        return "a struct at byte " + std::to_string(base) + " declares " + std::to_string(limit) +
+               " bytes, too few for its field names (damaged file)";
+      }
       if (names_at + 8 > m.size || u32(m.data + names_at) != kMiInt8) continue;
       const std::uint64_t names_bytes = u32(m.data + names_at + 4);
       const std::uint64_t left = limit - std::min(limit, names_at + 8);
