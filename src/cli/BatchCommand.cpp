@@ -84,13 +84,7 @@ Runner addBatchCommand(CLI::App& app) {
   command->add_flag("--quiet,-q", args->quiet, "No progress on stderr");
   addReadArguments(*command, args->track);
   addQcArguments(*command, args->track);
-  command
-      ->add_option("--dt", args->sampling.dt_s,
-                   "Kinematics time step, s (default: chosen per individual, as kinematics "
-                   "chooses it)")
-      ->check(CLI::PositiveNumber);
-  command->add_flag("--at-fixes", args->sampling.at_fixes,
-                    "Kinematics at each used fix's time instead of every --dt");
+  addKinematicsSamplingArguments(*command, args->sampling);
   addModelArguments(*command, args->model);
   return [args]() {
     finishReadArguments(args->track);

@@ -99,6 +99,20 @@ void addModelArguments(CLI::App& command, ModelArguments& args) {
       ->check(CLI::IsMember({"A", "B", "C", "D"}));
 }
 
+void addKinematicsSamplingArguments(CLI::App& command, KinematicsRequest& request) {
+  command
+      .add_option("--dt", request.dt_s,
+                  "Time step, s (default: a tenth of the median fix interval, rounded down to "
+                  "1, 2 or 5 x 10^k s, raised so the range has at most 1,000,000 rows; per "
+                  "individual)")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--from", request.from_s,
+                     "First time, s since the individual's first fix (default: first used fix)");
+  command.add_option("--to", request.to_s, "Last time, s (default: last used fix)");
+  command.add_flag("--at-fixes", request.at_fixes,
+                   "One row at each used fix's time instead of every --dt");
+}
+
 SimulationOptions simulationOptions(const ModelArguments& args, const TrackArguments& track) {
   SimulationOptions options;
   options.spline = args.spline_options;

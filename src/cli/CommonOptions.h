@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/sim/KinematicsTimes.h"
 #include "core/sim/Simulation.h"
 #include "core/sim/TrackLoader.h"
 
@@ -46,6 +47,9 @@ struct ModelArguments {
 
 // --spline, --handle-scale, --min-fraction, --timing, --harmonics.
 void addModelArguments(CLI::App& command, ModelArguments& args);
+// --dt, --from, --to, --at-fixes: the times of a kinematics table (kinematics and batch).
+void addKinematicsSamplingArguments(CLI::App& command, KinematicsRequest& request);
+
 // The simulation options these arguments and the track's body length stand for.
 SimulationOptions simulationOptions(const ModelArguments& args, const TrackArguments& track);
 

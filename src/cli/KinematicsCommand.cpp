@@ -28,16 +28,7 @@ Runner addKinematicsCommand(CLI::App& app) {
                          "vertical state and illegal speeds, per time step or at each used fix");
   addTrackArguments(*command, args->track);
   addQcArguments(*command, args->track);
-  command
-      ->add_option("--dt", args->request.dt_s,
-                   "Time step, s (default: a tenth of the median fix interval, rounded down to "
-                   "1, 2 or 5 x 10^k s, raised so the range has at most 1,000,000 rows)")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--from", args->request.from_s,
-                      "First time, s since the individual's first fix (default: first used fix)");
-  command->add_option("--to", args->request.to_s, "Last time, s (default: last used fix)");
-  command->add_flag("--at-fixes", args->request.at_fixes,
-                    "One row at each used fix's time instead of every --dt");
+  addKinematicsSamplingArguments(*command, args->request);
   addModelArguments(*command, args->model);
   command->add_option("--out", args->out, "Output CSV (default: stdout); written atomically");
   return [args]() {

@@ -16,6 +16,7 @@
 #include "core/batch/BatchRunner.h"
 #include "core/batch/BatchSummaryCsv.h"
 #include "core/shark/SharkMesh.h"
+#include "core/sim/KinematicsCsv.h"
 #include "core/sim/KinematicsRow.h"
 #include "core/sim/KinematicsTimes.h"
 #include "core/sim/Simulation.h"
@@ -190,17 +191,22 @@ std::vector<std::size_t> chosenIndividuals(const TrackFile& file, const ModuleOp
   return indices;
 }
 
+// The file read into `file` and the QC tables of the individuals asked for, without the GIL.
+std::vector<QcTable> analysedTables(const std::string& path, const ModuleOptions& options,
+                                    TrackFile& file) {
+  py::gil_scoped_release release;
+  file = loadTrackFile(path, options.analysis);
+  std::vector<QcTable> tables;
+  for (std::size_t i : chosenIndividuals(file, options))
+    tables.push_back(takeAndAnalyseIndividual(file, i, options.analysis));
+  return tables;
+}
+
 // qc(): every individual (or the one asked for) through the same QC as `sharksim-cli qc`.
 py::dict qcFile(const std::string& path, const py::dict& keywords) {
   const ModuleOptions options = moduleOptions(keywords);
-  std::vector<QcTable> tables;
   TrackFile file;
-  {
-    py::gil_scoped_release release;
-    file = loadTrackFile(path, options.analysis);
-    for (std::size_t i : chosenIndividuals(file, options))
-      tables.push_back(takeAndAnalyseIndividual(file, i, options.analysis));
-  }
+  const std::vector<QcTable> tables = analysedTables(path, options, file);
   py::dict out = fileHead(file);
   py::list individuals;
   for (const QcTable& table : tables) {
@@ -269,25 +275,21 @@ py::dict kinematicsColumns(const Simulation& sim, const QcTable& table,
       bad[i] = s.illegal;
     }
   }
-  static const char* const kNames[kNumbers] = {"t_s",
-                                               "marker",
-                                               "x_m",
-                                               "y_m",
-                                               "z_m",
-                                               "speed_m_s",
-                                               "speed_bl_s",
-                                               "heading_deg",
-                                               "turn_deg",
-                                               "tail_beat_hz",
-                                               "tail_amplitude_bl",
-                                               "tail_lateral_deg",
-                                               "pitch_deg",
-                                               "pectoral_alpha_deg",
-                                               "pectoral_centre_deg",
-                                               "pectoral_beta_deg",
-                                               "time_s"};
+  // The numbers' names are the CSV header's, in its order (the values above are in the order
+  // the CSV writer writes them), without the columns that are not numbers here.
   py::dict columns;
-  for (int c = 0; c < kNumbers; ++c) columns[kNames[c]] = number[c];
+  py::list header;
+  int c = 0;
+  std::istringstream names(kinematicsCsvHeader(table));
+  for (std::string name; std::getline(names, name, ',');) {
+    header.append(name);
+    if (name != "vertical" && name != "illegal" && name != "timestamp" && name != "lon" &&
+        name != "lat") {
+      columns[name.c_str()] = number[c++];
+    }
+  }
+  columns["header"] = header;
+  columns["time_s"] = number[kNumbers - 1];
   columns["lon"] = number[kNumbers];
   columns["lat"] = number[kNumbers + 1];
   columns["vertical_codes"] = vertical;
@@ -306,13 +308,7 @@ py::dict kinematicsColumns(const Simulation& sim, const QcTable& table,
 py::dict kinematicsFile(const std::string& path, const py::dict& keywords) {
   const ModuleOptions options = moduleOptions(keywords, OptionSet::Kinematics);
   TrackFile file;
-  std::vector<QcTable> tables;
-  {
-    py::gil_scoped_release release;
-    file = loadTrackFile(path, options.analysis);
-    for (std::size_t i : chosenIndividuals(file, options))
-      tables.push_back(takeAndAnalyseIndividual(file, i, options.analysis));
-  }
+  const std::vector<QcTable> tables = analysedTables(path, options, file);
   py::dict out = fileHead(file);
   py::list individuals;
   SimulationOptions model = options.model;

@@ -126,12 +126,6 @@ def qc(path, **options):
     return frame
 
 
-KINEMATICS_COLUMNS = ["t_s", "marker", "x_m", "y_m", "z_m", "speed_m_s", "speed_bl_s",
-                      "heading_deg", "turn_deg", "vertical", "illegal", "tail_beat_hz",
-                      "tail_amplitude_bl", "tail_lateral_deg", "pitch_deg", "pectoral_alpha_deg",
-                      "pectoral_centre_deg", "pectoral_beta_deg"]
-
-
 def kinematics(path, dt=None, **options):
     """The kinematics table of every individual (or of ``individual=``), with the columns,
     names and units of ``sharksim-cli kinematics`` after a first column, individual: t_s,
@@ -145,12 +139,11 @@ def kinematics(path, dt=None, **options):
     if dt is not None:
         options["dt"] = dt
     result = _sharksim.kinematics_file(str(path), options)
-    geographic = result["coordinates"] == "lon/lat"
-    utc = result["time_kind"] == "utc"
-    names = KINEMATICS_COLUMNS + (["timestamp"] if utc else []) + (["lon", "lat"] if geographic else [])
     frames = []
+    names = []
     for individual in result["individuals"]:
         c = individual["columns"]
+        names = c["header"]  # the CSV's columns, in its order (one file: the same for all)
         n = len(c["t_s"])
         data = {"individual": pd.Categorical.from_codes(np.zeros(n, dtype=np.int8),
                                                         categories=[individual["id"]])}
