@@ -26,6 +26,7 @@
 #include "render/CloseUp.h"
 #include "render/OffscreenView.h"
 #include "render/PlaybackScene.h"
+#include "render/StillLayer.h"
 
 namespace {
 
@@ -99,7 +100,7 @@ void reportPropCosts(render::OffscreenView& view) {
 // The frames of `table` played from 37 % in, `clock_dt_s` of clock per frame.
 void playFrames(benchmark::State& state, const QcTable& table, render::CameraMode mode,
                 double clock_dt_s, std::shared_ptr<const MapContext> map = {},
-                bool graticule = true) {
+                bool graticule = true, bool keep_still = true) {
   Simulation sim(table);
   render::OffscreenView view(1280, 720);
   render::PlaybackScene scene;
@@ -109,6 +110,7 @@ void playFrames(benchmark::State& state, const QcTable& table, render::CameraMod
   options.map = std::move(map);
   options.show_graticule = graticule;
   scene.build(sim, table, view.renderer(), options);
+  scene.stillLayer().setEnabled(keep_still);
   view.render();
   const double wall_dt = 1.0 / 30.0;
   double t = sim.startTime_s() + 0.37 * (sim.endTime_s() - sim.startTime_s());
@@ -131,14 +133,22 @@ void playFrames(benchmark::State& state, const QcTable& table, render::CameraMod
   state.counters["fixes"] = static_cast<double>(table.size());
   state.counters["close_ups"] = static_cast<double>(scene.closeUp().rebuilds());
   state.counters["close_up_ms"] = scene.closeUp().longestRebuild_ms();
+  // Frames that copied the still part in instead of drawing it (StillLayer), and how many
+  // props it held at the end.
+  const render::StillLayerStats& still = scene.stillLayer().stats();
+  state.counters["reused"] = static_cast<double>(still.reuse_frames);
+  state.counters["captures"] = static_cast<double>(still.capture_frames);
+  state.counters["kept_props"] = static_cast<double>(still.kept_props);
 }
 
+// range(1) = 0 draws every frame whole (the still layer off), for the ratio it gives.
 void BM_PlaybackFrame(benchmark::State& state, render::CameraMode mode) {
   if (!std::getenv("DISPLAY")) {
     state.SkipWithError("no DISPLAY: run under xvfb-run");
     return;
   }
-  playFrames(state, benchTable(static_cast<std::size_t>(state.range(0))), mode, 1.0 / 30.0);
+  playFrames(state, benchTable(static_cast<std::size_t>(state.range(0))), mode, 1.0 / 30.0, {},
+             true, state.range(1) != 0);
 }
 
 // A real Argos track in the view it opens in (the map), played at x`state.range(0)`: the
@@ -208,26 +218,25 @@ BENCHMARK_CAPTURE(BM_MapFrame, follow, render::CameraMode::Follow)
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond);
 
+// still: 1 with the still layer (as the window and videos draw), 0 with every frame whole.
 BENCHMARK_CAPTURE(BM_PlaybackFrame, follow, render::CameraMode::Follow)
-    ->Arg(5)
-    ->Arg(18900)
-    ->Arg(1000000)
+    ->ArgNames({"fixes", "still"})
+    ->ArgsProduct({{5, 18900, 1000000}, {1}})
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlaybackFrame, overview, render::CameraMode::Overview)
-    ->Arg(5)
-    ->Arg(18900)
-    ->Arg(1000000)
+    ->ArgNames({"fixes", "still"})
+    ->ArgsProduct({{5, 18900, 1000000}, {1, 0}})
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlaybackFrame, top, render::CameraMode::Top)
-    ->Arg(5)
-    ->Arg(1000000)
+    ->ArgNames({"fixes", "still"})
+    ->ArgsProduct({{5, 1000000}, {1}})
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PlaybackFrame, orbit, render::CameraMode::Orbit)
-    ->Arg(5)
-    ->Arg(1000000)
+    ->ArgNames({"fixes", "still"})
+    ->ArgsProduct({{5, 1000000}, {1}})
     ->Iterations(120)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_SealFrame, top, render::CameraMode::Top)

@@ -19,7 +19,9 @@
 
 namespace sharksim::render {
 
-OffscreenView::OffscreenView(int width, int height) : width_(width), height_(height) {
+namespace {
+
+void checkImageSize(int width, int height) {
   if (width <= 0 || height <= 0) {
     throw std::invalid_argument("image size must be positive, got " + std::to_string(width) + "x" +
                                 std::to_string(height));
@@ -29,6 +31,12 @@ OffscreenView::OffscreenView(int width, int height) : width_(width), height_(hei
                                 std::to_string(height) + " is over the " +
                                 std::to_string(kMaxImageSide_px) + " px limit");
   }
+}
+
+}  // namespace
+
+OffscreenView::OffscreenView(int width, int height) : width_(width), height_(height) {
+  checkImageSize(width, height);
   requireRenderDisplay();
   window_ = vtkSmartPointer<vtkRenderWindow>::New();
   window_->SetOffScreenRendering(1);
@@ -37,6 +45,13 @@ OffscreenView::OffscreenView(int width, int height) : width_(width), height_(hei
 }
 
 OffscreenView::~OffscreenView() = default;
+
+void OffscreenView::resize(int width, int height) {
+  checkImageSize(width, height);
+  width_ = width;
+  height_ = height;
+  window_->SetSize(width, height);
+}
 
 vtkRenderer* OffscreenView::renderer() const {
   return renderer_;

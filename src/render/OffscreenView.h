@@ -27,6 +27,8 @@ class OffscreenView {
   vtkRenderer* renderer() const;
   vtkRenderWindow* window() const;
   int width() const { return width_; }
+  // A new pixel size for the next render (std::invalid_argument when not positive).
+  void resize(int width, int height);
   int height() const { return height_; }
 
   // Renders and waits until the GPU (llvmpipe) has finished, so a timer around it measures

@@ -34,6 +34,7 @@
 #include "render/PathLod.h"
 #include "render/PositionMark.h"
 #include "render/SharkActor.h"
+#include "render/StillLayer.h"
 #include "render/TrackGeometry.h"
 #include "render/TrackScene.h"
 #include "render/ViewDefaults.h"
@@ -118,6 +119,8 @@ struct PlaybackScene::Parts {
   vtkMTimeType viewed_camera_mtime = 0;
   int viewed_size[2] = {0, 0};
   double playback_rate = 1.0;
+  // The still part of the frame, kept while the camera keeps still (the whole-track view).
+  StillLayer still;
 };
 
 PlaybackScene::PlaybackScene() : parts_(std::make_unique<Parts>()) {}
@@ -131,6 +134,7 @@ bool PlaybackScene::empty() const {
 
 void PlaybackScene::clear() {
   Parts& p = *parts_;
+  p.still.attach(nullptr);
   p.track.clear();
   if (p.path) {
     p.path->attach(nullptr);
@@ -306,6 +310,7 @@ void PlaybackScene::build(Simulation& sim, const QcTable& table, vtkRenderer* re
   p.prep = prepared ? std::move(prepared) : preparePlaybackScene(sim, table, options);
   p.path = p.prep->path.get();
   p.path->attach(renderer);
+  p.still.attach(renderer);
   buildOverlays();
   p.shark = std::make_unique<SharkActor>(sim.mesh());
   renderer->AddActor(p.shark->actor());
@@ -641,6 +646,10 @@ void PlaybackScene::orbitBy(double dazimuth_deg, double delevation_deg) {
 
 void PlaybackScene::zoomBy(double factor) {
   parts_->rig.zoomBy(factor);
+}
+
+StillLayer& PlaybackScene::stillLayer() {
+  return parts_->still;
 }
 
 TrackScene& PlaybackScene::track() {

@@ -24,6 +24,7 @@ class SharkActor;
 class PathLod;
 class CloseUp;
 class MapLayerActors;
+class StillLayer;
 struct TrackScenePrep;
 struct CloseUpIndex;
 
@@ -93,6 +94,8 @@ class PlaybackScene {
   // The parts, for render's own tests.
   TrackScene& track();
   const SharkActor* shark() const;
+  // The still part of the frame, kept and reused while the camera keeps still.
+  StillLayer& stillLayer();
   // The camera modes (follow, orbit, top, overview, free) and their smooth transitions.
   CameraRig& cameraRig();
   void setCameraMode(CameraMode mode);

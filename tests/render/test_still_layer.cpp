@@ -1,0 +1,175 @@
+// The still layer (render/StillLayer.h): frames that copy the kept still part in must show what
+// a whole frame shows, on the sample, the real tracks (with their land) and a big walk, while
+// the animal moves, after the path's colours change and after the view is resized.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <string>
+
+#include "RenderTestSupport.h"
+#include "core/map/MapContext.h"
+#include "render/OffscreenView.h"
+#include "render/PlaybackScene.h"
+#include "render/StillLayer.h"
+
+namespace sharksim::render {
+namespace {
+
+constexpr int kWidth = 480, kHeight = 270;
+
+struct Track {
+  const char* name;
+  QcTable table;
+  bool map;
+};
+
+// Two views of one track: `kept` with the still layer, `whole` with every frame drawn whole.
+struct TwinViews {
+  explicit TwinViews(const Track& track, CameraMode mode = CameraMode::Overview)
+      : sim(track.table, test::smallShark()) {
+    PlaybackOptions options;
+    options.camera = mode;
+    options.title = track.name;
+    if (track.map && track.table.coordinates == CoordinateKind::Geographic)
+      options.map = buildMapContext(track.table, MapContextOptions{});
+    kept_scene.build(sim, track.table, kept.renderer(), options);
+    whole_scene.build(sim, track.table, whole.renderer(), options);
+    whole_scene.stillLayer().setEnabled(false);
+  }
+  // Both at clock time `t_s`, a playback step of 1/30 s after the last.
+  void step(double t_s) {
+    kept_scene.setTime(t_s, 1.0 / 30.0);
+    whole_scene.setTime(t_s, 1.0 / 30.0);
+  }
+  ::testing::AssertionResult same(const std::string& what) {
+    const test::RgbImage a = test::renderAndRead(kept);
+    const test::RgbImage b = test::renderAndRead(whole);
+    if (a.width != b.width || a.height != b.height)
+      return ::testing::AssertionFailure() << what << ": sizes differ";
+    std::size_t differ = 0;
+    int worst = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.pixels[i][c]) - b.pixels[i][c]));
+      worst = std::max(worst, d);
+      if (d > 0) ++differ;
+    }
+    // Byte for byte: the same Mesa draws the same props into the same pixels either way.
+    if (differ > 0) {
+      std::string file = what;
+      std::replace(file.begin(), file.end(), ' ', '_');
+      kept.writePng(test::renderOutputPath("still_layer_" + file + "_kept.png"));
+      whole.writePng(test::renderOutputPath("still_layer_" + file + "_whole.png"));
+      return ::testing::AssertionFailure()
+             << what << ": " << differ << " pixels differ (worst by " << worst << ")";
+    }
+    return ::testing::AssertionSuccess();
+  }
+
+  Simulation sim;
+  OffscreenView kept{kWidth, kHeight}, whole{kWidth, kHeight};
+  PlaybackScene kept_scene, whole_scene;
+};
+
+Track trackNamed(const std::string& which) {
+  if (which == "sample") return {"sample", test::loadDataTable("sample_leopard_shark_auv.csv"), false};
+  if (which == "seal")
+    return {"seal", test::loadDataTable("bearded_seal_argos_alaska.csv", "EB2011_3000"), true};
+  if (which == "storm")
+    return {"storm", test::loadDataTable("atlantic_storm_tracks_hurdat2.csv", "Bonnie_1992"), true};
+  return {"walk", test::randomWalk(200000, 5), false};
+}
+
+class StillLayerTracks : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(StillLayerTracks, ReusedOverviewFramesShowWhatWholeFramesShow) {
+  if (!test::haveDisplay()) return;
+  const Track track = trackNamed(GetParam());
+  TwinViews views(track);
+  const double t0 = views.sim.startTime_s(), t1 = views.sim.endTime_s();
+  // Playback across a fifth of the track: the animal, the path's colours near it and the HUD
+  // change every frame, the rest stays.
+  constexpr int kFrames = 24;
+  for (int k = 0; k < kFrames; ++k) {
+    views.step(t0 + (0.4 + 0.2 * k / kFrames) * (t1 - t0));
+    ASSERT_TRUE(views.same(std::string(track.name) + " frame " + std::to_string(k)));
+  }
+  const StillLayerStats& stats = views.kept_scene.stillLayer().stats();
+  // The first frames are whole (the camera settles) and one keeps the still part; most of the
+  // rest copy it in.
+  EXPECT_GE(stats.capture_frames, 1u);
+  EXPECT_GE(stats.reuse_frames, kFrames / 2u);
+  EXPECT_GE(stats.kept_props, 1u);
+  EXPECT_EQ(views.whole_scene.stillLayer().stats().reuse_frames, 0u);
+  views.kept.writePng(test::renderOutputPath(std::string("still_layer_") + track.name + ".png"));
+}
+
+INSTANTIATE_TEST_SUITE_P(RealAndSample, StillLayerTracks,
+                         ::testing::Values("sample", "seal", "storm", "walk"));
+
+TEST(StillLayer, AChangeToAKeptPropShowsInTheNextFrame) {
+  if (!test::haveDisplay()) return;
+  const Track track = trackNamed("walk");
+  TwinViews views(track);
+  const double t = 0.5 * (views.sim.startTime_s() + views.sim.endTime_s());
+  for (int k = 0; k < 6; ++k) {
+    views.step(t + k);
+    ASSERT_TRUE(views.same("before"));
+  }
+  const std::size_t reused = views.kept_scene.stillLayer().stats().reuse_frames;
+  ASSERT_GE(reused, 1u);
+  // Every piece of path changes colour: the kept part is out of date.
+  views.kept_scene.setColouring(PathColouring::Qc);
+  views.whole_scene.setColouring(PathColouring::Qc);
+  views.step(t + 6);
+  EXPECT_TRUE(views.same("after the colouring changed"));
+  // The fix the table selected gets its halo, drawn whole.
+  views.kept_scene.highlightFix(100000);
+  views.whole_scene.highlightFix(100000);
+  views.step(t + 7);
+  EXPECT_TRUE(views.same("with a highlighted fix"));
+  for (int k = 8; k < 14; ++k) {
+    views.step(t + k);
+    ASSERT_TRUE(views.same("after"));
+  }
+  EXPECT_GT(views.kept_scene.stillLayer().stats().reuse_frames, reused);
+}
+
+TEST(StillLayer, AResizedOrMovedViewIsDrawnWhole) {
+  if (!test::haveDisplay()) return;
+  const Track track = trackNamed("seal");
+  TwinViews views(track);
+  const double t = 0.5 * (views.sim.startTime_s() + views.sim.endTime_s());
+  for (int k = 0; k < 5; ++k) {
+    views.step(t + 600.0 * k);
+    ASSERT_TRUE(views.same("before"));
+  }
+  const StillLayerStats before = views.kept_scene.stillLayer().stats();
+  ASSERT_GE(before.reuse_frames, 1u);
+  views.kept.resize(kWidth + 40, kHeight);
+  views.whole.resize(kWidth + 40, kHeight);
+  views.step(t + 3000.0);
+  EXPECT_TRUE(views.same("resized"));
+  EXPECT_EQ(views.kept_scene.stillLayer().stats().whole_frames, before.whole_frames + 1);
+  // The free camera, zoomed: the kept part is of the old view.
+  views.kept_scene.zoomAt(100, 100, 1.5);
+  views.whole_scene.zoomAt(100, 100, 1.5);
+  views.step(t + 3600.0);
+  EXPECT_TRUE(views.same("zoomed"));
+  EXPECT_EQ(views.kept_scene.stillLayer().stats().whole_frames, before.whole_frames + 2);
+}
+
+TEST(StillLayer, AFollowingCameraDrawsEveryFrameWhole) {
+  if (!test::haveDisplay()) return;
+  TwinViews views(trackNamed("sample"), CameraMode::Follow);
+  const double t = views.sim.startTime_s() + 30.0;
+  for (int k = 0; k < 8; ++k) {
+    views.step(t + k / 30.0);
+    ASSERT_TRUE(views.same("follow"));
+  }
+  EXPECT_EQ(views.kept_scene.stillLayer().stats().reuse_frames, 0u);
+}
+
+}  // namespace
+}  // namespace sharksim::render
