@@ -52,17 +52,23 @@ constexpr const char* kHalo = SPRITE_OFFSET
 // How far each glyph is drawn in front of its centre's depth, in the depth buffer's 0-1 range.
 // The path's lines pass through the glyphs' centres and would otherwise cover half of each
 // glyph; rings go slightly behind instead, so that where outliers cluster the path stays on
-// top; the halo comes in front of the disc it surrounds. (Set in the vertex shader, not as
-// gl_FragDepth, which would turn off the early depth test for every glyph pixel.)
+// top; the halo comes in front of the disc it surrounds. Each shape has its own depth, so
+// where fixes share a place (duplicates) the flagged disc is in front of the plain bead
+// whatever order the two are drawn in (the still layer changes that order). (Set in the
+// vertex shader, not as gl_FragDepth, which would turn off the early depth test for every
+// glyph pixel.)
 double depthNudge(GlyphShape shape) {
   switch (shape) {
     case GlyphShape::Ring:
       return 0.0005;
+    case GlyphShape::Bead:
+      return -0.0015;
     case GlyphShape::Halo:
       return -0.003;
-    default:
+    case GlyphShape::Disc:
       return -0.002;
   }
+  return -0.002;
 }
 
 constexpr unsigned kGlProgramPointSize = 0x8642;  // GL_PROGRAM_POINT_SIZE

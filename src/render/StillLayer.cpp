@@ -32,6 +32,7 @@ constexpr unsigned kGlDrawFramebuffer = 0x8CA9;
 constexpr unsigned kGlColorBufferBit = 0x4000;
 constexpr unsigned kGlDepthBufferBit = 0x0100;
 constexpr unsigned kGlNearest = 0x2600;
+constexpr unsigned kGlDepthTest = 0x0B71;
 
 // A prop drawn whole this many frames in a row without a change joins the kept part (the next
 // frame is a capture): the piece of path the animal has left, the glyphs after a seek.
@@ -60,8 +61,8 @@ ViewKey viewKeyOf(vtkRenderer* renderer) {
                                   &key.viewport[3]);
   const double* b1 = renderer->GetBackground();
   const double* b2 = renderer->GetBackground2();
-  key.background = {b1[0], b1[1], b1[2], b2[0], b2[1], b2[2],
-                    renderer->GetGradientBackground() ? 1.0 : 0.0};
+  key.background = {
+      b1[0], b1[1], b1[2], b2[0], b2[1], b2[2], renderer->GetGradientBackground() ? 1.0 : 0.0};
   return key;
 }
 
@@ -279,6 +280,9 @@ void StillLayer::State::draw(vtkRenderer* ren) {
     vtkOpenGLFramebufferObject::Blit(extent, extent, kGlColorBufferBit | kGlDepthBufferBit,
                                      kGlNearest);
     restoreErase();
+    // What the skipped clear leaves behind for the props after it (vtkOpenGLRenderer::Clear):
+    // without it the depth test stays as the last frame's 2D overlays left it, off.
+    gl->vtkglEnable(kGlDepthTest);
   }
   gl->PopFramebufferBindings();
 }

@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QImage>
+#include <vector>
 
 #include "PlaybackBar.h"
+#include "PlaybackView.h"
 #include "WindowTestSupport.h"
 #include "core/sim/PlaybackClock.h"
 #include "render/Hud.h"
 #include "render/PlaybackScene.h"
+#include "render/StillLayer.h"
 
 namespace sharksim::app {
 namespace {
@@ -48,6 +52,46 @@ TEST_F(MainWindowTest, ARateThePlayerPicksIsKeptForTheNextTrack) {
   EXPECT_TRUE(window_->settings().playback_fit);
   ASSERT_TRUE(window_->openFile(kSample));
   EXPECT_TRUE(window_->playbackBar()->clock().fitting());
+}
+
+// The still layer in the window's own framebuffer (Qt's, not an offscreen one): the overview
+// plays with the still part copied in, and its frames are those drawn whole. (Once a skipped
+// clear left the depth test off in Qt's context only: the rings were drawn over the animal.)
+TEST_F(MainWindowTest, TheOverviewPlaysWithItsStillPartKeptAndLooksTheSame) {
+  ASSERT_TRUE(window_->openFile(kSeals, "EB2011_3000")) << window_->lastError().toStdString();
+  ASSERT_TRUE(waitForRenderer(*window_));
+  ASSERT_FALSE(window_->playbackBar()->clock().playing());
+  render::PlaybackScene& scene = *window_->scene();
+  scene.setCameraMode(render::CameraMode::Overview);
+  const double t0 = window_->playbackBar()->clock().start_s();
+  scene.setTime(t0, 0.0);  // a seek: the camera is at the overview, not on its way
+  const auto play = [&] {
+    std::vector<QImage> frames;
+    for (int k = 0; k < 10; ++k) {
+      scene.setTime(t0 + 86400.0 * (20 + k), 1.0 / 30.0);
+      frames.push_back(window_->trackView()->renderedFrame());
+    }
+    return frames;
+  };
+  const std::vector<QImage> kept = play();
+  EXPECT_GE(scene.stillLayer().stats().reuse_frames, 5u);
+  scene.stillLayer().setEnabled(false);
+  const std::vector<QImage> whole = play();
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    ASSERT_FALSE(kept[k].isNull());
+    ASSERT_EQ(kept[k].size(), whole[k].size());
+    int differ = 0;
+    for (int y = 0; y < kept[k].height(); ++y)
+      for (int x = 0; x < kept[k].width(); ++x)
+        differ += kept[k].pixel(x, y) != whole[k].pixel(x, y);
+    // What moves is drawn after what is kept, so where two props meet at one depth (the path
+    // on the graticule, 2,000 km away) the other wins: a pixel or two, not a prop.
+    EXPECT_LE(differ, 20) << "frame " << k;
+    if (differ > 20) {
+      kept[k].save(outputPath(QString("still_part_kept_%1.png").arg(k)));
+      whole[k].save(outputPath(QString("still_part_whole_%1.png").arg(k)));
+    }
+  }
 }
 
 }  // namespace

@@ -16,7 +16,7 @@
 namespace sharksim::render {
 namespace {
 
-constexpr int kWidth = 480, kHeight = 270;
+constexpr int kWidth = 762, kHeight = 389;
 
 struct Track {
   const char* name;
@@ -73,7 +73,8 @@ struct TwinViews {
 };
 
 Track trackNamed(const std::string& which) {
-  if (which == "sample") return {"sample", test::loadDataTable("sample_leopard_shark_auv.csv"), false};
+  if (which == "sample")
+    return {"sample", test::loadDataTable("sample_leopard_shark_auv.csv"), false};
   if (which == "seal")
     return {"seal", test::loadDataTable("bearded_seal_argos_alaska.csv", "EB2011_3000"), true};
   if (which == "storm")
