@@ -25,6 +25,7 @@
 #include "core/track/QcFlags.h"
 #include "render/CloseUp.h"
 #include "render/OffscreenView.h"
+#include "render/PathLod.h"
 #include "render/PlaybackScene.h"
 #include "render/StillLayer.h"
 
@@ -139,6 +140,9 @@ void playFrames(benchmark::State& state, const QcTable& table, render::CameraMod
   state.counters["reused"] = static_cast<double>(still.reuse_frames);
   state.counters["captures"] = static_cast<double>(still.capture_frames);
   state.counters["kept_props"] = static_cast<double>(still.kept_props);
+  state.counters["drawn_3d"] = static_cast<double>(still.drawn_3d_props);
+  state.counters["path_points"] = static_cast<double>(scene.pathLod().drawnPointCount());
+  state.counters["mapped_pieces"] = static_cast<double>(scene.pathLod().colourMappedPieceCount());
 }
 
 // range(1) = 0 draws every frame whole (the still layer off), for the ratio it gives.

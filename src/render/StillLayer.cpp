@@ -211,6 +211,8 @@ double StillLayer::State::cull(vtkRenderer* ren, vtkProp** list, int& count, int
       if (list[i] != marker && !std::binary_search(kept.begin(), kept.end(), list[i]))
         drawn.push_back(list[i]);
     }
+    stats.drawn_3d_props = static_cast<std::size_t>(
+        std::count_if(drawn.begin(), drawn.end(), [](vtkProp* p) { return p->IsA("vtkProp3D"); }));
     std::copy(drawn.begin(), drawn.end(), list);
     count = static_cast<int>(drawn.size());
     // The copy replaces the clear (and its gradient quad); draw() switches it back on.
@@ -259,13 +261,17 @@ void StillLayer::State::draw(vtkRenderer* ren) {
   gl->vtkglDepthMask(true);
   gl->vtkglColorMask(true, true, true, true);
   if (kind == FrameKind::Capture) {
-    const int* size = window->GetSize();
-    if (!fbo || fbo->GetContext() != window) {
+    // The same size, samples and formats as the frame's own buffers (a blit of depth needs
+    // equal formats).
+    const int* size = target->GetLastSize();
+    if (!fbo || fbo->GetContext() != window ||
+        fbo->GetMultiSamples() != target->GetMultiSamples()) {
+      if (fbo) fbo->ReleaseGraphicsResources(window);
       fbo = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
       fbo->SetContext(window);
       fbo->PopulateFramebuffer(size[0], size[1], true, 1, VTK_UNSIGNED_CHAR, true, 32,
                                target->GetMultiSamples(), window->GetStencilCapable() != 0);
-    } else {
+    } else if (fbo->GetLastSize()[0] != size[0] || fbo->GetLastSize()[1] != size[1]) {
       fbo->Resize(size[0], size[1]);
     }
     gl->vtkBindFramebuffer(kGlReadFramebuffer, target);

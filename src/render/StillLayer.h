@@ -27,6 +27,7 @@ struct StillLayerStats {
   std::size_t capture_frames = 0;  // drawn whole, the still part kept on the way
   std::size_t reuse_frames = 0;    // the kept part copied in, only the rest drawn
   std::size_t kept_props = 0;      // in the part kept now
+  std::size_t drawn_3d_props = 0;  // drawn over the copy in the last reuse frame
 };
 
 class StillLayer {
