@@ -82,9 +82,18 @@ class SpriteMapper : public vtkOpenGLPolyDataMapper {
   static SpriteMapper* New();
   vtkTypeMacro(SpriteMapper, vtkOpenGLPolyDataMapper);
 
-  void setRadius(double radius_m) { radius_m_ = radius_m; }
+  // Modified when they change: the still layer keeps a prop while nothing of it is modified.
+  void setRadius(double radius_m) {
+    if (radius_m == radius_m_) return;
+    radius_m_ = radius_m;
+    Modified();
+  }
   void setFragmentCode(const char* code) { fragment_code_ = code; }
-  void setDepthNudge(double nudge) { depth_nudge_ = nudge; }
+  void setDepthNudge(double nudge) {
+    if (nudge == depth_nudge_) return;
+    depth_nudge_ = nudge;
+    Modified();
+  }
 
  protected:
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,

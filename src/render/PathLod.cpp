@@ -439,7 +439,13 @@ void PathLod::update(vtkRenderer* renderer) {
       wanted += std::max(chunk.wanted, 0.0);
     }
     // Nothing to cull and no full detail wanted: one actor draws what its chunks would have.
-    const bool as_group = g.piece && all_in_view && wanted <= g.piece->levels[1].points;
+    // Not the group around the animal in the Knots colouring, which re-maps its colours every
+    // frame: as chunks, only the one or two there change, and the rest stay in the still
+    // layer's kept part (StillLayer) with the other flat pieces.
+    const bool moving_colours =
+        d.colouring == PathColouring::Knots && g.piece && g.piece->paint == PathPaint::Mapped;
+    const bool as_group =
+        g.piece && all_in_view && wanted <= g.piece->levels[1].points && !moving_colours;
     if (g.piece) g.piece->actor->SetVisibility(as_group);
     for (std::size_t c = g.first_chunk; c < g.end_chunk; ++c) {
       Piece& chunk = *d.chunks[c];

@@ -112,7 +112,15 @@ TEST(PathLod, BigTrackIsChunkedAndCoarseInOverviewButFullWhenZoomedIn) {
   lod.update(view.renderer);
   EXPECT_LT(lod.drawnPointCount(), 50000u);
   EXPECT_GT(lod.drawnPointCount(), 25u * 32u);  // coarser than the coarsest level is impossible
-  EXPECT_EQ(lod.drawnActorCount(), 3u);  // all in view: two groups, of 16 and 9 chunks; the gap
+  // All in view: two groups, of 16 and 9 chunks, and the gap; but the first holds the animal
+  // (marker 0), whose colours move every frame in the Knots colouring, so its 16 chunks are
+  // drawn instead and the still layer keeps all but the one there.
+  EXPECT_EQ(lod.drawnActorCount(), 16u + 1u + 1u);
+  lod.setColouring(PathColouring::Time);  // colours that stay: the groups again
+  lod.update(view.renderer);
+  EXPECT_EQ(lod.drawnActorCount(), 3u);
+  lod.setColouring(PathColouring::Knots);
+  lod.update(view.renderer);
   if (haveDisplay()) {
     const test::RgbImage image = view.render(lod, "path_lod_200k_overview.png");
     EXPECT_GT(image.countNear(kFarColour, 10), 5000u);  // marker 0: nearly all far future
