@@ -55,7 +55,9 @@ ViewKey viewKeyOf(vtkRenderer* renderer) {
   vtkCamera* camera = renderer->GetActiveCamera();
   const vtkMatrix4x4* view = camera->GetViewTransformMatrix();
   std::copy(view->GetData(), view->GetData() + 16, key.matrices.begin());
-  const vtkMatrix4x4* projection = camera->GetProjectionTransformMatrix(renderer);
+  // The camera's own matrix (the overload taking a renderer returns a new one to delete).
+  const vtkMatrix4x4* projection =
+      camera->GetProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0);
   std::copy(projection->GetData(), projection->GetData() + 16, key.matrices.begin() + 16);
   renderer->GetTiledSizeAndOrigin(&key.viewport[0], &key.viewport[1], &key.viewport[2],
                                   &key.viewport[3]);

@@ -163,7 +163,8 @@ TEST(StillLayer, AResizedOrMovedViewIsDrawnWhole) {
 
 TEST(StillLayer, AFollowingCameraDrawsEveryFrameWhole) {
   if (!test::haveDisplay()) return;
-  TwinViews views(trackNamed("sample"), CameraMode::Follow);
+  const Track track = trackNamed("sample");  // the scenes keep a reference to its table
+  TwinViews views(track, CameraMode::Follow);
   const double t = views.sim.startTime_s() + 30.0;
   for (int k = 0; k < 8; ++k) {
     views.step(t + k / 30.0);
