@@ -82,18 +82,15 @@ class SpriteMapper : public vtkOpenGLPolyDataMapper {
   static SpriteMapper* New();
   vtkTypeMacro(SpriteMapper, vtkOpenGLPolyDataMapper);
 
-  // Modified when they change: the still layer keeps a prop while nothing of it is modified.
-  void setRadius(double radius_m) {
-    if (radius_m == radius_m_) return;
+  // A uniform: the mapper is not marked modified, which would rebuild its buffers (VTK
+  // rebuilds them when the mapper's time passes theirs). Says whether it changed.
+  bool setRadius(double radius_m) {
+    if (radius_m == radius_m_) return false;
     radius_m_ = radius_m;
-    Modified();
+    return true;
   }
   void setFragmentCode(const char* code) { fragment_code_ = code; }
-  void setDepthNudge(double nudge) {
-    if (nudge == depth_nudge_) return;
-    depth_nudge_ = nudge;
-    Modified();
-  }
+  void setDepthNudge(double nudge) { depth_nudge_ = nudge; }
 
  protected:
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
@@ -189,9 +186,9 @@ vtkSmartPointer<vtkActor> makeGlyphActor(vtkPolyData* points, GlyphShape shape, 
 }
 
 void setGlyphRadius(vtkActor* glyphs, double radius_m) {
-  if (auto* mapper = SpriteMapper::SafeDownCast(glyphs ? glyphs->GetMapper() : nullptr)) {
-    mapper->setRadius(radius_m);
-  }
+  auto* mapper = SpriteMapper::SafeDownCast(glyphs ? glyphs->GetMapper() : nullptr);
+  // The actor is marked instead, which moves no buffer: the still layer sees the change.
+  if (mapper && mapper->setRadius(radius_m)) glyphs->Modified();
 }
 
 }  // namespace sharksim::render
