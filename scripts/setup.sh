@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package SharkSim needs to build, test and run.
 # Idempotent: skips apt entirely when everything is already installed.
-# Usage: scripts/setup.sh [--fuzz] [--tidy]
-#   --fuzz: also clang and libFuzzer, for scripts/fuzz.sh; --tidy: clang-tidy, for scripts/tidy.sh
+# Usage: scripts/setup.sh [--fuzz] [--tidy] [--bench]
+#   --fuzz: also clang and libFuzzer, for scripts/fuzz.sh; --tidy: clang-tidy, for scripts/tidy.sh;
+#   --bench: SciPy, for the peer baseline bench/pandas_pchip_baseline.py
 set -euo pipefail
 
 packages=(
@@ -20,7 +21,8 @@ for option in "$@"; do
   case "$option" in
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;
     --tidy) packages+=(clang-tidy) ;;
-    *) echo "setup: unknown option $option (expected --fuzz or --tidy)" >&2; exit 2 ;;
+    --bench) packages+=(python3-scipy) ;;
+    *) echo "setup: unknown option $option (expected --fuzz, --tidy or --bench)" >&2; exit 2 ;;
   esac
 done
 
