@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <optional>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -302,7 +304,11 @@ void StillLayer::State::release(vtkWindow* window) {
   previous_view.reset();
 }
 
-StillLayer::StillLayer() : state_(std::make_shared<State>()) {}
+StillLayer::StillLayer() : state_(std::make_shared<State>()) {
+  // A way round a driver whose blits misbehave, without a rebuild (docs/render.md).
+  const char* setting = std::getenv("SHARKSIM_STILL_LAYER");
+  state_->enabled = setting == nullptr || std::string(setting) != "0";
+}
 
 StillLayer::~StillLayer() {
   attach(nullptr);

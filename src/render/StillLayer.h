@@ -39,7 +39,8 @@ class StillLayer {
 
   // Joins `renderer`'s frames (a culler and a prop of its own); null leaves the one it was in.
   void attach(vtkRenderer* renderer);
-  // On by default; off, every frame is drawn whole.
+  // On by default (SHARKSIM_STILL_LAYER=0 in the environment: off); off, every frame is
+  // drawn whole.
   void setEnabled(bool enabled);
   bool enabled() const;
   // The next frame is drawn whole.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -171,6 +172,18 @@ TEST(StillLayer, AFollowingCameraDrawsEveryFrameWhole) {
     ASSERT_TRUE(views.same("follow"));
   }
   EXPECT_EQ(views.kept_scene.stillLayer().stats().reuse_frames, 0u);
+}
+
+TEST(StillLayer, TheEnvironmentCanTurnItOff) {
+  ::setenv("SHARKSIM_STILL_LAYER", "0", 1);
+  const StillLayer off;
+  ::setenv("SHARKSIM_STILL_LAYER", "1", 1);
+  const StillLayer on;
+  ::unsetenv("SHARKSIM_STILL_LAYER");
+  const StillLayer by_default;
+  EXPECT_FALSE(off.enabled());
+  EXPECT_TRUE(on.enabled());
+  EXPECT_TRUE(by_default.enabled());
 }
 
 }  // namespace
