@@ -96,12 +96,16 @@ struct StillLayer::State {
   bool erase_switched_off = false;  // by a reuse frame, until its copy is drawn
   std::optional<ViewKey> previous_view;
   vtkTimeStamp previous_frame;  // when the previous frame was culled
+  // Valid only while every frame since its capture had the capture's view: a frame with
+  // another one forgets it.
   bool kept_valid = false;
-  ViewKey kept_view;
   vtkTimeStamp kept_at;
   std::vector<vtkProp*> kept;                          // sorted; compared, never dereferenced
   std::unordered_map<vtkProp*, int> unchanged_frames;  // of keepable props drawn whole
   vtkSmartPointer<vtkOpenGLFramebufferObject> fbo;
+  // Each frame's scratch, kept to spare the per-frame allocations.
+  std::vector<char> roles;
+  std::vector<vtkProp*> order;
 
   void forget() {
     kept_valid = false;
@@ -179,27 +183,32 @@ double StillLayer::State::cull(vtkRenderer* ren, vtkProp** list, int& count, int
   previous_view = view;
   const vtkMTimeType previous_frame_time = previous_frame.GetMTime();
   previous_frame.Modified();
-  const int marker_at =
-      static_cast<int>(std::find(list, list + count, marker) - list);  // count when culled
-  if (!enabled || !camera_still || marker_at == count || !copyable(ren)) {
+  const bool marker_culled = std::find(list, list + count, marker) == list + count;
+  if (!enabled || !camera_still || marker_culled || !copyable(ren)) {
     forget();
     ++stats.whole_frames;
     return totalTime(list, count, initialized);
   }
-  // What changed since the kept part was drawn, and since the previous frame.
-  bool reuse = kept_valid && kept_view == view;
+  // What each prop is this frame: kept (in the copy), still (unchanged since the previous
+  // frame) or drawn (changed, not keepable, or the marker).
+  enum Role : char { kDrawn, kStill, kKept };
+  bool reuse = kept_valid;
   bool join = false;
   std::size_t kept_seen = 0;
-  std::vector<char> still(static_cast<std::size_t>(count), 0);
+  roles.assign(static_cast<std::size_t>(count), kDrawn);
   for (int i = 0; i < count; ++i) {
     vtkProp* prop = list[i];
     if (prop == marker || !keepable(prop)) continue;
     const vtkMTimeType mtime = prop->GetRedrawMTime();
     const bool unchanged = mtime <= previous_frame_time;
-    still[i] = unchanged ? 1 : 0;
+    roles[i] = unchanged ? kStill : kDrawn;
     if (!reuse) continue;
     if (std::binary_search(kept.begin(), kept.end(), prop)) {
-      if (mtime > kept_at.GetMTime()) reuse = false;
+      // Unchanged since the capture is unchanged since the previous frame too: kept is still.
+      if (mtime > kept_at.GetMTime())
+        reuse = false;
+      else
+        roles[i] = kKept;
       ++kept_seen;
     } else {
       int& frames = unchanged_frames[prop];
@@ -208,17 +217,17 @@ double StillLayer::State::cull(vtkRenderer* ren, vtkProp** list, int& count, int
     }
   }
   if (kept_seen != kept.size()) reuse = false;  // a kept prop was hidden or removed
+  order.clear();
   if (reuse && !join) {
     // [marker, what is drawn]: the kept props are the copy.
-    std::vector<vtkProp*> drawn{marker};
+    order.push_back(marker);
     for (int i = 0; i < count; ++i) {
-      if (list[i] != marker && !std::binary_search(kept.begin(), kept.end(), list[i]))
-        drawn.push_back(list[i]);
+      if (list[i] != marker && roles[i] != kKept) order.push_back(list[i]);
     }
     stats.drawn_3d_props = static_cast<std::size_t>(
-        std::count_if(drawn.begin(), drawn.end(), [](vtkProp* p) { return p->IsA("vtkProp3D"); }));
-    std::copy(drawn.begin(), drawn.end(), list);
-    count = static_cast<int>(drawn.size());
+        std::count_if(order.begin(), order.end(), [](vtkProp* p) { return p->IsA("vtkProp3D"); }));
+    std::copy(order.begin(), order.end(), list);
+    count = static_cast<int>(order.size());
     // The copy replaces the clear (and its gradient quad); draw() switches it back on.
     if (ren->GetErase()) {
       ren->SetErase(0);
@@ -229,24 +238,23 @@ double StillLayer::State::cull(vtkRenderer* ren, vtkProp** list, int& count, int
     return totalTime(list, count, initialized);
   }
   // [still props, marker, the rest], each in its own order, so the still part's pixels are
-  // those a reuse frame copies in before drawing the rest.
-  std::vector<vtkProp*> first, rest;
-  for (int i = 0; i < count; ++i) {
-    if (list[i] == marker) continue;
-    (still[i] ? first : rest).push_back(list[i]);
-  }
+  // those a reuse frame copies in before drawing the rest. (A kept prop that did not change is
+  // still.)
   forget();
-  if (first.empty()) {
+  for (int i = 0; i < count; ++i) {
+    if (list[i] != marker && roles[i] != kDrawn) order.push_back(list[i]);
+  }
+  if (order.empty()) {
     ++stats.whole_frames;
     return totalTime(list, count, initialized);
   }
-  int n = 0;
-  for (vtkProp* prop : first) list[n++] = prop;
-  list[n++] = marker;
-  for (vtkProp* prop : rest) list[n++] = prop;
-  kept = first;
+  kept.assign(order.begin(), order.end());
   std::sort(kept.begin(), kept.end());
-  kept_view = view;
+  order.push_back(marker);
+  for (int i = 0; i < count; ++i) {
+    if (list[i] != marker && roles[i] == kDrawn) order.push_back(list[i]);
+  }
+  std::copy(order.begin(), order.end(), list);
   kept_at.Modified();
   kind = FrameKind::Capture;
   ++stats.capture_frames;

@@ -8,10 +8,18 @@
 #include <memory>
 #include <string>
 
+#include <vtkActor.h>
+#include <vtkMapper.h>
+#include <vtkPolyData.h>
+#include <vtkPropCollection.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
 #include "RenderTestSupport.h"
 #include "core/map/MapContext.h"
 #include "render/OffscreenView.h"
 #include "render/PlaybackScene.h"
+#include "render/SharkActor.h"
 #include "render/StillLayer.h"
 
 namespace sharksim::render {
@@ -38,10 +46,24 @@ struct TwinViews {
     whole_scene.build(sim, track.table, whole.renderer(), options);
     whole_scene.stillLayer().setEnabled(false);
   }
+  // The same change to both scenes.
+  template <class Change>
+  void both(Change change) {
+    change(kept_scene);
+    change(whole_scene);
+  }
   // Both at clock time `t_s`, a playback step of 1/30 s after the last.
   void step(double t_s) {
-    kept_scene.setTime(t_s, 1.0 / 30.0);
-    whole_scene.setTime(t_s, 1.0 / 30.0);
+    both([t_s](PlaybackScene& scene) { scene.setTime(t_s, 1.0 / 30.0); });
+  }
+  // `frames` steps from `t0_s`, `dt_s` apart, each frame compared.
+  ::testing::AssertionResult play(double t0_s, double dt_s, int frames, const std::string& what) {
+    for (int k = 0; k < frames; ++k) {
+      step(t0_s + k * dt_s);
+      auto result = same(what + " " + std::to_string(k));
+      if (!result) return result;
+    }
+    return ::testing::AssertionSuccess();
   }
   ::testing::AssertionResult same(const std::string& what) {
     const test::RgbImage a = test::renderAndRead(kept);
@@ -93,10 +115,8 @@ TEST_P(StillLayerTracks, ReusedOverviewFramesShowWhatWholeFramesShow) {
   // Playback across a fifth of the track: the animal, the path's colours near it and the HUD
   // change every frame, the rest stays.
   constexpr int kFrames = 24;
-  for (int k = 0; k < kFrames; ++k) {
-    views.step(t0 + (0.4 + 0.2 * k / kFrames) * (t1 - t0));
-    ASSERT_TRUE(views.same(std::string(track.name) + " frame " + std::to_string(k)));
-  }
+  ASSERT_TRUE(views.play(t0 + 0.4 * (t1 - t0), 0.2 * (t1 - t0) / kFrames, kFrames,
+                         std::string(track.name) + " frame"));
   const StillLayerStats& stats = views.kept_scene.stillLayer().stats();
   // The first frames are whole (the camera settles) and one keeps the still part; most of the
   // rest copy it in.
@@ -115,27 +135,57 @@ TEST(StillLayer, AChangeToAKeptPropShowsInTheNextFrame) {
   const Track track = trackNamed("walk");
   TwinViews views(track);
   const double t = 0.5 * (views.sim.startTime_s() + views.sim.endTime_s());
-  for (int k = 0; k < 6; ++k) {
-    views.step(t + k);
-    ASSERT_TRUE(views.same("before"));
-  }
+  ASSERT_TRUE(views.play(t, 1.0, 6, "before"));
   const std::size_t reused = views.kept_scene.stillLayer().stats().reuse_frames;
   ASSERT_GE(reused, 1u);
-  // Every piece of path changes colour: the kept part is out of date.
-  views.kept_scene.setColouring(PathColouring::Qc);
-  views.whole_scene.setColouring(PathColouring::Qc);
+  // Every piece of path changes colour (and the glyphs are rebuilt for the new legend).
+  views.both([](PlaybackScene& scene) { scene.setColouring(PathColouring::Qc); });
   views.step(t + 6);
   EXPECT_TRUE(views.same("after the colouring changed"));
   // The fix the table selected gets its halo, drawn whole.
-  views.kept_scene.highlightFix(100000);
-  views.whole_scene.highlightFix(100000);
+  views.both([](PlaybackScene& scene) { scene.highlightFix(100000); });
   views.step(t + 7);
   EXPECT_TRUE(views.same("with a highlighted fix"));
-  for (int k = 8; k < 14; ++k) {
-    views.step(t + k);
-    ASSERT_TRUE(views.same("after"));
-  }
+  ASSERT_TRUE(views.play(t + 8, 1.0, 6, "after"));
   EXPECT_GT(views.kept_scene.stillLayer().stats().reuse_frames, reused);
+}
+
+// The largest visible actor but the shark: on the walk, a flat piece of path, kept.
+vtkActor* largestStillActor(PlaybackScene& scene, vtkRenderer* renderer) {
+  vtkActor* largest = nullptr;
+  vtkIdType most = -1;
+  vtkPropCollection* props = renderer->GetViewProps();
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp()) {
+    auto* actor = vtkActor::SafeDownCast(prop);
+    if (!actor || !actor->GetVisibility() || actor == scene.shark()->actor()) continue;
+    auto* data = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0));
+    if (data && data->GetNumberOfPoints() > most) most = data->GetNumberOfPoints(), largest = actor;
+  }
+  return largest;
+}
+
+TEST(StillLayer, AKeptActorChangedInPlaceShowsInTheNextFrame) {
+  if (!test::haveDisplay()) return;
+  const Track track = trackNamed("walk");
+  TwinViews views(track);
+  const double t = 0.5 * (views.sim.startTime_s() + views.sim.endTime_s());
+  ASSERT_TRUE(views.play(t, 1.0, 6, "before"));
+  const StillLayerStats before = views.kept_scene.stillLayer().stats();
+  ASSERT_GE(before.reuse_frames, 1u);
+  // Nothing is added, removed or hidden: only the kept actor's modification time says it.
+  views.both([&](PlaybackScene& scene) {
+    vtkRenderer* renderer =
+        &scene == &views.kept_scene ? views.kept.renderer() : views.whole.renderer();
+    vtkActor* actor = largestStillActor(scene, renderer);
+    ASSERT_NE(actor, nullptr);
+    actor->GetMapper()->ScalarVisibilityOff();
+    actor->GetProperty()->SetColor(1.0, 0.0, 1.0);
+  });
+  EXPECT_TRUE(views.play(t + 6, 1.0, 4, "after the recolouring"));
+  const StillLayerStats after = views.kept_scene.stillLayer().stats();
+  EXPECT_GE(after.capture_frames, before.capture_frames + 1);  // the kept part was redrawn
+  EXPECT_GT(after.reuse_frames, before.reuse_frames + 1);      // and is reused again
 }
 
 TEST(StillLayer, AResizedOrMovedViewIsDrawnWhole) {
@@ -143,20 +193,15 @@ TEST(StillLayer, AResizedOrMovedViewIsDrawnWhole) {
   const Track track = trackNamed("seal");
   TwinViews views(track);
   const double t = 0.5 * (views.sim.startTime_s() + views.sim.endTime_s());
-  for (int k = 0; k < 5; ++k) {
-    views.step(t + 600.0 * k);
-    ASSERT_TRUE(views.same("before"));
-  }
+  ASSERT_TRUE(views.play(t, 600.0, 5, "before"));
   const StillLayerStats before = views.kept_scene.stillLayer().stats();
   ASSERT_GE(before.reuse_frames, 1u);
-  views.kept.resize(kWidth + 40, kHeight);
-  views.whole.resize(kWidth + 40, kHeight);
+  for (OffscreenView* view : {&views.kept, &views.whole}) view->resize(kWidth + 40, kHeight);
   views.step(t + 3000.0);
   EXPECT_TRUE(views.same("resized"));
   EXPECT_EQ(views.kept_scene.stillLayer().stats().whole_frames, before.whole_frames + 1);
   // The free camera, zoomed: the kept part is of the old view.
-  views.kept_scene.zoomAt(100, 100, 1.5);
-  views.whole_scene.zoomAt(100, 100, 1.5);
+  views.both([](PlaybackScene& scene) { scene.zoomAt(100, 100, 1.5); });
   views.step(t + 3600.0);
   EXPECT_TRUE(views.same("zoomed"));
   EXPECT_EQ(views.kept_scene.stillLayer().stats().whole_frames, before.whole_frames + 2);
@@ -167,10 +212,7 @@ TEST(StillLayer, AFollowingCameraDrawsEveryFrameWhole) {
   const Track track = trackNamed("sample");  // the scenes keep a reference to its table
   TwinViews views(track, CameraMode::Follow);
   const double t = views.sim.startTime_s() + 30.0;
-  for (int k = 0; k < 8; ++k) {
-    views.step(t + k / 30.0);
-    ASSERT_TRUE(views.same("follow"));
-  }
+  ASSERT_TRUE(views.play(t, 1.0 / 30.0, 8, "follow"));
   EXPECT_EQ(views.kept_scene.stillLayer().stats().reuse_frames, 0u);
 }
 
